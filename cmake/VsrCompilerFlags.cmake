@@ -1,0 +1,26 @@
+# Compiler settings for the project's own code.
+# Third-party headers come in through imported targets, whose include directories
+# CMake passes as -isystem, so these warnings apply to vsrover code only.
+
+add_library(vsr_warnings INTERFACE)
+target_compile_options(vsr_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wnon-virtual-dtor -Wold-style-cast
+  -Woverloaded-virtual -Wcast-align -Wformat=2 -Wimplicit-fallthrough -Wmissing-declarations
+  -Wundef)
+if(VSR_WARNINGS_AS_ERRORS)
+  target_compile_options(vsr_warnings INTERFACE -Werror)
+endif()
+
+if(VSR_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# x86-64 gets extra kernels (popcnt, AVX2) selected at run time; other targets
+# (ARM, the 68060's descendants) build the portable scalar kernels only.
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$")
+  set(VSR_X86_64 ON)
+else()
+  set(VSR_X86_64 OFF)
+endif()

@@ -1,0 +1,29 @@
+# Test helpers. Unit tests live beside the code they test (libvsrover/<layer>/test/); sequence,
+# closed-loop and multi-process suites live in tests/.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real imagery from Debian packages (DESIGN.md section 5). scripts/setup.sh extracts
+# python3-skimage and opencv-doc into VSR_DEBIAN_DATA_DIR; installed packages are found too.
+set(VSR_DEBIAN_DATA_DIR "${CMAKE_SOURCE_DIR}/.cache/debian-data" CACHE PATH
+    "Folder where scripts/setup.sh extracted the data packages (python3-skimage, opencv-doc)")
+set(VSR_VISP_IMAGES_DIR "/usr/share/visp-images-data/ViSP-images" CACHE PATH
+    "ViSP-images folder of the visp-images-data package")
+
+# vsr_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s])
+# LABELS: unit (fast, every build), sequence, closedloop, multiprocess, slow.
+function(vsr_add_test name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main vsr_warnings)
+  if(NOT VSR_CORE_ONLY)
+    target_link_libraries(${name} PRIVATE vsr_test_support)  # defined in tests/support
+  endif()
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 300)
+  endif()
+  gtest_discover_tests(${name}
+    DISCOVERY_MODE PRE_TEST
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR};VSR_VISP_IMAGES_DIR=${VSR_VISP_IMAGES_DIR}")
+endfunction()

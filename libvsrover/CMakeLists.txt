@@ -1,0 +1,14 @@
+# libvsrover: one folder per layer, lowest first. A layer may depend only on layers above it in
+# this list (see docs/architecture.md).
+add_subdirectory(core)
+add_subdirectory(signal)
+add_subdirectory(correlate)
+
+# vsrover::vsrover: every layer built in this configuration.
+get_property(_vsr_layers GLOBAL PROPERTY VSR_LAYERS)
+add_library(vsrover INTERFACE)
+add_library(vsrover::vsrover ALIAS vsrover)
+foreach(_layer IN LISTS _vsr_layers)
+  target_link_libraries(vsrover INTERFACE vsrover_${_layer})
+endforeach()
+install(TARGETS vsrover EXPORT vsroverTargets)

@@ -1,0 +1,24 @@
+# correlate/: packed sign templates and the XOR/popcount search. No ViSP or OpenCV here.
+set(_kernels src/lanes_scalar.cpp)
+if(VSR_X86_64)
+  list(APPEND _kernels src/lanes_popcnt.cpp src/lanes_avx2.cpp src/kernel_table_x86.cpp)
+  set_source_files_properties(src/lanes_popcnt.cpp PROPERTIES COMPILE_OPTIONS "-mpopcnt")
+  set_source_files_properties(src/lanes_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mpopcnt")
+else()
+  list(APPEND _kernels src/kernel_table_portable.cpp)
+endif()
+
+vsr_add_layer(correlate
+  SOURCES src/sign_template.cpp src/texture.cpp src/surface_kernel.cpp src/correlator.cpp
+          ${_kernels}
+  DEPENDS vsrover::signal)
+
+if(VSR_BUILD_TESTS)
+  vsr_add_test(correlate_test
+    SOURCES test/kernel_test.cpp test/correlator_test.cpp test/sign_template_test.cpp
+    LIBS vsrover::correlate LABELS unit)
+  if(NOT VSR_CORE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/PLACEHOLDER)
+    vsr_add_test(correlate_accuracy_test SOURCES test/accuracy_test.cpp
+      LIBS vsrover::correlate opencv_core opencv_imgproc LABELS unit TIMEOUT 600)
+  endif()
+endif()

@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Kernel table of non-x86 builds (ARM, ...): the portable scalar kernel only. std::popcount
+// compiles to the target's own population-count instruction where it has one (AArch64: CNT).
+#include "lane_kernels.h"
+
+namespace vsr::detail {
+
+LaneKernel laneKernel(Kernel kernel) {
+  return kernel == Kernel::kScalar ? &accumulateScalar : nullptr;
+}
+
+bool cpuSupports(Kernel kernel) { return kernel == Kernel::kScalar; }
+
+}  // namespace vsr::detail

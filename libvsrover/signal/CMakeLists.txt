@@ -1,0 +1,15 @@
+# signal/: camera image -> subsampled image -> DoG -> packed sign image. No ViSP or OpenCV here;
+# the header-only adapters (adapt_visp.h, adapt_opencv.h) are for callers that have them.
+vsr_add_layer(signal
+  SOURCES src/subsample.cpp src/box_dog.cpp src/dog.cpp src/sign_image.cpp src/sign_front_end.cpp
+  DEPENDS vsrover::core)
+
+if(VSR_BUILD_TESTS)
+  vsr_add_test(signal_test
+    SOURCES test/subsample_test.cpp test/dog_test.cpp test/sign_front_end_test.cpp
+    LIBS vsrover::signal LABELS unit)
+  if(NOT VSR_CORE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/PLACEHOLDER)
+    vsr_add_test(signal_image_test SOURCES test/real_image_test.cpp test/adapters_test.cpp
+      LIBS vsrover::signal vsr_ext_visp opencv_core opencv_imgproc LABELS unit)
+  endif()
+endif()
