@@ -3,6 +3,9 @@
 add_subdirectory(core)
 add_subdirectory(signal)
 add_subdirectory(correlate)
+if(NOT VSR_CORE_ONLY)
+  add_subdirectory(config)     # YAML onto Options structs
+endif()
 
 # vsrover::vsrover: every layer built in this configuration.
 get_property(_vsr_layers GLOBAL PROPERTY VSR_LAYERS)

@@ -1,5 +1,8 @@
 # signal/: camera image -> subsampled image -> DoG -> packed sign image. No ViSP or OpenCV here;
 # the header-only adapters (adapt_visp.h, adapt_opencv.h) are for callers that have them.
+# Hot loops rely on GCC's loop vectoriser, which -O2 (GCC 12) applies only to trivial loops.
+set_source_files_properties(src/subsample.cpp src/box_dog.cpp src/sign_front_end.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<CONFIG:Release,RelWithDebInfo>:-O3>")
 vsr_add_layer(signal
   SOURCES src/subsample.cpp src/box_dog.cpp src/dog.cpp src/sign_image.cpp src/sign_front_end.cpp
   DEPENDS vsrover::core)

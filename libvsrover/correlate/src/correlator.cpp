@@ -136,28 +136,39 @@ Match Correlator::search(const SignTemplate& templ, const SignImage& image,
   scoreSurface(job, scratch_, kernel_);
 
   const Image<std::int32_t>& s = surface_.scores;
-  int bi = 0;
-  int bj = 0;
-  for (int j = 0; j < s.height(); ++j) {
-    for (int i = 0; i < s.width(); ++i) {
-      if (s(i, j) > s(bi, bj)) {
-        bi = i;
-        bj = j;
-      }
-    }
-  }
+  const std::int32_t* data = s.data();
+  const int w = s.width();
+  const int h = s.height();
+  // Two simple passes (maximum, then its first position) vectorise; std::max_element does not.
+  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(w) * h;
+  std::int32_t top = data[0];
+  for (std::ptrdiff_t i = 1; i < count; ++i) top = std::max(top, data[i]);
+  const auto bestAt = static_cast<int>(std::find(data, data + count, top) - data);
+  const int bi = bestAt % w;
+  const int bj = bestAt / w;
   Match m;
   m.searched = window;
   m.maxScore = templ.maxScore();
-  m.best = Peak{window.x + bi, window.y + bj, s(bi, bj)};
+  m.best = Peak{window.x + bi, window.y + bj, data[bestAt]};
   m.exclusionRadius = options.exclusionRadius > 0
                           ? options.exclusionRadius
                           : std::max(2, std::max(templ.width(), templ.height()) / 4);
-  for (int j = 0; j < s.height(); ++j) {
-    for (int i = 0; i < s.width(); ++i) {
-      if (std::max(std::abs(i - bi), std::abs(j - bj)) <= m.exclusionRadius) continue;
-      if ((!m.second || s(i, j) > m.second->score) && isLocalMax(s, i, j)) {
-        m.second = Peak{window.x + i, window.y + j, s(i, j)};
+  // Second peak: highest local maximum outside the exclusion square. The cheap score test comes
+  // first, so the neighbourhood test runs only for the few values that beat the running best.
+  const int r = m.exclusionRadius;
+  std::int32_t secondScore = -1;
+  for (int j = 0; j < h; ++j) {
+    const std::int32_t* row = data + static_cast<std::ptrdiff_t>(j) * w;
+    std::int32_t rowTop = row[0];
+    for (int i = 1; i < w; ++i) rowTop = std::max(rowTop, row[i]);  // vectorised
+    if (rowTop <= secondScore) continue;
+    const bool nearRow = std::abs(j - bj) <= r;
+    for (int i = 0; i < w; ++i) {
+      if (row[i] <= secondScore) continue;
+      if (nearRow && std::abs(i - bi) <= r) continue;
+      if (isLocalMax(s, i, j)) {
+        secondScore = row[i];
+        m.second = Peak{window.x + i, window.y + j, row[i]};
       }
     }
   }

@@ -5,8 +5,8 @@
 
 namespace vsr::detail {
 
-LaneKernel laneKernel(Kernel kernel) {
-  return kernel == Kernel::kScalar ? &accumulateScalar : nullptr;
+SurfaceFn surfaceFunction(Kernel kernel) {
+  return kernel == Kernel::kScalar ? &scoreSurfaceScalar : nullptr;
 }
 
 bool cpuSupports(Kernel kernel) { return kernel == Kernel::kScalar; }

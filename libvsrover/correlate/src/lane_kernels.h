@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Private: the inner loop of the correlator and the table of its builds.
+// Private: the builds of the correlation kernel and how they are selected.
 #pragma once
 
 #include <cstdint>
@@ -8,20 +8,25 @@
 
 namespace vsr::detail {
 
-/// acc[y] += sum_{k < count} popcount(lanes[y + stride * k] ^ templ[k]) for y in [0, ny).
-///
-/// A "lane" is one 64-bit word of image bits under the template: a whole template row chunk
-/// (widths 33..64), or two 32-bit rows packed together (widths <= 32, stride 2), so that one
-/// popcount scores two template rows.
-using LaneKernel = void (*)(const std::uint64_t* lanes, int ny, int stride,
-                            const std::uint64_t* templ, int count, std::int32_t* acc);
+/// Scratch buffers of one surface computation, sized by scoreSurface().
+struct SurfaceBuffers {
+  std::uint64_t* lanes;   // (rows x strip) image windows, row-major
+  std::uint64_t* paired;  // (rows x strip) two vertically adjacent 32-bit windows per word
+  std::uint64_t* templ;   // template lanes of one chunk (>= template height words)
+};
+
+/// Width of the column strips the driver processes at once (keeps the lane buffers in L1/L2).
+inline constexpr int kStripWidth = 64;
+
+/// A full build of the kernel: fills job.scores. Each build is the same driver
+/// (surface_driver.inl) compiled for one instruction set around its own inner loop.
+using SurfaceFn = void (*)(const SurfaceJob& job, const SurfaceBuffers& buffers);
 
 /// Portable build (std::popcount with the target's default instruction set).
-void accumulateScalar(const std::uint64_t* lanes, int ny, int stride, const std::uint64_t* templ,
-                      int count, std::int32_t* acc);
+void scoreSurfaceScalar(const SurfaceJob& job, const SurfaceBuffers& buffers);
 
 /// The build of \p kernel (a concrete kernel), or nullptr when it was not compiled in.
-LaneKernel laneKernel(Kernel kernel);
+SurfaceFn surfaceFunction(Kernel kernel);
 /// True when the CPU can execute \p kernel's build.
 bool cpuSupports(Kernel kernel);
 

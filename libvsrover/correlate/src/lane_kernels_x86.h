@@ -1,14 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Private: lane kernels that exist only in x86-64 builds (see lane_kernels.h for the contract).
+// Private: kernel builds that exist only on x86-64 (see lane_kernels.h for the contract).
 #pragma once
 
-#include <cstdint>
+#include "lane_kernels.h"
 
 namespace vsr::detail {
 
-void accumulatePopcnt(const std::uint64_t* lanes, int ny, int stride, const std::uint64_t* templ,
-                      int count, std::int32_t* acc);
-void accumulateAvx2(const std::uint64_t* lanes, int ny, int stride, const std::uint64_t* templ,
-                    int count, std::int32_t* acc);
+void scoreSurfacePopcnt(const SurfaceJob& job, const SurfaceBuffers& buffers);
+void scoreSurfaceAvx2(const SurfaceJob& job, const SurfaceBuffers& buffers);
+void scoreSurfaceAvx512(const SurfaceJob& job, const SurfaceBuffers& buffers);
 
 }  // namespace vsr::detail

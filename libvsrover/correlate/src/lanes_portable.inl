@@ -1,22 +1,22 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Private: body of the portable lane kernel, included by lanes_scalar.cpp (default flags) and
-// lanes_popcnt.cpp (-mpopcnt). Internal linkage keeps the two compiled copies apart: an inline
-// function with external linkage would let the linker keep just one of them.
+// Private: the portable inner loop, included by lanes_scalar.cpp (default flags) and
+// lanes_popcnt.cpp (-mpopcnt) before surface_driver.inl.
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 namespace {  // NOLINT(cert-dcl59-cpp, google-build-namespaces): one copy per including file
 
-// Four positions at a time, accumulators in registers; the template words stay in L1.
-inline void accumulateLanes(const std::uint64_t* lanes, int ny, int stride,
+// Four positions at a time with the sums in registers; template words stay in L1.
+inline void accumulateLanes(const std::uint64_t* lanes, int n, std::ptrdiff_t stride,
                             const std::uint64_t* templ, int count, std::int32_t* acc) {
-  int y = 0;
-  for (; y + 4 <= ny; y += 4) {
+  int i = 0;
+  for (; i + 4 <= n; i += 4) {
     int s0 = 0;
     int s1 = 0;
     int s2 = 0;
     int s3 = 0;
-    const std::uint64_t* l = lanes + y;
+    const std::uint64_t* l = lanes + i;
     for (int k = 0; k < count; ++k, l += stride) {
       const std::uint64_t t = templ[k];
       s0 += std::popcount(l[0] ^ t);
@@ -24,16 +24,16 @@ inline void accumulateLanes(const std::uint64_t* lanes, int ny, int stride,
       s2 += std::popcount(l[2] ^ t);
       s3 += std::popcount(l[3] ^ t);
     }
-    acc[y] += s0;
-    acc[y + 1] += s1;
-    acc[y + 2] += s2;
-    acc[y + 3] += s3;
+    acc[i] += s0;
+    acc[i + 1] += s1;
+    acc[i + 2] += s2;
+    acc[i + 3] += s3;
   }
-  for (; y < ny; ++y) {
+  for (; i < n; ++i) {
     int s = 0;
-    const std::uint64_t* l = lanes + y;
+    const std::uint64_t* l = lanes + i;
     for (int k = 0; k < count; ++k, l += stride) s += std::popcount(*l ^ templ[k]);
-    acc[y] += s;
+    acc[i] += s;
   }
 }
 

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+// The portable build: the target's default instruction set.
 #include "lane_kernels.h"
 #include "lanes_portable.inl"
+#include "surface_driver.inl"
 
 namespace vsr::detail {
 
-void accumulateScalar(const std::uint64_t* lanes, int ny, int stride, const std::uint64_t* templ,
-                      int count, std::int32_t* acc) {
-  accumulateLanes(lanes, ny, stride, templ, count, acc);
+void scoreSurfaceScalar(const SurfaceJob& job, const SurfaceBuffers& buffers) {
+  scoreSurfaceWith(job, buffers);
 }
 
 }  // namespace vsr::detail

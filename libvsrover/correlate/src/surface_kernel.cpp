@@ -11,16 +11,8 @@
 namespace vsr {
 namespace {
 
-constexpr Kernel kConcrete[] = {Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2};
-
-// The `bits` (<= 64) image bits of a row starting at bit `offset`. Reads word k + 1 even when
-// the window fits in word k: the row padding makes that word readable (and zero past the end).
-inline std::uint64_t window(const std::uint64_t* row, int offset, std::uint64_t mask) {
-  const int k = offset >> 6;
-  const int s = offset & 63;
-  // (w1 << 1) << (63 - s) is w1 << (64 - s) without the undefined shift by 64 when s == 0.
-  return ((row[k] >> s) | ((row[k + 1] << 1) << (63 - s))) & mask;
-}
+constexpr Kernel kConcrete[] = {Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2,
+                                Kernel::kAvx512};
 
 Kernel resolve(Kernel kernel) {
   if (kernel == Kernel::kAuto) return bestKernel();
@@ -57,21 +49,23 @@ std::string_view kernelName(Kernel kernel) {
     case Kernel::kScalar: return "scalar";
     case Kernel::kPopcnt: return "popcnt";
     case Kernel::kAvx2: return "avx2";
+    case Kernel::kAvx512: return "avx512";
   }
   return "unknown";
 }
 
 Kernel parseKernel(std::string_view name) {
-  for (Kernel k : {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2}) {
+  for (Kernel k : {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2,
+                   Kernel::kAvx512}) {
     if (name == kernelName(k)) return k;
   }
   throw InvalidArgument("unknown correlator kernel '" + std::string(name) +
-                        "' (expected auto, scalar, popcnt or avx2)");
+                        "' (expected auto, scalar, popcnt, avx2 or avx512)");
 }
 
 bool kernelAvailable(Kernel kernel) {
   if (kernel == Kernel::kAuto) return true;
-  return detail::laneKernel(kernel) != nullptr && detail::cpuSupports(kernel);
+  return detail::surfaceFunction(kernel) != nullptr && detail::cpuSupports(kernel);
 }
 
 std::vector<Kernel> availableKernels() {
@@ -88,62 +82,19 @@ Kernel bestKernel() {
 }
 
 void SurfaceScratch::reserve(int ny, int templateHeight) {
-  const auto rows = static_cast<std::size_t>(ny + templateHeight + 8);
-  if (lanes_.size() < rows) lanes_.resize(rows);
-  if (paired_.size() < rows) paired_.resize(rows);
+  const auto lanes = static_cast<std::size_t>(ny + templateHeight) * detail::kStripWidth;
+  if (lanes_.size() < lanes) lanes_.resize(lanes);
+  if (paired_.size() < lanes) paired_.resize(lanes);
   if (templ_.size() < static_cast<std::size_t>(templateHeight)) {
     templ_.resize(static_cast<std::size_t>(templateHeight));
-  }
-  if (mismatches_.size() < static_cast<std::size_t>(ny)) {
-    mismatches_.resize(static_cast<std::size_t>(ny));
   }
 }
 
 void scoreSurface(const SurfaceJob& job, SurfaceScratch& scratch, Kernel kernel) {
-  const detail::LaneKernel accumulate = detail::laneKernel(resolve(kernel));
-  const int tw = job.templ.width;
-  const int th = job.templ.height;
-  const int rows = job.ny + th - 1;  // image rows touched by one column of positions
-  // 8 spare lanes: the vector kernels may load past the last position of a block.
-  scratch.reserve(job.ny, th);
-  std::uint64_t* lanes = scratch.lanes_.data();
-  std::uint64_t* paired = scratch.paired_.data();
-  std::uint64_t* tl = scratch.templ_.data();
-  std::int32_t* mism = scratch.mismatches_.data();
-  const int chunks = (tw + 63) / 64;
-  const std::int32_t total = tw * th;
-
-  for (int j = 0; j < job.nx; ++j) {
-    std::fill(mism, mism + job.ny, 0);
-    for (int c = 0; c < chunks; ++c) {
-      const int bits = std::min(64, tw - 64 * c);
-      const std::uint64_t mask = bits == 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << bits) - 1;
-      const int offset = job.x0 + j + 64 * c;
-      for (int r = 0; r < rows; ++r) {
-        lanes[r] = window(job.image.words + (job.y0 + r) * job.image.wordsPerRow, offset, mask);
-      }
-      const std::uint64_t* trow = job.templ.words + c;
-      if (bits <= 32) {
-        // Two rows per word: lane i holds image rows i and i + 1 under template rows 2k, 2k + 1.
-        for (int r = 0; r + 1 < rows; ++r) paired[r] = lanes[r] | (lanes[r + 1] << 32);
-        const int pairs = th / 2;
-        for (int k = 0; k < pairs; ++k) {
-          tl[k] = trow[2 * k * job.templ.wordsPerRow] |
-                  (trow[(2 * k + 1) * job.templ.wordsPerRow] << 32);
-        }
-        accumulate(paired, job.ny, 2, tl, pairs, mism);
-        if (th % 2 != 0) {  // the last row on its own
-          tl[0] = trow[(th - 1) * job.templ.wordsPerRow];
-          accumulate(lanes + th - 1, job.ny, 1, tl, 1, mism);
-        }
-      } else {
-        for (int k = 0; k < th; ++k) tl[k] = trow[k * job.templ.wordsPerRow];
-        accumulate(lanes, job.ny, 1, tl, th, mism);
-      }
-    }
-    std::int32_t* out = job.scores + j;
-    for (int i = 0; i < job.ny; ++i) out[static_cast<std::ptrdiff_t>(i) * job.nx] = total - mism[i];
-  }
+  const detail::SurfaceFn fn = detail::surfaceFunction(resolve(kernel));
+  scratch.reserve(job.ny, job.templ.height);
+  fn(job, detail::SurfaceBuffers{scratch.lanes_.data(), scratch.paired_.data(),
+                                 scratch.templ_.data()});
 }
 
 }  // namespace vsr

@@ -78,7 +78,7 @@ TEST(Kernels, SubWindowEqualsFullSurfaceCrop) {
 }
 
 TEST(Kernels, NamesParseAndUnknownIsRefused) {
-  for (Kernel k : {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2}) {
+  for (Kernel k : {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2, Kernel::kAvx512}) {
     EXPECT_EQ(parseKernel(kernelName(k)), k);
   }
   EXPECT_THROW((void)parseKernel("neon"), InvalidArgument);

@@ -34,7 +34,6 @@ class DogRows {
   int pad_ = 0;
   int integralStride_ = 0;
   std::vector<std::uint32_t> integral_;
-  std::vector<std::uint8_t> padded_;  // one border-replicated input row
 };
 
 }  // namespace vsr::detail

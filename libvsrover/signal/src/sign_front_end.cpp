@@ -1,29 +1,56 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/signal/sign_front_end.h"
 
+#include <algorithm>
+#include <climits>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <string>
 #include <vector>
 
 #include "box_dog.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/multiversion.h"
 #include "vsrover/signal/subsample.h"
 
 namespace vsr {
 namespace {
 
-// Packs one row of DoG values: sign bit = (d > 0), weak bit = (|d| <= weakLimit).
-void packRow(const std::int32_t* dog, int width, std::int64_t weakLimit, std::uint64_t* signs,
-             std::uint64_t* weak) {
-  for (int x0 = 0, k = 0; x0 < width; x0 += 64, ++k) {
-    const int n = std::min(64, width - x0);
+// Packs eight 0/1 bytes (least significant byte first) into eight bits, LSB first: the multiply
+// moves byte i's low bit to bit 56 + i without carries between them.
+inline std::uint64_t packBytes(const std::uint8_t* flags) {
+  std::uint64_t v;
+  std::memcpy(&v, flags, sizeof v);
+  return (v * 0x0102040810204080ULL) >> 56;
+}
+
+// Per-pixel flags of one row: sign = (d > 0), weak = (|d| <= weakLimit), padded with zeros.
+VSR_MULTIVERSION void flagRow(const std::int32_t* dog, int width, int padded,
+                              std::int32_t weakLimit, std::uint8_t* signFlags,
+                              std::uint8_t* weakFlags) {
+  for (int x = 0; x < width; ++x) signFlags[x] = static_cast<std::uint8_t>(dog[x] > 0);
+  std::fill(signFlags + width, signFlags + padded, 0);
+  if (weakFlags != nullptr) {
+    for (int x = 0; x < width; ++x) {
+      weakFlags[x] = static_cast<std::uint8_t>(dog[x] <= weakLimit && dog[x] >= -weakLimit);
+    }
+    std::fill(weakFlags + width, weakFlags + padded, 0);
+  }
+}
+
+// Packs one row of DoG values: sign bit = (d > 0), weak bit = (|d| <= weakLimit). The flag
+// loops vectorise; packing then costs one multiply per eight pixels.
+void packRow(const std::int32_t* dog, int width, std::int32_t weakLimit, std::uint8_t* signFlags,
+             std::uint8_t* weakFlags, std::uint64_t* signs, std::uint64_t* weak) {
+  const int padded = (width + 63) / 64 * 64;
+  flagRow(dog, width, padded, weakLimit, signFlags, weak != nullptr ? weakFlags : nullptr);
+  for (int k = 0; k < padded / 64; ++k) {
     std::uint64_t s = 0;
     std::uint64_t w = 0;
-    for (int i = 0; i < n; ++i) {
-      const std::int32_t d = dog[x0 + i];
-      s |= static_cast<std::uint64_t>(d > 0) << i;
-      w |= static_cast<std::uint64_t>(std::llabs(d) <= weakLimit) << i;
+    for (int j = 0; j < 8; ++j) {
+      s |= packBytes(signFlags + 64 * k + 8 * j) << (8 * j);
+      if (weak != nullptr) w |= packBytes(weakFlags + 64 * k + 8 * j) << (8 * j);
     }
     signs[k] = s;
     if (weak != nullptr) weak[k] = w;
@@ -79,12 +106,20 @@ void SignFrontEnd::process(const GrayView& src, SignImage& out) {
   rows_->prepare(work, options_.dog);
   out.reset(work.size(), options_.weakMask,
             SignImageInfo{src.size(), options_.dog, options_.weakThreshold});
-  const auto weakLimit = static_cast<std::int64_t>(
-      std::floor(options_.weakThreshold * static_cast<double>(options_.dog.scale())));
-  dogRow_.resize(static_cast<std::size_t>(work.width()));
+  // |DoG| <= weakThreshold * scale, in integers. DoG values stay below 255 * 45^4 < 2^31, so a
+  // larger limit means the same as INT32_MAX (every pixel weak).
+  const double limit = std::floor(options_.weakThreshold * static_cast<double>(options_.dog.scale()));
+  const std::int32_t weakLimit = limit >= static_cast<double>(INT32_MAX)
+                                     ? INT32_MAX
+                                     : static_cast<std::int32_t>(limit);
+  const auto w = static_cast<std::size_t>(work.width());
+  dogRow_.resize(w);
+  flags_.resize(2 * ((w + 63) / 64 * 64));
+  std::uint8_t* signFlags = flags_.data();
+  std::uint8_t* weakFlags = signFlags + flags_.size() / 2;
   for (int y = 0; y < work.height(); ++y) {
     rows_->row(y, dogRow_.data());
-    packRow(dogRow_.data(), work.width(), weakLimit, out.signRow(y),
+    packRow(dogRow_.data(), work.width(), weakLimit, signFlags, weakFlags, out.signRow(y),
             options_.weakMask ? out.weakRow(y) : nullptr);
   }
 }

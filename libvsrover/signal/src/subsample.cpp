@@ -2,30 +2,123 @@
 #include "vsrover/signal/subsample.h"
 
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/multiversion.h"
 
 namespace vsr {
 namespace {
 
-// Integer ratio kx x ky: sum each block in 16/32-bit and round to nearest.
+// Exact division by a constant n, by multiply and shift for numerators below 2^24
+// (Granlund-Montgomery: m = ceil(2^(24 + l) / n) with 2^l >= n); a hardware divide per output
+// pixel costs more than the rest of the subsampling. Block sums stay below 2^24 while
+// n <= 65536 (256 * n); larger blocks divide.
+class Divider {
+ public:
+  explicit Divider(std::uint32_t n) : n_(n) {
+    while ((std::uint64_t{1} << shift_) < n) ++shift_;
+    shift_ += 24;
+    multiplier_ = ((std::uint64_t{1} << shift_) + n - 1) / n;
+  }
+  [[nodiscard]] std::uint32_t operator()(std::uint32_t x) const {
+    return n_ <= 65536 ? static_cast<std::uint32_t>((x * multiplier_) >> shift_) : x / n_;
+  }
+  [[nodiscard]] std::uint64_t multiplier() const { return multiplier_; }
+  [[nodiscard]] int shift() const { return shift_; }
+
+ private:
+  std::uint32_t n_;
+  int shift_ = 0;
+  std::uint64_t multiplier_ = 0;
+};
+
+// The same for numerators below 2^15 and n <= 128 in 32-bit arithmetic (vectorises): with
+// N = 15 and 2^l >= n, m = ceil(2^(N + l) / n) < 2^(N + 1) and x * m < 2^32 (checked for every
+// numerator 0 .. 255 * n + n / 2 and n in 1..128 when this was written).
+class SmallDivider {
+ public:
+  explicit SmallDivider(std::uint32_t n) {
+    int l = 0;
+    while ((1U << l) < n) ++l;
+    shift_ = 15 + l;
+    multiplier_ = static_cast<std::uint32_t>(((std::uint64_t{1} << shift_) + n - 1) / n);
+  }
+  [[nodiscard]] std::uint32_t multiplier32() const { return multiplier_; }
+  [[nodiscard]] int shift() const { return shift_; }
+
+ private:
+  int shift_ = 0;
+  std::uint32_t multiplier_ = 0;
+};
+
+// Vertical part: the column sums of ky rows of `width` pixels (16-bit while 255 * ky fits).
+VSR_MULTIVERSION void sumRows16(const GrayView& src, int firstRow, int ky, std::size_t width,
+                                std::uint16_t* sums) {
+  const std::uint8_t* first = src.row(firstRow);
+  for (std::size_t i = 0; i < width; ++i) sums[i] = first[i];
+  for (int j = 1; j < ky; ++j) {
+    const std::uint8_t* s = src.row(firstRow + j);
+    for (std::size_t i = 0; i < width; ++i) sums[i] = static_cast<std::uint16_t>(sums[i] + s[i]);
+  }
+}
+
+VSR_MULTIVERSION void sumRows32(const GrayView& src, int firstRow, int ky, std::size_t width,
+                                std::uint32_t* sums) {
+  const std::uint8_t* first = src.row(firstRow);
+  for (std::size_t i = 0; i < width; ++i) sums[i] = first[i];
+  for (int j = 1; j < ky; ++j) {
+    const std::uint8_t* s = src.row(firstRow + j);
+    for (std::size_t i = 0; i < width; ++i) sums[i] += s[i];
+  }
+}
+
+// Horizontal part: sums of kx adjacent column sums, rounded to nearest. The paper's kx = 5 gets
+// its own loop: the first four 16-bit sums are added by one multiply of the 64-bit word holding
+// them (the total, <= 4 * 255 * ky < 2^16, lands in the top 16 bits without overflow), and the
+// block size 5 * ky <= 128 allows a 32-bit reciprocal.
+VSR_MULTIVERSION void reduceColumns5(const std::uint16_t* c, int outWidth, std::uint32_t half,
+                                     std::uint32_t multiplier, int shift, std::uint8_t* d) {
+  for (int u = 0; u < outWidth; ++u, c += 5) {
+    std::uint64_t four;
+    std::memcpy(&four, c, sizeof four);
+    const auto sum = static_cast<std::uint32_t>((four * 0x0001000100010001ULL) >> 48) + c[4];
+    d[u] = static_cast<std::uint8_t>(((sum + half) * multiplier) >> shift);
+  }
+}
+
+template <class Sum>
+void reduceColumns(const Sum* c, int outWidth, int kx, std::uint32_t half, const Divider& divide,
+                   std::uint8_t* d) {
+  for (int u = 0; u < outWidth; ++u, c += kx) {
+    std::uint32_t sum = 0;
+    for (int i = 0; i < kx; ++i) sum += c[i];
+    d[u] = static_cast<std::uint8_t>(divide(sum + half));
+  }
+}
+
 void subsampleInteger(const GrayView& src, Size out, int kx, int ky, GrayImage& dst) {
-  const int n = kx * ky;
-  std::vector<std::uint32_t> columnSums(static_cast<std::size_t>(out.width * kx));
-  for (int v = 0; v < out.height; ++v) {
-    std::fill(columnSums.begin(), columnSums.end(), 0U);
-    for (int j = 0; j < ky; ++j) {
-      const std::uint8_t* s = src.row(v * ky + j);
-      for (std::size_t i = 0; i < columnSums.size(); ++i) columnSums[i] += s[i];
+  const auto n = static_cast<std::uint32_t>(kx * ky);
+  const Divider divide(n);
+  const SmallDivider small(n);
+  const auto width = static_cast<std::size_t>(out.width * kx);
+  if (255 * ky <= 65535) {
+    std::vector<std::uint16_t> sums(width);
+    for (int v = 0; v < out.height; ++v) {
+      sumRows16(src, v * ky, ky, width, sums.data());
+      if (kx == 5 && n <= 128) {
+        reduceColumns5(sums.data(), out.width, n / 2, small.multiplier32(), small.shift(),
+                       dst.row(v));
+      } else {
+        reduceColumns(sums.data(), out.width, kx, n / 2, divide, dst.row(v));
+      }
     }
-    std::uint8_t* d = dst.row(v);
-    const std::uint32_t* c = columnSums.data();
-    for (int u = 0; u < out.width; ++u, c += kx) {
-      std::uint32_t sum = 0;
-      for (int i = 0; i < kx; ++i) sum += c[i];
-      d[u] = static_cast<std::uint8_t>((sum + static_cast<std::uint32_t>(n / 2)) /
-                                       static_cast<std::uint32_t>(n));
+  } else {
+    std::vector<std::uint32_t> sums(width);
+    for (int v = 0; v < out.height; ++v) {
+      sumRows32(src, v * ky, ky, width, sums.data());
+      reduceColumns(sums.data(), out.width, kx, n / 2, divide, dst.row(v));
     }
   }
 }

@@ -5,8 +5,9 @@
 ///
 /// Score at a position = number of template bits equal to the image bits under them
 /// (width * height - popcount(template XOR image)). The portable scalar kernel builds on any
-/// C++20 compiler (std::popcount); on x86-64 a hardware-popcnt build of the same code and an
-/// AVX2 kernel are selected at run time. Every kernel gives bit-identical scores.
+/// C++20 compiler (std::popcount); on x86-64 a hardware-popcnt build of the same code, an AVX2
+/// kernel and an AVX-512 (VPOPCNTDQ) kernel are selected at run time. Every kernel gives
+/// bit-identical scores.
 #pragma once
 
 #include <cstddef>
@@ -22,9 +23,10 @@ enum class Kernel {
   kScalar,  ///< Portable C++ (std::popcount); the only one on non-x86 targets.
   kPopcnt,  ///< Same code compiled for the x86 POPCNT instruction.
   kAvx2,    ///< AVX2 byte-table popcount, four positions per vector.
+  kAvx512,  ///< AVX-512 VPOPCNTDQ, eight positions per vector.
 };
 
-/// "auto", "scalar", "popcnt" or "avx2".
+/// "auto", "scalar", "popcnt", "avx2" or "avx512".
 std::string_view kernelName(Kernel kernel);
 /// Parses a kernelName(); throws vsr::InvalidArgument naming the text otherwise.
 Kernel parseKernel(std::string_view name);
@@ -66,15 +68,14 @@ struct SurfaceJob {
 /// once it has grown to the largest job.
 class SurfaceScratch {
  public:
-  /// Column buffers for jobs of \p ny positions and templates of \p templateHeight rows.
+  /// Buffers for jobs of \p ny position rows and templates of \p templateHeight rows.
   void reserve(int ny, int templateHeight);
 
  private:
   friend void scoreSurface(const SurfaceJob& job, SurfaceScratch& scratch, Kernel kernel);
-  std::vector<std::uint64_t> lanes_;   // extracted image windows of one column
-  std::vector<std::uint64_t> paired_;  // two 32-bit windows per word
+  std::vector<std::uint64_t> lanes_;   // image windows of one strip of positions
+  std::vector<std::uint64_t> paired_;  // the same, two 32-bit windows per word
   std::vector<std::uint64_t> templ_;   // template lanes of one chunk
-  std::vector<std::int32_t> mismatches_;
 };
 
 /// Computes the score surface of \p job with \p kernel (kAuto: bestKernel()).

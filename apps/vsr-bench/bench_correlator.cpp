@@ -1,0 +1,187 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// vsr-bench correlator: the packed sign correlator against OpenCV on the same images.
+#include <benchmark/benchmark.h>
+
+#include <bit>
+#include <cstdint>
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "bench.h"
+#include "vsrover/correlate/correlator.h"
+#include "vsrover/signal/adapt_opencv.h"
+#include "vsrover/signal/sign_front_end.h"
+
+namespace vsr::bench {
+namespace {
+
+// Terrain-like test image: smoothed noise at two scales (timings do not depend on content, but
+// OpenCV and the correlator see the same pixels).
+cv::Mat textureImage(cv::Size size) {
+  cv::Mat noise(size, CV_32F);
+  cv::RNG rng(42);
+  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::Mat fine;
+  cv::Mat coarse;
+  cv::GaussianBlur(noise, fine, cv::Size(0, 0), 1.5);
+  cv::GaussianBlur(noise, coarse, cv::Size(0, 0), 6.0);
+  cv::Mat mix = fine * 60.0 + coarse * 200.0 + 128.0;
+  cv::Mat out;
+  mix.convertTo(out, CV_8U);
+  return out;
+}
+
+FrontEndOptions fullResolution() {
+  FrontEndOptions o;
+  o.subsample = std::nullopt;
+  return o;
+}
+
+// Sign image and template for a search over an image of `size` (no subsampling: the image is
+// already at the size being searched).
+struct SearchCase {
+  cv::Mat image;
+  SignImage signs;
+  SignTemplate templ;
+  explicit SearchCase(cv::Size size) : image(textureImage(size)) {
+    SignFrontEnd fe(fullResolution());
+    signs = fe.process(view(image));
+    templ = SignTemplate::cut(signs, size.width / 2, size.height / 2);
+  }
+};
+
+void searchBench(benchmark::State& state, cv::Size size, Kernel kernel) {
+  const SearchCase c(size);
+  Correlator correlator(kernel);
+  for (auto _ : state) {
+    Match m = correlator.search(c.templ, c.signs);
+    benchmark::DoNotOptimize(m);
+  }
+  const Rect a = Correlator::validAnchors(c.templ, c.signs);
+  state.counters["positions"] = static_cast<double>(a.width) * a.height;
+}
+
+void opencvNcc(benchmark::State& state, cv::Size size) {
+  const cv::Mat image = textureImage(size);
+  const cv::Mat templ =
+      image(cv::Rect(size.width / 2 - 16, size.height / 2 - 16, 32, 32)).clone();
+  cv::Mat result;
+  for (auto _ : state) {
+    cv::matchTemplate(image, templ, result, cv::TM_CCOEFF_NORMED);
+    double maxVal = 0.0;
+    cv::Point maxLoc;
+    cv::minMaxLoc(result, nullptr, &maxVal, nullptr, &maxLoc);
+    benchmark::DoNotOptimize(maxLoc);
+  }
+}
+
+void frontEnd(benchmark::State& state) {
+  const cv::Mat image = textureImage(cv::Size(640, 480));
+  SignFrontEnd fe;  // 128x120, DoG 10/14, weak mask
+  SignImage out;
+  for (auto _ : state) {
+    fe.process(view(image), out);
+    benchmark::DoNotOptimize(out.signRow(0));
+  }
+}
+
+// The same work with OpenCV: area resize, two box filters, compare (unpacked result).
+void opencvFrontEnd(benchmark::State& state) {
+  const cv::Mat image = textureImage(cv::Size(640, 480));
+  cv::Mat small;
+  cv::Mat inner;
+  cv::Mat outer;
+  cv::Mat sign;
+  for (auto _ : state) {
+    cv::resize(image, small, cv::Size(128, 120), 0, 0, cv::INTER_AREA);
+    cv::boxFilter(small, inner, CV_32F, cv::Size(10, 10), cv::Point(-1, -1), true,
+                  cv::BORDER_REPLICATE);
+    cv::boxFilter(small, outer, CV_32F, cv::Size(14, 14), cv::Point(-1, -1), true,
+                  cv::BORDER_REPLICATE);
+    cv::compare(inner, outer, sign, cv::CMP_GT);
+    benchmark::DoNotOptimize(sign.data);
+  }
+}
+
+// Throughput bound: XOR + hardware-class popcount + add over words in L1, per 64-bit word.
+void popcountBound(benchmark::State& state) {
+  std::vector<std::uint64_t> words(512);
+  std::mt19937_64 rng(7);
+  for (auto& w : words) w = rng();
+  const std::uint64_t t = rng();
+  for (auto _ : state) {
+    std::int64_t s0 = 0;
+    std::int64_t s1 = 0;
+    for (std::size_t i = 0; i < words.size(); i += 2) {
+      s0 += std::popcount(words[i] ^ t);
+      s1 += std::popcount(words[i + 1] ^ t);
+    }
+    benchmark::DoNotOptimize(s0 + s1);
+  }
+  state.counters["words"] = static_cast<double>(words.size());
+}
+
+void registerAll() {
+  const cv::Size paper(128, 120);
+  const cv::Size vga(640, 480);
+  for (Kernel k : availableKernels()) {
+    const std::string name(kernelName(k));
+    benchmark::RegisterBenchmark(("correlator/search_128x120_32x32/" + name).c_str(),
+                                 [=](benchmark::State& s) { searchBench(s, paper, k); })
+        ->Unit(benchmark::kMicrosecond);
+  }
+  benchmark::RegisterBenchmark("correlator/search_640x480_32x32/auto",
+                               [=](benchmark::State& s) { searchBench(s, vga, Kernel::kAuto); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/opencv_ncc_128x120_32x32",
+                               [=](benchmark::State& s) { opencvNcc(s, paper); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/opencv_ncc_640x480_32x32",
+                               [=](benchmark::State& s) { opencvNcc(s, vga); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/front_end_640x480_to_128x120", &frontEnd)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/opencv_front_end_640x480_to_128x120", &opencvFrontEnd)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/popcount_bound_512_words", &popcountBound);
+}
+
+const std::string kBest = "correlator/search_128x120_32x32/" + std::string(kernelName(bestKernel()));
+
+// 32x32 template, two rows per word: 16 popcounts per position.
+double nsPerPosition(const Results& r) { return r.ns(kBest) / r.counter(kBest, "positions"); }
+double boundPerPosition(const Results& r) {
+  const std::string b = "correlator/popcount_bound_512_words";
+  return 16.0 * r.ns(b) / r.counter(b, "words");
+}
+
+const bool registered = addSubcommand(Subcommand{
+    "correlator",
+    "sign correlator search and front end vs OpenCV matchTemplate / resize+boxFilter",
+    [] {
+      cv::setNumThreads(1);  // one core, as the paper's and the anchors' figures
+      registerAll();
+    },
+    {
+        speedup("search 128x120 vs OpenCV NCC (best kernel)", "correlator/opencv_ncc_128x120_32x32",
+                kBest, 10.0),
+        speedup("search 640x480 vs OpenCV NCC", "correlator/opencv_ncc_640x480_32x32",
+                "correlator/search_640x480_32x32/auto", 10.0),
+        speedup("front end 640x480->128x120 vs OpenCV", "correlator/opencv_front_end_640x480_to_128x120",
+                "correlator/front_end_640x480_to_128x120", 3.0),
+        speedup("AVX2 vs scalar kernel (128x120)", "correlator/search_128x120_32x32/scalar",
+                "correlator/search_128x120_32x32/avx2", 1.0),
+        Ratio{"ns per position / popcount bound (16 words)",
+              [](const Results& r) { return nsPerPosition(r) / boundPerPosition(r); }, 2.0, true, "x"},
+        Ratio{"ns per template position (best kernel)", &nsPerPosition, 1e9, true, " ns"},
+    },
+    [] {
+      return std::vector<std::string>{"kernel in use: " + std::string(kernelName(bestKernel())) +
+                                      " (override with VSR_KERNEL=scalar|popcnt|avx2)"};
+    }});
+
+}  // namespace
+}  // namespace vsr::bench

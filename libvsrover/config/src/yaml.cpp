@@ -1,0 +1,152 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/config/yaml.h"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+namespace vsr::config {
+namespace {
+
+std::string joinPath(const std::string& parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : parent + "." + std::string(key);
+}
+
+std::string text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  if (n.IsSequence()) return "a list";
+  if (n.IsMap()) return "a map";
+  return "nothing";
+}
+
+template <class T>
+T scalar(const Node& n, const char* what) {
+  if (!n.yaml().IsScalar()) n.fail(std::string("must be ") + what + ", got " + text(n.yaml()));
+  try {
+    return n.yaml().as<T>();
+  } catch (const YAML::Exception&) {
+    n.fail(std::string("must be ") + what + ", got '" + n.yaml().Scalar() + "'");
+  }
+}
+
+}  // namespace
+
+Node::Node(YAML::Node node, std::string source, std::string path)
+    : node_(std::move(node)), source_(std::move(source)), path_(std::move(path)) {}
+
+std::string Node::where() const {
+  const YAML::Mark m = node_.Mark();
+  return m.is_null() ? source_ : source_ + ":" + std::to_string(m.line + 1);
+}
+
+void Node::fail(const std::string& message) const {
+  throw ConfigError(where() + ": field '" + (path_.empty() ? std::string("<root>") : path_) + "' " +
+                    message);
+}
+
+bool Node::has(std::string_view key) const {
+  return node_.IsMap() && node_[std::string(key)].IsDefined();
+}
+
+Node Node::child(std::string_view key) const {
+  if (!node_.IsMap()) fail("must be a map with a field '" + std::string(key) + "'");
+  const YAML::Node c = node_[std::string(key)];
+  if (!c.IsDefined()) {
+    throw ConfigError(where() + ": missing field '" + joinPath(path_, key) + "'");
+  }
+  return Node(c, source_, joinPath(path_, key));
+}
+
+std::vector<Node> Node::elements() const {
+  if (!node_.IsSequence()) fail("must be a list, got " + text(node_));
+  std::vector<Node> out;
+  for (std::size_t i = 0; i < node_.size(); ++i) {
+    out.emplace_back(node_[i], source_, path_ + "[" + std::to_string(i) + "]");
+  }
+  return out;
+}
+
+std::vector<std::string> Node::keys() const {
+  std::vector<std::string> out;
+  if (!node_.IsMap()) return out;
+  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  return out;
+}
+
+void Node::allowOnly(std::initializer_list<std::string_view> allowed) const {
+  if (isNull()) return;
+  if (!node_.IsMap()) fail("must be a map, got " + text(node_));
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    bool ok = false;
+    for (std::string_view a : allowed) ok = ok || key == a;
+    if (!ok) {
+      std::string list;
+      for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      const Node bad(kv.first, source_, joinPath(path_, key));
+      throw ConfigError(bad.where() + ": unknown field '" + bad.path() + "' (allowed: " + list +
+                        ")");
+    }
+  }
+}
+
+template <>
+bool Node::as<bool>() const {
+  return scalar<bool>(*this, "true or false");
+}
+
+template <>
+int Node::as<int>() const {
+  return scalar<int>(*this, "an integer");
+}
+
+template <>
+double Node::as<double>() const {
+  const double v = scalar<double>(*this, "a number");
+  if (!std::isfinite(v)) fail("must be a finite number, got '" + node_.Scalar() + "'");
+  return v;
+}
+
+template <>
+std::string Node::as<std::string>() const {
+  return scalar<std::string>(*this, "a string");
+}
+
+template <>
+std::vector<double> Node::as<std::vector<double>>() const {
+  std::vector<double> out;
+  for (const Node& e : elements()) out.push_back(e.as<double>());
+  return out;
+}
+
+template <>
+std::vector<int> Node::as<std::vector<int>>() const {
+  std::vector<int> out;
+  for (const Node& e : elements()) out.push_back(e.as<int>());
+  return out;
+}
+
+template <>
+std::vector<std::string> Node::as<std::vector<std::string>>() const {
+  std::vector<std::string> out;
+  for (const Node& e : elements()) out.push_back(e.as<std::string>());
+  return out;
+}
+
+Node parse(const std::string& text, const std::string& source) {
+  try {
+    return Node(YAML::Load(text), source, "");
+  } catch (const YAML::Exception& e) {
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+}
+
+Node loadFile(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) throw IoError("cannot read configuration file '" + file.string() + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse(ss.str(), file.string());
+}
+
+}  // namespace vsr::config
