@@ -5,6 +5,9 @@ add_subdirectory(signal)
 add_subdirectory(correlate)
 if(NOT VSR_CORE_ONLY)
   add_subdirectory(config)     # YAML onto Options structs
+  add_subdirectory(report)     # PNG plots, figures, heatmaps, overlays, CSV, progress
+  add_subdirectory(track)      # vsrSignCorrelationTracker (ViSP tracker plugin)
+  add_subdirectory(stereo)     # range correlator, range models (Ceres), roll, calibration files
 endif()
 
 # vsrover::vsrover: every layer built in this configuration.
