@@ -25,8 +25,8 @@ if(VSR_BUILD_TESTS)
   vsr_add_test(correlate_test
     SOURCES test/kernel_test.cpp test/correlator_test.cpp test/sign_template_test.cpp
     LIBS vsrover::correlate LABELS unit)
-  if(NOT VSR_CORE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/PLACEHOLDER)
-    vsr_add_test(correlate_accuracy_test SOURCES test/accuracy_test.cpp
+  if(NOT VSR_CORE_ONLY)
+    vsr_add_test(correlate_accuracy_test SOURCES test/accuracy_test.cpp test/texture_real_test.cpp
       LIBS vsrover::correlate opencv_core opencv_imgproc LABELS unit TIMEOUT 600)
   endif()
 endif()

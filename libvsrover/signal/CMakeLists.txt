@@ -11,7 +11,7 @@ if(VSR_BUILD_TESTS)
   vsr_add_test(signal_test
     SOURCES test/subsample_test.cpp test/dog_test.cpp test/sign_front_end_test.cpp
     LIBS vsrover::signal LABELS unit)
-  if(NOT VSR_CORE_ONLY AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/test/PLACEHOLDER)
+  if(NOT VSR_CORE_ONLY)
     vsr_add_test(signal_image_test SOURCES test/real_image_test.cpp test/adapters_test.cpp
       LIBS vsrover::signal vsr_ext_visp opencv_core opencv_imgproc LABELS unit)
   endif()

@@ -5,7 +5,7 @@
 /// \code{.yaml}
 ///   subsample: [128, 120]     # or "none" (full resolution)
 ///   dog: [10, 14]             # inner, outer window (pixels of the subsampled image)
-///   weak_threshold: 1.0       # grey levels
+///   weak_threshold: 0.5       # grey levels
 ///   weak_mask: true
 /// \endcode
 /// Search options: `exclusion_radius: 0`, `subpixel: equiangular|parabola|none`.

@@ -26,8 +26,10 @@ struct FrontEndOptions {
   /// DoG windows, in pixels of the subsampled image. Default 10 and 14.
   DogOptions dog;
   /// |DoG| in grey levels at or below which a pixel counts as weak (its sign can flip with sensor
-  /// noise). Default 1.0: the DoG noise of sigma-2 sensor noise through 10/14 windows is ~0.2.
-  double weakThreshold = 1.0;
+  /// noise). Default 0.5: white sensor noise of sigma s gives DoG noise of 0.07 s through 10/14
+  /// windows (sqrt(1/100 - 1/196) s), so 0.5 is 3.5 sigma for s = 2 grey levels at full
+  /// resolution, and more after area averaging.
+  double weakThreshold = 0.5;
   /// Compute the weak mask (needed for texture scores; costs ~10% of the front end).
   bool weakMask = true;
 

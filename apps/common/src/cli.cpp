@@ -1,0 +1,84 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover_app/cli.h"
+
+#include <charconv>
+#include <cmath>
+#include <iostream>
+#include <system_error>
+#include <vector>
+
+#include <opencv2/imgcodecs.hpp>
+
+#include "vsrover/core/error.h"
+
+namespace vsr::app {
+namespace {
+
+std::vector<std::string> split(const std::string& text, char sep) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= text.size(); ++i) {
+    if (i == text.size() || text[i] == sep) {
+      parts.push_back(text.substr(start, i - start));
+      start = i + 1;
+    }
+  }
+  return parts;
+}
+
+template <class T>
+bool parseNumber(const std::string& s, T& out) {
+  const char* end = s.data() + s.size();
+  const auto [p, ec] = std::from_chars(s.data(), end, out);
+  return ec == std::errc() && p == end && !s.empty();
+}
+
+}  // namespace
+
+cv::Mat loadGray(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw IoError("image '" + path.string() + "' does not exist");
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw IoError("image '" + path.string() + "' is not a regular file");
+  }
+  cv::Mat m = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
+  if (m.empty()) {
+    throw IoError("image '" + path.string() + "' could not be decoded (not an image OpenCV reads)");
+  }
+  return m;
+}
+
+Rect parseRect(const std::string& text) {
+  const auto p = split(text, ',');
+  Rect r;
+  if (p.size() != 4 || !parseNumber(p[0], r.x) || !parseNumber(p[1], r.y) ||
+      !parseNumber(p[2], r.width) || !parseNumber(p[3], r.height) || r.width <= 0 ||
+      r.height <= 0) {
+    throw InvalidArgument("rectangle '" + text + "' is not of the form x,y,w,h with w, h > 0");
+  }
+  return r;
+}
+
+Point2d parsePoint(const std::string& text) {
+  const auto p = split(text, ',');
+  Point2d pt;
+  if (p.size() != 2 || !parseNumber(p[0], pt.x) || !parseNumber(p[1], pt.y) ||
+      !std::isfinite(pt.x) || !std::isfinite(pt.y)) {
+    throw InvalidArgument("point '" + text + "' is not of the form X,Y");
+  }
+  return pt;
+}
+
+int runMain(const std::string& program, const std::function<int()>& body) {
+  try {
+    return body();
+  } catch (const Exception& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return kExitError;
+  } catch (const std::exception& e) {
+    std::cerr << program << ": internal error: " << e.what() << "\n";
+    return kExitError;
+  }
+}
+
+}  // namespace vsr::app
