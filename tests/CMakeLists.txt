@@ -1,2 +1,10 @@
 # Suites that cross layers (sequence, closed-loop, multi-process) and the consumer test.
 # tests/support is added from the top level, before the layers whose unit tests use it.
+
+# find_package(vsrover) from a downstream project, against an installed copy of this build.
+add_test(NAME consumer.find_package
+  COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
+set_tests_properties(consumer.find_package PROPERTIES LABELS "unit;install" TIMEOUT 600)
