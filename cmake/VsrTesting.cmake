@@ -3,12 +3,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Real imagery from Debian packages (DESIGN.md section 5). scripts/setup.sh extracts
-# python3-skimage and opencv-doc into VSR_DEBIAN_DATA_DIR; installed packages are found too.
-set(VSR_DEBIAN_DATA_DIR "${CMAKE_SOURCE_DIR}/.cache/debian-data" CACHE PATH
-    "Folder where scripts/setup.sh extracted the data packages (python3-skimage, opencv-doc)")
-set(VSR_VISP_IMAGES_DIR "/usr/share/visp-images-data/ViSP-images" CACHE PATH
-    "ViSP-images folder of the visp-images-data package")
 
 # vsr_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s])
 # LABELS: unit (fast, every build), sequence, closedloop, multiprocess, slow.

@@ -5,6 +5,3 @@ target_include_directories(vsr_test_support PUBLIC include)
 target_link_libraries(vsr_test_support PUBLIC vsrover::core opencv_core opencv_imgproc
                                               opencv_imgcodecs GTest::gtest
                                        PRIVATE vsr_warnings)
-target_compile_definitions(vsr_test_support PRIVATE
-  VSR_DEFAULT_DEBIAN_DATA_DIR="${VSR_DEBIAN_DATA_DIR}"
-  VSR_DEFAULT_VISP_IMAGES_DIR="${VSR_VISP_IMAGES_DIR}")

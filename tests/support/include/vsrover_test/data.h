@@ -13,10 +13,9 @@
 namespace vsr::test {
 
 /// Full path of a data file by name, e.g. "gravel.png" (python3-skimage), "aloeL.jpg"
-/// (opencv-doc) or "Klimt/Klimt.pgm" (visp-images-data). Looks in $VSR_DEBIAN_DATA_DIR (the
-/// folder scripts/setup.sh extracts packages into), then the configured default, then the
-/// installed packages. Throws vsr::IoError naming the file and the folders searched: a missing
-/// data file fails the test (it never skips it).
+/// (opencv-doc) or "Klimt/Klimt.pgm" (visp-images-data), found on vsr::DataPath::standard().
+/// Throws vsr::IoError naming the file and the folders searched: a missing data file fails the
+/// test (it never skips it).
 std::filesystem::path dataFile(std::string_view name);
 
 /// Loads an image file as 8-bit grey (vsr::IoError when it cannot be read).
