@@ -1,1 +1,23 @@
-# calibration app
+# calib/: the calibration app (vsr-calibrate), the interim synthetic capture-set generator
+# (vsr-make-captures, until vsr-sim capture-calibration exists) and their tests.
+if(DEFINED VSR_DEBIAN_DATA_DIR)
+  set(_vsr_calib_data_dir "${VSR_DEBIAN_DATA_DIR}")
+else()
+  set(_vsr_calib_data_dir "${CMAKE_SOURCE_DIR}/.cache/debian-data")
+endif()
+
+add_library(vsr_capture_synth STATIC synth/src/synthetic_captures.cpp)
+target_include_directories(vsr_capture_synth PUBLIC synth/include)
+target_link_libraries(vsr_capture_synth PUBLIC vsrover::stereo
+                                        PRIVATE opencv_core opencv_imgproc opencv_imgcodecs vsr_warnings)
+target_compile_definitions(vsr_capture_synth PRIVATE
+  VSR_CALIB_DEFAULT_DATA_DIR="${_vsr_calib_data_dir}")
+set_target_properties(vsr_capture_synth PROPERTIES POSITION_INDEPENDENT_CODE ON)
+
+vsr_add_executable(vsr-make-captures SOURCES vsr-make-captures/main.cpp
+  LIBS vsr_capture_synth vsr_app_common CLI11::CLI11)
+
+vsr_add_executable(vsr-calibrate
+  SOURCES vsr-calibrate/main.cpp vsr-calibrate/calibration_plot.cpp
+  LIBS vsrover::stereo vsrover::report vsr_app_common CLI11::CLI11)
+target_compile_definitions(vsr-calibrate PRIVATE VSR_VERSION="${PROJECT_VERSION}")

@@ -211,11 +211,7 @@ std::string CalibrationResult::fullReport() const {
       const auto it = std::find_if(f.report.samples.begin(), f.report.samples.end(),
                                    [&](const SampleFit& s) { return s.name == t.name; });
       if (it == f.report.samples.end() || t.distant) {
-        std::snprintf(line, sizeof line, " %11s %9s %8s %9s",
-                      it != f.report.samples.end() && std::isfinite(it->fittedRange) && it->fittedRange > 0
-                          ? fixed(it->fittedRange, 2).c_str()
-                          : "-",
-                      "-", "-", "-");
+        std::snprintf(line, sizeof line, " %11s %9s %8s %9s", "-", "-", "-", "-");
       } else {
         std::snprintf(line, sizeof line, " %11.3f %+9.3f %+8.2f %9s", it->fittedRange,
                       it->rangeError, 100.0 * it->relativeError,

@@ -38,6 +38,7 @@ void RollOptions::validate() const {
   if (!std::isfinite(fixedDeg) || std::abs(fixedDeg) > 45.0) bad("fixedDeg " + num(fixedDeg) + " must be in [-45, 45]");
   if (!std::isfinite(rangeDeg) || rangeDeg <= 0.0 || rangeDeg > 20.0) bad("rangeDeg " + num(rangeDeg) + " must be in (0, 20]");
   if (!std::isfinite(stepDeg) || stepDeg <= 0.0 || stepDeg > rangeDeg) bad("stepDeg " + num(stepDeg) + " must be in (0, rangeDeg]");
+  if (!std::isfinite(fitWindowDeg) || fitWindowDeg < stepDeg) bad("fitWindowDeg " + num(fitWindowDeg) + " must be >= stepDeg");
   if (templateSize.width < SignTemplate::kMinSide || templateSize.height < SignTemplate::kMinSide ||
       templateSize.width > SignTemplate::kMaxSide || templateSize.height > SignTemplate::kMaxSide) {
     bad("templateSize " + toString(templateSize) + " is outside 4..512 per side");
@@ -70,11 +71,13 @@ RollEstimate estimateRoll(const std::vector<DistantView>& views, const RangeCorr
   for (const DistantView& v : views) {
     if (v.left.empty() || v.right.empty()) throw InvalidArgument("roll: empty image for '" + v.name + "'");
     const Size source = v.left.size();
-    base.frontEnd.validateFor(source);
-    const Size working = base.frontEnd.subsample.value_or(source);
+    RangeCorrelatorOptions o = base;
+    if (options.fullResolution) o.frontEnd.subsample = std::nullopt;
+    o.frontEnd.validateFor(source);
+    const Size working = o.frontEnd.subsample.value_or(source);
     const Point2d anchor{(v.pixel.x + 0.5) * working.width / source.width - 0.5,
                          (v.pixel.y + 0.5) * working.height / source.height - 0.5};
-    Job j{base, v.pixel};
+    Job j{o, v.pixel};
     j.o.templateSize = fittingTemplate(options.templateSize, working, anchor);
     if (j.o.templateSize.width < SignTemplate::kMinSide ||
         j.o.templateSize.height < SignTemplate::kMinSide) {
@@ -117,26 +120,35 @@ RollEstimate estimateRoll(const std::vector<DistantView>& views, const RangeCorr
       best = deg;
     }
   }
-  // Finer pass around the best coarse angle.
-  const double fine = options.stepDeg / 5.0;
-  const double centre = best;
-  for (int i = -5; i <= 5; ++i) {
-    const double deg = centre + i * fine;
-    if (std::abs(deg) > options.rangeDeg + 1e-9) continue;
-    const double s = scoreAt(deg);
-    if (s > bestScore) {
-      bestScore = s;
-      best = deg;
+  // Least-squares parabola s = c0 + c1 u + c2 u^2 (u = deg - best) through the window.
+  double m[3][4] = {};
+  for (const auto& [deg, s] : scores) {
+    const double u = deg - best;
+    if (std::abs(u) > options.fitWindowDeg + 1e-9) continue;
+    const double p[3] = {1.0, u, u * u};
+    for (int r = 0; r < 3; ++r) {
+      for (int c = 0; c < 3; ++c) m[r][c] += p[r] * p[c];
+      m[r][3] += p[r] * s;
     }
   }
-  // Parabola through the best fine sample and its neighbours (a plateau keeps its middle).
+  for (int c = 0; c < 3; ++c) {  // Gauss-Jordan with partial pivoting on the 3x3 system
+    int piv = c;
+    for (int r = c + 1; r < 3; ++r) {
+      if (std::abs(m[r][c]) > std::abs(m[piv][c])) piv = r;
+    }
+    for (int k = 0; k < 4; ++k) std::swap(m[c][k], m[piv][k]);
+    if (std::abs(m[c][c]) < 1e-300) break;
+    for (int r = 0; r < 3; ++r) {
+      if (r == c) continue;
+      const double f = m[r][c] / m[c][c];
+      for (int k = 0; k < 4; ++k) m[r][k] -= f * m[c][k];
+    }
+  }
   double refined = best;
-  if (std::abs(best) + fine <= options.rangeDeg + 1e-9) {
-    const double l = scoreAt(best - fine);
-    const double c = scoreAt(best);
-    const double r = scoreAt(best + fine);
-    const double den = l - 2.0 * c + r;
-    if (den < 0.0) refined = best + 0.5 * fine * (l - r) / den;
+  if (std::abs(m[1][1]) > 1e-300 && std::abs(m[2][2]) > 1e-300) {
+    const double c1 = m[1][3] / m[1][1];
+    const double c2 = m[2][3] / m[2][2];
+    if (c2 < 0.0) refined = best + std::clamp(-c1 / (2.0 * c2), -options.fitWindowDeg, options.fitWindowDeg);
   }
   est.deg = refined;
   est.bestScore = bestScore;

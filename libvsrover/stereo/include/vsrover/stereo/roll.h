@@ -22,12 +22,18 @@ struct RollOptions {
   double fixedDeg = 0.0;
   /// Angles searched: [-rangeDeg, +rangeDeg], degrees (0 < rangeDeg <= 20). Default 3.
   double rangeDeg = 3.0;
-  /// Coarse step, degrees (> 0, <= rangeDeg). Default 0.1; a finer pass (step / 5) follows
-  /// around the best angle, then a parabola through the best three scores.
+  /// Step, degrees (> 0, <= rangeDeg). Default 0.1. The estimate is the vertex of a
+  /// least-squares parabola through the scores within fitWindowDeg of the best sample.
   double stepDeg = 0.1;
-  /// Template used on distant targets, working pixels: larger templates feel the roll more.
-  /// Clipped to what fits around the target point. Default 64x64.
-  Size templateSize{64, 64};
+  /// Half-width of the parabola fit around the best sample, degrees (>= stepDeg). Default 0.6.
+  double fitWindowDeg = 0.6;
+  /// Correlate the distant targets at full resolution (default true): the roll belongs to the
+  /// cameras, not to the working resolution, and full-resolution signs feel it five times more
+  /// than 128x120 ones. The correlator's DoG windows are used. false: the correlator's front end.
+  bool fullResolution = true;
+  /// Template used on distant targets, pixels of the images correlated: larger templates feel
+  /// the roll more. Clipped to what fits around the target point. Default 160x160.
+  Size templateSize{160, 160};
 
   /// Throws vsr::InvalidArgument naming the bad field.
   void validate() const;

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// vsr-calibrate CAPTURE_DIR -o calib.yaml [--model inverse|poly4|both] [--plot fig.png]
+//               [--subsample WxH|none] [--template WxH] [--dog A,B] [--max-disparity N]
+//               [--min-disparity N] [--vertical-tolerance N] [--loss none|huber|cauchy]
+//               [--loss-scale S] [--roll auto|DEG] [--roll-range DEG] [--preferred MODEL]
+//               [--report FILE] [--quiet]
+//
+// The twelve-target stereo range calibration: measures each target's disparity (after
+// estimating the relative camera roll on the distant targets), fits the range models with
+// Ceres, prints the report and writes the calibration file. docs/calibration.md explains the
+// capture procedure, the formats and how to read the report.
+#include <CLI/CLI.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+
+#include "calibration_plot.h"
+#include "vsrover/config/correlator_yaml.h"
+#include "vsrover/core/error.h"
+#include "vsrover/report/progress.h"
+#include "vsrover/stereo/calibrate.h"
+#include "vsrover_app/cli.h"
+
+namespace vsr {
+namespace {
+
+struct Args {
+  std::string captures;
+  std::string output;
+  std::string model = "both";
+  std::string preferred = "inverse";
+  std::string plot;
+  std::string reportFile;
+  std::string subsample = "128x120";
+  std::string templ = "32x32";
+  std::string dog = "10,14";
+  double maxDisparity = 256.0;
+  double minDisparity = -8.0;
+  double verticalTolerance = 8.0;
+  std::string loss = "none";
+  double lossScale = 0.0;
+  std::string roll = "auto";
+  double rollRange = 3.0;
+  bool quiet = false;
+};
+
+double parseNumber(const std::string& flag, const std::string& text) {
+  std::size_t used = 0;
+  double v = 0.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v)) {
+    throw InvalidArgument(flag + " '" + text + "' is not a number");
+  }
+  return v;
+}
+
+int run(const Args& args) {
+  CalibrationOptions o;
+  o.correlator.frontEnd.subsample = config::parseSubsample(args.subsample);
+  o.correlator.templateSize = config::parseSize(args.templ);
+  o.correlator.frontEnd.dog = config::parseDog(args.dog);
+  o.correlator.maxDisparity = args.maxDisparity;
+  o.correlator.minDisparity = args.minDisparity;
+  o.correlator.verticalTolerance = args.verticalTolerance;
+  if (args.model == "both") {
+    o.models = {RangeModelKind::kInverse, RangeModelKind::kPoly4};
+  } else {
+    o.models = {parseRangeModelKind(args.model)};
+  }
+  o.preferred = args.model == "both" ? parseRangeModelKind(args.preferred) : o.models.front();
+  o.fit.loss = parseRobustLoss(args.loss);
+  o.fit.lossScale = args.lossScale;
+  if (args.roll != "auto") {
+    o.roll.estimate = false;
+    o.roll.fixedDeg = parseNumber("--roll", args.roll);
+  }
+  o.roll.rangeDeg = args.rollRange;
+  o.validate();
+
+  const CaptureSet set = loadCaptureSet(args.captures);
+  CalibrationResult result;
+  {
+    report::ProgressOptions po;
+    po.quiet = args.quiet;
+    report::Progress progress("calibrating", set.targets.size() + 2, po);
+    result = calibrate(set, o, [&](int done, int, const std::string&) {
+      progress.update(static_cast<std::uint64_t>(done));
+    });
+    progress.finish();
+  }
+  result.calibration.createdBy = "vsr-calibrate " VSR_VERSION;
+  result.calibration.save(args.output);
+  const std::string text = result.fullReport();
+  std::fputs(text.c_str(), stdout);
+  for (const std::string& w : result.warnings) std::fprintf(stderr, "vsr-calibrate: warning: %s\n", w.c_str());
+  if (!args.reportFile.empty()) {
+    std::ofstream f(args.reportFile);
+    f << text;
+    if (!f) throw IoError("cannot write report '" + args.reportFile + "'");
+  }
+  if (!args.plot.empty()) calib::saveCalibrationPlot(result, args.plot);
+  std::printf("wrote %s%s%s\n", args.output.c_str(), args.plot.empty() ? "" : " and ",
+              args.plot.c_str());
+  return app::kExitOk;
+}
+
+}  // namespace
+}  // namespace vsr
+
+int main(int argc, char** argv) {
+  vsr::Args args;
+  CLI::App cli{"Stereo range calibration from a twelve-target capture set (vsrover)"};
+  cli.add_option("CAPTURE_DIR", args.captures,
+                 "capture set folder (manifest.yaml / manifest.csv) or manifest file")->required();
+  cli.add_option("-o,--output", args.output, "calibration file to write (YAML)")->required();
+  cli.add_option("--model", args.model, "inverse, poly4 or both")
+      ->check(CLI::IsMember({"inverse", "poly4", "both"}))->capture_default_str();
+  cli.add_option("--preferred", args.preferred, "model used for ranging when both are fitted")
+      ->check(CLI::IsMember({"inverse", "poly4"}))->capture_default_str();
+  cli.add_option("--plot", args.plot, "write the Figure-4-like calibration plot (PNG)");
+  cli.add_option("--report", args.reportFile, "also write the text report to this file");
+  cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
+      ->capture_default_str();
+  cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
+      ->capture_default_str();
+  cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
+  cli.add_option("--max-disparity", args.maxDisparity, "largest disparity searched, full-res px")
+      ->capture_default_str();
+  cli.add_option("--min-disparity", args.minDisparity, "smallest disparity searched, full-res px")
+      ->capture_default_str();
+  cli.add_option("--vertical-tolerance", args.verticalTolerance,
+                 "largest vertical misalignment searched, full-res rows")->capture_default_str();
+  cli.add_option("--loss", args.loss, "robust loss: none, huber or cauchy")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}))->capture_default_str();
+  cli.add_option("--loss-scale", args.lossScale,
+                 "loss scale (0: 0.5 px for inverse, 0.02 for poly4)")->capture_default_str();
+  cli.add_option("--roll", args.roll, "auto (estimate on distant targets) or a fixed roll in degrees")
+      ->capture_default_str();
+  cli.add_option("--roll-range", args.rollRange, "roll search range +-DEG")->capture_default_str();
+  cli.add_flag("-q,--quiet", args.quiet, "no progress output");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
+  }
+  return vsr::app::runMain("vsr-calibrate", [&] { return vsr::run(args); });
+}
