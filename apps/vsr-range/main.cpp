@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// vsr-range LEFT RIGHT X Y [--calib calib.yaml] [--subsample WxH|none] [--template WxH]
+//           [--dog A,B] [--max-disparity N] [--min-disparity N] [--vertical-tolerance N]
+//           [--model inverse|poly4] [--json]
+//
+// Measures the stereo disparity of the left-image point (X, Y) (full-resolution pixels): the
+// template around it searched along the epipolar band of RIGHT. Prints the disparity in
+// full-resolution pixels (sub-pixel), the score and validity and, with a calibration, the range
+// and its sigma. The flags mean the same as in vsr-match. With --calib, settings not given on
+// the command line are the calibration's; given ones must agree with it (a calibration made
+// under other settings is refused). Exit status: 0 valid, 3 measured but not valid (the reason
+// is printed), 1 error, 2 bad command line.
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+
+#include "vsrover/config/correlator_yaml.h"
+#include "vsrover/core/error.h"
+#include "vsrover/signal/adapt_opencv.h"
+#include "vsrover/stereo/calibration.h"
+#include "vsrover/stereo/range_correlator.h"
+#include "vsrover_app/cli.h"
+
+namespace vsr {
+namespace {
+
+constexpr int kExitInvalid = 3;
+
+struct Args {
+  std::string left;
+  std::string right;
+  double x = 0.0;
+  double y = 0.0;
+  std::string calib;
+  std::string subsample = "128x120";
+  std::string templ = "32x32";
+  std::string dog = "10,14";
+  double maxDisparity = 256.0;
+  double minDisparity = -8.0;
+  double verticalTolerance = 8.0;
+  std::string model;
+  bool json = false;
+  // Which settings were given on the command line.
+  bool hasSubsample = false;
+  bool hasTemplate = false;
+  bool hasDog = false;
+};
+
+nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+
+int run(const Args& args) {
+  const cv::Mat left = app::loadGray(args.left);
+  const cv::Mat right = app::loadGray(args.right);
+  if (left.size() != right.size()) {
+    throw SizeError("LEFT " + args.left + " is " + std::to_string(left.cols) + "x" +
+                    std::to_string(left.rows) + " but RIGHT " + args.right + " is " +
+                    std::to_string(right.cols) + "x" + std::to_string(right.rows));
+  }
+  std::optional<StereoCalibration> cal;
+  if (!args.calib.empty()) cal = StereoCalibration::load(args.calib);
+
+  RangeCorrelatorOptions o;
+  o.frontEnd.subsample = config::parseSubsample(args.subsample);
+  o.templateSize = config::parseSize(args.templ);
+  o.frontEnd.dog = config::parseDog(args.dog);
+  if (cal) {  // settings not on the command line: the calibration's
+    if (!args.hasSubsample) o.frontEnd.subsample = cal->settings.subsample;
+    if (!args.hasTemplate) o.templateSize = cal->settings.templateSize;
+    if (!args.hasDog) o.frontEnd.dog = cal->settings.dog;
+  }
+  o.maxDisparity = args.maxDisparity;
+  o.minDisparity = args.minDisparity;
+  o.verticalTolerance = args.verticalTolerance;
+  const Size imageSize{left.cols, left.rows};
+  if (cal) cal->apply(o, imageSize);  // refuses other settings, sets the roll
+  std::optional<RangeModelKind> model;
+  if (!args.model.empty()) model = parseRangeModelKind(args.model);
+
+  RangeCorrelator rc(o);
+  const DisparityMeasurement m = rc.measure(view(left), view(right), Point2d{args.x, args.y});
+  std::optional<RangeEstimate> range;
+  std::string modelName;
+  if (cal && m.valid) {
+    range = cal->range(m.disparity, model);
+    modelName = rangeModelName(model.value_or(cal->preferred));
+  }
+  const bool ok = m.valid && (!cal || (range && range->valid));
+
+  if (args.json) {
+    nlohmann::json j;
+    j["disparity_px"] = finiteOrNull(m.disparity);
+    j["vertical_px"] = finiteOrNull(m.verticalOffset);
+    j["left"] = {m.left.x, m.left.y};
+    j["right"] = {finiteOrNull(m.right.x), finiteOrNull(m.right.y)};
+    j["score"] = m.score;
+    j["margin"] = m.margin;
+    j["ratio"] = m.ratio;
+    j["valid"] = m.valid;
+    j["status"] = disparityStatusName(m.status);
+    j["reason"] = m.reason;
+    j["settings"] = CalibrationSettings::of(o, imageSize).describe();
+    j["roll_deg"] = o.rollDeg;
+    if (cal) {
+      j["calibration"] = args.calib;
+      j["model"] = modelName.empty() ? nlohmann::json() : nlohmann::json(modelName);
+      if (range) {
+        j["range_m"] = finiteOrNull(range->range);
+        j["sigma_m"] = finiteOrNull(range->sigma);
+        j["range_status"] = rangeStatusName(range->status);
+        j["range_reason"] = range->reason;
+        j["extrapolated"] = range->extrapolated;
+      }
+    }
+    std::cout << j.dump(2) << "\n";
+  } else {
+    if (std::isfinite(m.disparity)) {
+      std::printf("disparity %.3f px (full resolution; left (%.1f, %.1f) -> right (%.2f, %.2f), "
+                  "vertical %+.2f)\n",
+                  m.disparity, m.left.x, m.left.y, m.right.x, m.right.y, m.verticalOffset);
+      std::printf("score     %.4f (margin %.4f, second/best %.3f)\n", m.score, m.margin, m.ratio);
+    }
+    std::printf("valid     %s%s%s\n", m.valid ? "yes" : "no", m.valid ? "" : ": ", m.reason.c_str());
+    if (range) {
+      if (range->valid) {
+        std::printf("range     %.3f m +- %.3f m (%s model%s)\n", range->range, range->sigma,
+                    modelName.c_str(), range->extrapolated ? ", EXTRAPOLATED" : "");
+      } else {
+        std::printf("range     none: %s\n", range->reason.c_str());
+      }
+      if (range->extrapolated) std::printf("note      %s\n", range->reason.c_str());
+    }
+    std::printf("settings  %s, roll %.3f deg\n",
+                CalibrationSettings::of(o, imageSize).describe().c_str(), o.rollDeg);
+  }
+  return ok ? app::kExitOk : kExitInvalid;
+}
+
+}  // namespace
+}  // namespace vsr
+
+int main(int argc, char** argv) {
+  vsr::Args args;
+  CLI::App cli{"Stereo disparity (and range, with a calibration) of a left-image point (vsrover)"};
+  cli.add_option("LEFT", args.left, "left image")->required();
+  cli.add_option("RIGHT", args.right, "right image")->required();
+  cli.add_option("X", args.x, "point column in LEFT (full-resolution pixels)")->required();
+  cli.add_option("Y", args.y, "point row in LEFT (full-resolution pixels)")->required();
+  cli.add_option("--calib", args.calib, "stereo calibration file (from vsr-calibrate)");
+  auto* sub = cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
+                  ->capture_default_str();
+  auto* tpl = cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
+                  ->capture_default_str();
+  auto* dog = cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
+  cli.add_option("--max-disparity", args.maxDisparity, "largest disparity searched, full-res px")
+      ->capture_default_str();
+  cli.add_option("--min-disparity", args.minDisparity, "smallest disparity searched, full-res px")
+      ->capture_default_str();
+  cli.add_option("--vertical-tolerance", args.verticalTolerance,
+                 "largest vertical misalignment searched, full-res rows")->capture_default_str();
+  cli.add_option("--model", args.model, "range model of the calibration to use (default: its preferred)")
+      ->check(CLI::IsMember({"inverse", "poly4"}));
+  cli.add_flag("--json", args.json, "print one JSON object");
+  try {
+    cli.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
+  }
+  args.hasSubsample = sub->count() > 0;
+  args.hasTemplate = tpl->count() > 0;
+  args.hasDog = dog->count() > 0;
+  return vsr::app::runMain("vsr-range", [&] { return vsr::run(args); });
+}
