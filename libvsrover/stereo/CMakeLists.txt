@@ -11,5 +11,6 @@ if(VSR_BUILD_TESTS)
   vsr_add_test(stereo_test
     SOURCES test/rotate_test.cpp test/range_model_test.cpp test/range_fit_test.cpp
             test/range_correlator_test.cpp test/capture_set_test.cpp test/calibration_file_test.cpp
+            test/aloe_accuracy_test.cpp
     LIBS vsrover::stereo opencv_core opencv_imgproc opencv_imgcodecs LABELS unit)
 endif()

@@ -61,6 +61,13 @@ void RangeCorrelatorOptions::validate() const {
           "rollDeg " + num(rollDeg) + " must be in [-45, 45] degrees");
 }
 
+RangeCorrelatorOptions RangeCorrelatorOptions::fullResolution() {
+  RangeCorrelatorOptions o;
+  o.frontEnd.subsample = std::nullopt;
+  o.templateSize = Size{48, 48};
+  return o;
+}
+
 RangeCorrelator::RangeCorrelator(const RangeCorrelatorOptions& options)
     : options_(options), frontEnd_((options.validate(), options.frontEnd)) {}
 

@@ -62,6 +62,11 @@ struct RangeCorrelatorOptions {
 
   /// Throws vsr::InvalidArgument naming the bad field and its allowed range.
   void validate() const;
+
+  /// The full-resolution preset: no subsampling, DoG 10/14, a 48x48 template (a 32x32 one is
+  /// only 32 camera pixels wide at full resolution; 48 is steadier on real imagery), the rest
+  /// default.
+  static RangeCorrelatorOptions fullResolution();
 };
 
 /// Why a measurement is (in)valid.
