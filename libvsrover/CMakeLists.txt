@@ -8,6 +8,7 @@ if(NOT VSR_CORE_ONLY)
   add_subdirectory(report)     # PNG plots, figures, heatmaps, overlays, CSV, progress
   add_subdirectory(track)      # vsrSignCorrelationTracker (ViSP tracker plugin)
   add_subdirectory(stereo)     # range correlator, range models (Ceres), roll, calibration files
+  add_subdirectory(sim)        # simulated world, rover, mast, stereo cameras, renderer
 endif()
 
 # vsrover::vsrover: every layer built in this configuration.

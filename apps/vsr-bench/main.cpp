@@ -36,8 +36,8 @@ class Collector : public benchmark::BenchmarkReporter {
       const double ns = run.GetAdjustedRealTime() * nsPerUnit(run.time_unit);
       std::map<std::string, double> counters;
       for (const auto& [k, c] : run.counters) counters[k] = c.value;
-      results_.add(run.benchmark_name(), ns, counters);
-      std::fprintf(stderr, "  %-58s %12.1f ns\n", run.benchmark_name().c_str(), ns);
+      results_.add(run.run_name.str(), ns, counters);
+      std::fprintf(stderr, "  %-58s %12.1f ns\n", run.run_name.str().c_str(), ns);
     }
   }
   [[nodiscard]] bool errors() const { return errors_; }
@@ -76,7 +76,8 @@ int usage(int code) {
         "subcommands:\n";
   for (const Subcommand& s : registry()) os << "  " << s.name << "  " << s.description << "\n";
   os << "--json   print one JSON object on stdout (the table goes to stderr)\n"
-        "--quick  shorter measurements (for smoke tests; ratios are noisier)\n";
+        "--quick  one short repetition (smoke tests; ratios are noisier). Otherwise each\n"
+        "         benchmark runs 5 repetitions and the fastest counts.\n";
   return code;
 }
 
@@ -84,8 +85,15 @@ int usage(int code) {
 
 void Results::add(const std::string& name, double nsPerIteration,
                   std::map<std::string, double> counters) {
-  if (!entries_.contains(name)) order_.push_back(name);
-  entries_[name] = Entry{nsPerIteration, std::move(counters)};
+  // Repetitions of one benchmark keep their fastest run: on a shared machine the minimum is the
+  // estimate least disturbed by other work.
+  const auto it = entries_.find(name);
+  if (it == entries_.end()) {
+    order_.push_back(name);
+    entries_[name] = Entry{nsPerIteration, std::move(counters)};
+  } else if (nsPerIteration < it->second.ns) {
+    it->second = Entry{nsPerIteration, std::move(counters)};
+  }
 }
 
 double Results::ns(const std::string& name) const {
@@ -149,7 +157,8 @@ static int run(int argc, char** argv) {
     std::cerr << "vsr-bench: unknown subcommand '" << which << "'\n";
     return usage(2);
   }
-  gbArgs.emplace_back(quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.5");
+  gbArgs.emplace_back(quick ? "--benchmark_min_time=0.05" : "--benchmark_min_time=0.2");
+  gbArgs.emplace_back(quick ? "--benchmark_repetitions=1" : "--benchmark_repetitions=5");
   for (const Subcommand* s : chosen) s->registerBenchmarks();
   std::vector<char*> cargv;
   for (auto& a : gbArgs) cargv.push_back(a.data());

@@ -23,6 +23,7 @@
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/plot.h"
+#include "vsrover/report/png.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/report/sign_image_png.h"
 #include "vsrover/report/surface_png.h"
@@ -100,6 +101,7 @@ int run(const Args& args) {
   const cv::Point2d o0 = windowOrigin(0, args.frames);
   const cv::Mat first = cameraFrame(photo, o0, 1.0, rng);
   const SignImage firstSigns = frontEnd.process(view(first));
+  report::saveGray(out / "frame.png", view(first));
   report::saveSignImage(out / "sign_image.png", firstSigns, 4);
   const Point2d anchor = designate(firstSigns);
   const SignTemplate templ = SignTemplate::cut(firstSigns, static_cast<int>(anchor.x),
@@ -171,8 +173,8 @@ int run(const Args& args) {
               "search %.0f us/frame (%s kernel)\n",
               args.frames, sumErr / args.frames, maxErr, lost, sumUs / args.frames,
               std::string(kernelName(correlator.kernel())).c_str());
-  std::printf("report: %s/ (summary.json, track.csv, track.png, score.png, sign_image.png, "
-              "surface.png)\n",
+  std::printf("report: %s/ (summary.json, track.csv, track.png, score.png, frame.png, "
+              "sign_image.png, surface.png)\n",
               out.string().c_str());
   return lost == 0 ? app::kExitOk : app::kExitError;
 }

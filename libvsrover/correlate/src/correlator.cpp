@@ -124,7 +124,7 @@ Match Correlator::search(const SignTemplate& templ, const SignImage& image,
 
   surface_.anchors = window;
   surface_.maxScore = templ.maxScore();
-  surface_.scores.resize(window.width, window.height);
+  surface_.scores.reshape(window.width, window.height);  // the kernel writes every score
   SurfaceJob job;
   job.image = BitPlane{image.signRow(0), image.wordsPerRow(), image.width(), image.height()};
   job.templ = BitPlane{templ.row(0), templ.chunksPerRow(), templ.width(), templ.height()};
@@ -139,13 +139,21 @@ Match Correlator::search(const SignTemplate& templ, const SignImage& image,
   const std::int32_t* data = s.data();
   const int w = s.width();
   const int h = s.height();
-  // Two simple passes (maximum, then its first position) vectorise; std::max_element does not.
-  const std::ptrdiff_t count = static_cast<std::ptrdiff_t>(w) * h;
-  std::int32_t top = data[0];
-  for (std::ptrdiff_t i = 1; i < count; ++i) top = std::max(top, data[i]);
-  const auto bestAt = static_cast<int>(std::find(data, data + count, top) - data);
-  const int bi = bestAt % w;
-  const int bj = bestAt / w;
+  // One pass of row maxima (a vectorised loop; std::max_element is not), then the first
+  // position of the maximum in the first row that has it. The row maxima also let the
+  // second-peak scan skip rows.
+  rowMax_.resize(static_cast<std::size_t>(h));
+  for (int j = 0; j < h; ++j) {
+    const std::int32_t* row = data + static_cast<std::ptrdiff_t>(j) * w;
+    std::int32_t top = row[0];
+    for (int i = 1; i < w; ++i) top = std::max(top, row[i]);
+    rowMax_[static_cast<std::size_t>(j)] = top;
+  }
+  const auto bestRow = static_cast<int>(std::max_element(rowMax_.begin(), rowMax_.end()) - rowMax_.begin());
+  const std::int32_t* bestRowData = data + static_cast<std::ptrdiff_t>(bestRow) * w;
+  const int bi = static_cast<int>(std::find(bestRowData, bestRowData + w, rowMax_[static_cast<std::size_t>(bestRow)]) - bestRowData);
+  const int bj = bestRow;
+  const int bestAt = bj * w + bi;
   Match m;
   m.searched = window;
   m.maxScore = templ.maxScore();
@@ -158,10 +166,8 @@ Match Correlator::search(const SignTemplate& templ, const SignImage& image,
   const int r = m.exclusionRadius;
   std::int32_t secondScore = -1;
   for (int j = 0; j < h; ++j) {
+    if (rowMax_[static_cast<std::size_t>(j)] <= secondScore) continue;
     const std::int32_t* row = data + static_cast<std::ptrdiff_t>(j) * w;
-    std::int32_t rowTop = row[0];
-    for (int i = 1; i < w; ++i) rowTop = std::max(rowTop, row[i]);  // vectorised
-    if (rowTop <= secondScore) continue;
     const bool nearRow = std::abs(j - bj) <= r;
     for (int i = 0; i < w; ++i) {
       if (row[i] <= secondScore) continue;

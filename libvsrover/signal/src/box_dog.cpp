@@ -8,81 +8,135 @@
 namespace vsr::detail {
 namespace {
 
-// One row of DoG values from the four integral-image rows bounding each window (see row()).
-VSR_MULTIVERSION void dogRow(const std::uint32_t* a0, const std::uint32_t* a1,
-                             const std::uint32_t* b0, const std::uint32_t* b1, int a, int b,
-                             int width, std::int32_t* out) {
-  const auto wa = static_cast<std::uint32_t>(b * b);  // inner sum weight
-  const auto wb = static_cast<std::uint32_t>(a * a);  // outer sum weight
-  for (int x = 0; x < width; ++x) {
-    const std::uint32_t sa = a1[x + a] - a0[x + a] - a1[x] + a0[x];
-    const std::uint32_t sb = b1[x + b] - b0[x + b] - b1[x] + b0[x];
-    out[x] = static_cast<std::int32_t>(sa * wa - sb * wb);
+// Column sums of rows [first, first + n) of src, each row index clamped into the image, written
+// to out[pad .. pad + width) and replicated into the pad columns on either side.
+void initColumns(const GrayView& src, int first, int n, int pad, std::uint16_t* out) {
+  const int w = src.width();
+  std::uint16_t* c = out + pad;
+  std::fill(c, c + w, 0);
+  for (int j = first; j < first + n; ++j) {
+    const std::uint8_t* s = src.row(std::clamp(j, 0, src.height() - 1));
+    for (int x = 0; x < w; ++x) c[x] = static_cast<std::uint16_t>(c[x] + s[x]);
   }
 }
 
-// Horizontal prefix sums of two border-replicated rows at once (two independent dependency
-// chains): out[i] = sum of padded pixels [0, i), for i in [0, width + 2 * pad].
-void prefixRows(const std::uint8_t* s0, const std::uint8_t* s1, int width, int pad,
-                std::uint32_t* out0, std::uint32_t* out1) {
-  out0[0] = 0;
-  out1[0] = 0;
-  for (int i = 1; i <= pad; ++i) {  // left border: i copies of the first pixel
-    out0[i] = static_cast<std::uint32_t>(i) * s0[0];
-    out1[i] = static_cast<std::uint32_t>(i) * s1[0];
+// Slides column sums down one row: + the row entering, - the row leaving (16-bit modular
+// arithmetic; the true sums are non-negative and fit).
+VSR_MULTIVERSION void slideColumns(std::uint16_t* c, const std::uint8_t* in,
+                                   const std::uint8_t* out, int width) {
+  for (int x = 0; x < width; ++x) c[x] = static_cast<std::uint16_t>(c[x] + in[x] - out[x]);
+}
+
+void replicateEdges(std::uint16_t* padded, int pad, int width) {
+  std::fill(padded, padded + pad, padded[pad]);
+  std::fill(padded + pad + width, padded + pad + width + pad, padded[pad + width - 1]);
+}
+
+// One doubling step: out[x] = in[x] + in[x + step] (a contiguous, vectorised pass).
+template <class T>
+inline void addShifted(const T* in, int step, int count, T* out) {
+  for (int x = 0; x < count; ++x) out[x] = static_cast<T>(in[x] + in[x + step]);
+}
+
+// s[x] = sum of the n adjacent column sums starting at c[x], x in [0, width), by doubling:
+// partial sums of 2, 4, 8, ... columns, then one term per set bit of n. About
+// log2(n) + popcount(n) passes instead of n. `levels` is scratch of (log2(n) + 1) rows of
+// `span` values, span >= width + n.
+template <class T>
+inline void windowSums(const std::uint16_t* c, int n, int width, int span, T* levels, T* s) {
+  // levels row k holds sums of 2^k columns, valid for x in [0, span - 2^k].
+  int top = 0;
+  while ((2 << top) <= n) ++top;
+  for (int x = 0; x < span; ++x) levels[x] = c[x];
+  for (int k = 1; k <= top; ++k) {
+    const int step = 1 << (k - 1);
+    addShifted(levels + (k - 1) * span, step, span - (1 << k) + 1, levels + k * span);
   }
-  std::uint32_t r0 = out0[pad];
-  std::uint32_t r1 = out1[pad];
-  for (int x = 0; x < width; ++x) {
-    r0 += s0[x];
-    r1 += s1[x];
-    out0[pad + x + 1] = r0;
-    out1[pad + x + 1] = r1;
-  }
-  for (int k = 1; k <= pad; ++k) {  // right border: copies of the last pixel
-    out0[pad + width + k] = r0 + static_cast<std::uint32_t>(k) * s0[width - 1];
-    out1[pad + width + k] = r1 + static_cast<std::uint32_t>(k) * s1[width - 1];
+  // n = sum of its bits, highest first: s[x] = L_top[x] + L_j[x + 2^top] + ...
+  std::fill(s, s + width, T{0});
+  int offset = 0;
+  for (int k = top; k >= 0; --k) {
+    if ((n >> k) & 1) {
+      const T* l = levels + k * span + offset;
+      for (int x = 0; x < width; ++x) s[x] = static_cast<T>(s[x] + l[x]);
+      offset += 1 << k;
+    }
   }
 }
 
-// Vertical accumulation: row += above, making prefix rows into integral rows.
-VSR_MULTIVERSION void addRow(const std::uint32_t* above, std::uint32_t* row, int n) {
-  for (int i = 0; i < n; ++i) row[i] += above[i];
+VSR_MULTIVERSION void windowSums16(const std::uint16_t* c, int n, int width, int span,
+                                   std::uint16_t* levels, std::uint16_t* s) {
+  windowSums(c, n, width, span, levels, s);
+}
+
+VSR_MULTIVERSION void windowSums32(const std::uint16_t* c, int n, int width, int span,
+                                   std::uint32_t* levels, std::uint32_t* s) {
+  windowSums(c, n, width, span, levels, s);
+}
+
+// DoG = sum_inner * outer^2 - sum_outer * inner^2, exact in 32 bits (see dog.h).
+VSR_MULTIVERSION void combine16(const std::uint16_t* sa, const std::uint16_t* sb, std::int32_t wa,
+                                std::int32_t wb, int width, std::int32_t* out) {
+  for (int x = 0; x < width; ++x) out[x] = sa[x] * wa - sb[x] * wb;
+}
+
+VSR_MULTIVERSION void combine32(const std::uint32_t* sa, const std::uint32_t* sb, std::uint32_t wa,
+                                std::uint32_t wb, int width, std::int32_t* out) {
+  for (int x = 0; x < width; ++x) out[x] = static_cast<std::int32_t>(sa[x] * wa - sb[x] * wb);
 }
 
 }  // namespace
 
 void DogRows::prepare(const GrayView& src, const DogOptions& options) {
-  options_ = options;
-  width_ = src.width();
-  height_ = src.height();
-  // Covers the widest reach of an outer window on either side, for even and odd sizes.
-  pad_ = options.outer / 2 + 1;
-  const int ph = height_ + 2 * pad_;
-  integralStride_ = width_ + 2 * pad_ + 1;
-  integral_.resize(static_cast<std::size_t>(integralStride_) * static_cast<std::size_t>(ph + 1));
-  std::fill(integral_.begin(), integral_.begin() + integralStride_, 0U);  // row 0
-
-  // Integral row j + 1 covers padded rows [0, j]; padded row j replicates source row
-  // clamp(j - pad). First each row's own prefix sums, then the running sum down the rows.
-  const auto rowPtr = [&](int j) { return integral_.data() + static_cast<std::ptrdiff_t>(j) * integralStride_; };
-  const auto source = [&](int j) { return src.row(std::clamp(j - pad_, 0, height_ - 1)); };
-  int j = 0;
-  for (; j + 1 < ph; j += 2) {
-    prefixRows(source(j), source(j + 1), width_, pad_, rowPtr(j + 1), rowPtr(j + 2));
+  const int w = src.width();
+  const int h = src.height();
+  const int a = options.inner;
+  const int b = options.outer;
+  // A window of side n at x covers [x - n/2, x - n/2 + n); the padding covers the outer one.
+  const int pad = b / 2 + 1;
+  const auto padded = static_cast<std::size_t>(w + 2 * pad);
+  columnsInner_.resize(padded);
+  columnsOuter_.resize(padded);
+  dog_.reshape(w, h);
+  const bool narrow = b <= 16;  // 16 * 16 * 255 < 2^16
+  // Doubling levels: log2(outer) + 1 rows of `padded` values, then the two window sums.
+  const auto levels = static_cast<std::size_t>(7) * padded;  // outer <= 45 < 2^6
+  if (narrow) {
+    sums16_.resize(levels + 2 * static_cast<std::size_t>(w));
+  } else {
+    sums32_.resize(levels + 2 * static_cast<std::size_t>(w));
   }
-  if (j < ph) prefixRows(source(j), source(j), width_, pad_, rowPtr(j + 1), rowPtr(j + 1));
-  for (int r = 2; r <= ph; ++r) addRow(rowPtr(r - 1), rowPtr(r), integralStride_);
-}
-
-void DogRows::row(int y, std::int32_t* out) const {
-  const int a = options_.inner;
-  const int b = options_.outer;
-  // Window of side n at x covers [x - n/2, x - n/2 + n); +pad_ moves to padded coordinates.
-  const int ia0 = pad_ - a / 2;
-  const int ib0 = pad_ - b / 2;
-  dogRow(integralRow(y + ia0) + ia0, integralRow(y + ia0 + a) + ia0, integralRow(y + ib0) + ib0,
-         integralRow(y + ib0 + b) + ib0, a, b, width_, out);
+  const int span = static_cast<int>(padded);
+  std::uint16_t* ca = columnsInner_.data();
+  std::uint16_t* cb = columnsOuter_.data();
+  const auto clampedRow = [&](int j) { return src.row(std::clamp(j, 0, h - 1)); };
+  for (int y = 0; y < h; ++y) {
+    if (y == 0) {
+      initColumns(src, -a / 2, a, pad, ca);
+      initColumns(src, -b / 2, b, pad, cb);
+    } else {
+      slideColumns(ca + pad, clampedRow(y - a / 2 + a - 1), clampedRow(y - 1 - a / 2), w);
+      slideColumns(cb + pad, clampedRow(y - b / 2 + b - 1), clampedRow(y - 1 - b / 2), w);
+    }
+    replicateEdges(ca, pad, w);
+    replicateEdges(cb, pad, w);
+    const std::int32_t wa = b * b;  // weight of the inner sum
+    const std::int32_t wb = a * a;  // weight of the outer sum
+    if (narrow) {
+      std::uint16_t* sa = sums16_.data() + levels;
+      std::uint16_t* sb = sa + w;
+      windowSums16(ca + pad - a / 2, a, w, span - (pad - a / 2), sums16_.data(), sa);
+      windowSums16(cb + pad - b / 2, b, w, span - (pad - b / 2), sums16_.data(), sb);
+      combine16(sa, sb, wa, wb, w, dog_.row(y));
+    } else {
+      std::uint32_t* sa = sums32_.data() + levels;
+      std::uint32_t* sb = sa + w;
+      windowSums32(ca + pad - a / 2, a, w, span - (pad - a / 2), sums32_.data(), sa);
+      windowSums32(cb + pad - b / 2, b, w, span - (pad - b / 2), sums32_.data(), sb);
+      combine32(sa, sb, static_cast<std::uint32_t>(wa), static_cast<std::uint32_t>(wb), w,
+                dog_.row(y));
+    }
+  }
 }
 
 }  // namespace vsr::detail

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Private: row-by-row DoG from one integral image of the border-replicated input.
+// Private: the DoG of a whole image by separable box sums of the border-replicated input.
 #pragma once
 
 #include <cstdint>
@@ -10,30 +10,30 @@
 
 namespace vsr::detail {
 
-/// Holds the integral image of the input padded by replication, then produces DoG rows. The
-/// integral image is unsigned 32-bit: box sums are differences of four entries, which modular
-/// arithmetic gets right as long as each box sum fits (255 * 45^2 does), even when the entries
-/// themselves wrap for very large images.
+/// Computes DoG images, reusing its buffers from call to call.
+///
+/// Box sums are separable: column sums over the window's rows (updated by one row in, one row
+/// out as the window slides down), then sums of adjacent column sums along each row (by
+/// doubling: sums of 2, 4, 8 columns combined by the bits of the window size). Both steps are
+/// contiguous loops that vectorise, in 16-bit lanes where the sums fit (column sums always;
+/// window sums when the outer window is at most 16 pixels, 16 * 16 * 255 < 2^16), 32-bit
+/// otherwise. Replicating the border commutes with column sums, so the input is never copied:
+/// rows are clamped, and the column sums are extended left and right by their edge values.
 class DogRows {
  public:
-  /// Builds the integral image of \p src for windows \p options (already validated).
+  /// Computes the DoG of \p src for windows \p options (already validated).
   void prepare(const GrayView& src, const DogOptions& options);
-  /// Writes the DoG of row \p y (width() values) to \p out.
-  void row(int y, std::int32_t* out) const;
-  [[nodiscard]] int width() const { return width_; }
-  [[nodiscard]] int height() const { return height_; }
+  /// Row \p y of the last DoG (width() values, in the units of computeDog()).
+  [[nodiscard]] const std::int32_t* row(int y) const { return dog_.row(y); }
+  [[nodiscard]] int width() const { return dog_.width(); }
+  [[nodiscard]] int height() const { return dog_.height(); }
 
  private:
-  [[nodiscard]] const std::uint32_t* integralRow(int paddedRow) const {
-    return integral_.data() + static_cast<std::ptrdiff_t>(paddedRow) * integralStride_;
-  }
-
-  DogOptions options_;
-  int width_ = 0;
-  int height_ = 0;
-  int pad_ = 0;
-  int integralStride_ = 0;
-  std::vector<std::uint32_t> integral_;
+  Image<std::int32_t> dog_;
+  std::vector<std::uint16_t> columnsInner_;  // padded column sums, inner window
+  std::vector<std::uint16_t> columnsOuter_;  // padded column sums, outer window
+  std::vector<std::uint16_t> sums16_;        // doubling levels + window sums, 16-bit case
+  std::vector<std::uint32_t> sums32_;        // the same, 32-bit case
 };
 
 }  // namespace vsr::detail

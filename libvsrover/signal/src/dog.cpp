@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/signal/dog.h"
 
+#include <algorithm>
 #include <string>
 
 #include "box_dog.h"
@@ -30,7 +31,9 @@ void computeDog(const GrayView& src, const DogOptions& options, Image<std::int32
   detail::DogRows rows;
   rows.prepare(src, options);
   dog.resize(src.width(), src.height());
-  for (int y = 0; y < src.height(); ++y) rows.row(y, dog.row(y));
+  for (int y = 0; y < src.height(); ++y) {
+    std::copy(rows.row(y), rows.row(y) + src.width(), dog.row(y));
+  }
 }
 
 }  // namespace vsr

@@ -113,13 +113,11 @@ void SignFrontEnd::process(const GrayView& src, SignImage& out) {
                                      ? INT32_MAX
                                      : static_cast<std::int32_t>(limit);
   const auto w = static_cast<std::size_t>(work.width());
-  dogRow_.resize(w);
   flags_.resize(2 * ((w + 63) / 64 * 64));
   std::uint8_t* signFlags = flags_.data();
   std::uint8_t* weakFlags = signFlags + flags_.size() / 2;
   for (int y = 0; y < work.height(); ++y) {
-    rows_->row(y, dogRow_.data());
-    packRow(dogRow_.data(), work.width(), weakLimit, signFlags, weakFlags, out.signRow(y),
+    packRow(rows_->row(y), work.width(), weakLimit, signFlags, weakFlags, out.signRow(y),
             options_.weakMask ? out.weakRow(y) : nullptr);
   }
 }

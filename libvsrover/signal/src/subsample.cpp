@@ -75,16 +75,18 @@ VSR_MULTIVERSION void sumRows32(const GrayView& src, int firstRow, int ky, std::
 }
 
 // Horizontal part: sums of kx adjacent column sums, rounded to nearest. The paper's kx = 5 gets
-// its own loop: the first four 16-bit sums are added by one multiply of the 64-bit word holding
-// them (the total, <= 4 * 255 * ky < 2^16, lands in the top 16 bits without overflow), and the
-// block size 5 * ky <= 128 allows a 32-bit reciprocal.
+// its own loop: strided sums do not vectorise, so it first sums every run of five adjacent
+// columns (a contiguous, vectorised loop doing five times the needed additions, still cheaper),
+// then picks every fifth. The block size 5 * ky <= 128 allows a 32-bit reciprocal.
 VSR_MULTIVERSION void reduceColumns5(const std::uint16_t* c, int outWidth, std::uint32_t half,
-                                     std::uint32_t multiplier, int shift, std::uint8_t* d) {
-  for (int u = 0; u < outWidth; ++u, c += 5) {
-    std::uint64_t four;
-    std::memcpy(&four, c, sizeof four);
-    const auto sum = static_cast<std::uint32_t>((four * 0x0001000100010001ULL) >> 48) + c[4];
-    d[u] = static_cast<std::uint8_t>(((sum + half) * multiplier) >> shift);
+                                     std::uint32_t multiplier, int shift, std::uint16_t* runs,
+                                     std::uint8_t* d) {
+  const int n = 5 * outWidth - 4;
+  for (int x = 0; x < n; ++x) {
+    runs[x] = static_cast<std::uint16_t>(c[x] + c[x + 1] + c[x + 2] + c[x + 3] + c[x + 4]);
+  }
+  for (int u = 0; u < outWidth; ++u) {
+    d[u] = static_cast<std::uint8_t>(((runs[5 * u] + half) * multiplier) >> shift);
   }
 }
 
@@ -105,11 +107,12 @@ void subsampleInteger(const GrayView& src, Size out, int kx, int ky, GrayImage& 
   const auto width = static_cast<std::size_t>(out.width * kx);
   if (255 * ky <= 65535) {
     std::vector<std::uint16_t> sums(width);
+    std::vector<std::uint16_t> runs(kx == 5 ? width : 0);
     for (int v = 0; v < out.height; ++v) {
       sumRows16(src, v * ky, ky, width, sums.data());
       if (kx == 5 && n <= 128) {
         reduceColumns5(sums.data(), out.width, n / 2, small.multiplier32(), small.shift(),
-                       dst.row(v));
+                       runs.data(), dst.row(v));
       } else {
         reduceColumns(sums.data(), out.width, kx, n / 2, divide, dst.row(v));
       }

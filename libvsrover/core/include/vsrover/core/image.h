@@ -57,13 +57,24 @@ class Image {
   void resize(int width, int height, T fill = T{}) {
     width_ = width < 0 ? 0 : width;
     height_ = height < 0 ? 0 : height;
-    pixels_.assign(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), fill);
+    count_ = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    pixels_.assign(count_, fill);
+  }
+
+  /// Changes the size without setting the pixels (their values are unspecified afterwards), for
+  /// buffers that are about to be overwritten; storage only grows.
+  void reshape(int width, int height) {
+    width_ = width < 0 ? 0 : width;
+    height_ = height < 0 ? 0 : height;
+    const auto n = static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_);
+    if (pixels_.size() < n) pixels_.resize(n);
+    count_ = n;
   }
 
   [[nodiscard]] int width() const { return width_; }
   [[nodiscard]] int height() const { return height_; }
   [[nodiscard]] Size size() const { return Size{width_, height_}; }
-  [[nodiscard]] bool empty() const { return pixels_.empty(); }
+  [[nodiscard]] bool empty() const { return width_ == 0 || height_ == 0; }
   [[nodiscard]] T* data() { return pixels_.data(); }
   [[nodiscard]] const T* data() const { return pixels_.data(); }
   [[nodiscard]] T* row(int y) { return pixels_.data() + static_cast<std::ptrdiff_t>(y) * width_; }
@@ -76,6 +87,7 @@ class Image {
  private:
   int width_ = 0;
   int height_ = 0;
+  std::size_t count_ = 0;  // pixels in use (the storage may be larger after reshape())
   std::vector<T> pixels_;
 };
 

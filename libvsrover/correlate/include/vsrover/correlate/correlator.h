@@ -13,7 +13,9 @@
 /// \endcode
 #pragma once
 
+#include <cstdint>
 #include <optional>
+#include <vector>
 
 #include "vsrover/core/geometry.h"
 #include "vsrover/correlate/match.h"
@@ -67,6 +69,7 @@ class Correlator {
   Kernel kernel_;
   SurfaceScratch scratch_;
   CorrelationSurface surface_;
+  std::vector<std::int32_t> rowMax_;  // per-row maxima of the last surface
 };
 
 }  // namespace vsr

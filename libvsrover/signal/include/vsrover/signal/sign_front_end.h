@@ -65,8 +65,7 @@ class SignFrontEnd {
  private:
   FrontEndOptions options_;
   GrayImage subsampled_;
-  std::unique_ptr<detail::DogRows> rows_;  // integral image, reused between frames
-  std::vector<std::int32_t> dogRow_;
+  std::unique_ptr<detail::DogRows> rows_;  // DoG buffers, reused between frames
   std::vector<std::uint8_t> flags_;  // per-pixel sign and weak flags of one row
 };
 
