@@ -57,7 +57,9 @@ TEST(CalibrationFile, RoundTripsModelsRollAndSettings) {
     const RangeEstimate pa = c.range(d, RangeModelKind::kPoly4);
     const RangeEstimate pb = r.range(d, RangeModelKind::kPoly4);
     EXPECT_EQ(pa.status, pb.status);
-    if (pa.valid) EXPECT_NEAR(pa.range, pb.range, 1e-9 * pa.range);
+    if (pa.valid) {
+      EXPECT_NEAR(pa.range, pb.range, 1e-9 * pa.range);
+    }
   }
   EXPECT_EQ(validPoly, 3);  // d = 5 px lies beyond the polynomial's finite-range targets
   EXPECT_EQ(r.preferred, RangeModelKind::kInverse);
