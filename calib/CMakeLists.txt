@@ -21,3 +21,9 @@ vsr_add_executable(vsr-calibrate
   SOURCES vsr-calibrate/main.cpp vsr-calibrate/calibration_plot.cpp
   LIBS vsrover::stereo vsrover::report vsr_app_common CLI11::CLI11)
 target_compile_definitions(vsr-calibrate PRIVATE VSR_VERSION="${PROJECT_VERSION}")
+
+if(VSR_BUILD_TESTS)
+  vsr_add_test(calib_test SOURCES test/calibration_test.cpp
+    LIBS vsr_capture_synth vsrover::stereo LABELS unit)
+  target_compile_definitions(calib_test PRIVATE VSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+endif()

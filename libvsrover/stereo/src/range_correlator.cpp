@@ -64,6 +64,7 @@ void RangeCorrelatorOptions::validate() const {
 RangeCorrelatorOptions RangeCorrelatorOptions::fullResolution() {
   RangeCorrelatorOptions o;
   o.frontEnd.subsample = std::nullopt;
+  o.frontEnd.dog = DogOptions{4, 8};
   o.templateSize = Size{48, 48};
   return o;
 }

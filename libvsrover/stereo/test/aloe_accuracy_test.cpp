@@ -58,8 +58,10 @@ Stats summarise(const std::vector<double>& signedErrors, int points) {
 }
 
 void print(const char* label, const Stats& s) {
-  std::printf("| %-34s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6.3f |\n", label, s.points,
-              100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, s.p90Abs);
+  char p90[32];
+  std::snprintf(p90, sizeof p90, s.p90Abs < 1e6 ? "%6.3f" : "  (>10%% fail)", s.p90Abs < 1e6 ? s.p90Abs : 0.0);
+  std::printf("| %-42s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6s |\n", label, s.points,
+              100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, p90);
 }
 
 struct Aloe {
@@ -180,11 +182,11 @@ TEST(AloeAccuracy, FullResolutionAgainstGroundTruthAndOpenCvNcc) {
   const Stats sNcc = summarise(ncc, static_cast<int>(ncc.size()));
 
   std::printf("\nAloe vs its integer ground truth (textured points on a 25 px grid):\n");
-  std::printf("| %-34s | %6s | %8s | %8s | %7s | %6s |\n", "mode", "points", "<=0.5 px", "<=1 px",
+  std::printf("| %-42s | %6s | %8s | %8s | %7s | %6s |\n", "mode", "points", "<=0.5 px", "<=1 px",
               "median", "p90|e|");
-  print("full res 48x48 (well-posed points)", sFull);
+  print("full res 48x48 DoG 4/8 (well-posed points)", sFull);
   print("OpenCV NCC 49x49 (same points)", sNcc);
-  print("full res 48x48 (all points)", sFullAll);
+  print("full res 48x48 DoG 4/8 (all points)", sFullAll);
   print("128x120 32x32 (all points)", sLow);
 
   ASSERT_GT(sFull.points, 500);
@@ -238,9 +240,9 @@ TEST(AloeAccuracy, HalfPixelOnAloeTextureWithExactTruth) {
   const Stats sFull = measure(full, a.left, noisy, points, truth);
   const Stats sLow = measure(low, a.left, noisy, points, truth);
   std::printf("\nAloe texture, exact truth (slanted plane, 60-105 px, noise 1.5):\n");
-  std::printf("| %-34s | %6s | %8s | %8s | %7s | %6s |\n", "mode", "points", "<=0.5 px", "<=1 px",
+  std::printf("| %-42s | %6s | %8s | %8s | %7s | %6s |\n", "mode", "points", "<=0.5 px", "<=1 px",
               "median", "p90|e|");
-  print("full resolution, 48x48, DoG 10/14", sFull);
+  print("full resolution, 48x48, DoG 4/8", sFull);
   print("128x120, 32x32, DoG 10/14", sLow);
   ASSERT_GT(sFull.points, 500);
   EXPECT_GE(sFull.f05(), 0.90);

@@ -63,9 +63,9 @@ struct RangeCorrelatorOptions {
   /// Throws vsr::InvalidArgument naming the bad field and its allowed range.
   void validate() const;
 
-  /// The full-resolution preset: no subsampling, DoG 10/14, a 48x48 template (a 32x32 one is
-  /// only 32 camera pixels wide at full resolution; 48 is steadier on real imagery), the rest
-  /// default.
+  /// The full-resolution preset: no subsampling, DoG 4/8 (camera pixels: finer texture than
+  /// 10/14, which leaves smooth surfaces such as brick below the texture threshold at full
+  /// resolution), a 48x48 template (steadier than 32x32 on real imagery), the rest default.
   static RangeCorrelatorOptions fullResolution();
 };
 
