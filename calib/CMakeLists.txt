@@ -26,4 +26,10 @@ if(VSR_BUILD_TESTS)
   vsr_add_test(calib_test SOURCES test/calibration_test.cpp
     LIBS vsr_capture_synth vsrover::stereo LABELS unit)
   target_compile_definitions(calib_test PRIVATE VSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  vsr_add_test(calib_cli_test SOURCES test/cli_test.cpp
+    LIBS vsrover::stereo nlohmann_json::nlohmann_json LABELS unit)
+  target_compile_definitions(calib_cli_test PRIVATE VSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    VSR_CALIBRATE="$<TARGET_FILE:vsr-calibrate>" VSR_RANGE="$<TARGET_FILE:vsr-range>"
+    VSR_MAKE_CAPTURES="$<TARGET_FILE:vsr-make-captures>")
+  add_dependencies(calib_cli_test vsr-calibrate vsr-range vsr-make-captures)
 endif()

@@ -1,0 +1,170 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The programs as a user runs them: vsr-calibrate, vsr-range and vsr-make-captures, started
+// with posix_spawn and waited for by process id; exit codes, files written, messages.
+#include <gtest/gtest.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <fcntl.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "vsrover/stereo/calibration.h"
+#include "vsrover/stereo/capture_set.h"
+
+extern char** environ;
+
+namespace vsr {
+namespace {
+namespace fs = std::filesystem;
+
+const fs::path kShipped = fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
+
+struct ProcessResult {
+  int status = -1;
+  std::string out;
+  std::string err;
+};
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+ProcessResult run(const std::string& program, const std::vector<std::string>& args) {
+  const fs::path dir = fs::temp_directory_path();
+  const std::string tag = std::to_string(::getpid());
+  const fs::path out = dir / ("vsr_cli_out_" + tag);
+  const fs::path err = dir / ("vsr_cli_err_" + tag);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<std::string> all{program};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (std::string& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  ProcessResult r;
+  if (posix_spawn(&pid, program.c_str(), &fa, nullptr, argv.data(), environ) == 0) {
+    int st = 0;
+    waitpid(pid, &st, 0);
+    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+  }
+  posix_spawn_file_actions_destroy(&fa);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  fs::remove(out);
+  fs::remove(err);
+  return r;
+}
+
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           (std::string("vsr_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  fs::path dir_;
+};
+
+TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
+  const fs::path cal = dir_ / "calib.yaml";
+  const fs::path png = dir_ / "fig.png";
+  const fs::path txt = dir_ / "report.txt";
+  const ProcessResult r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--plot", png.string(),
+                                    "--report", txt.string(), "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("leave-one-out"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("t11"), std::string::npos);
+  EXPECT_EQ(slurp(txt).substr(0, 9), "Settings:");
+  const StereoCalibration c = StereoCalibration::load(cal);
+  EXPECT_TRUE(c.inverse && c.poly4);
+  EXPECT_NE(c.createdBy.find("vsr-calibrate"), std::string::npos);
+  const std::string head = slurp(png).substr(0, 8);
+  EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_GT(fs::file_size(png), 20000U);
+}
+
+TEST_F(Cli, CalibrateErrorsAndUsage) {
+  ProcessResult r = run(VSR_CALIBRATE, {(dir_ / "none").string(), "-o", (dir_ / "c.yaml").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
+  r = run(VSR_CALIBRATE, {kShipped.string()});  // no -o
+  EXPECT_EQ(r.status, 2);
+  r = run(VSR_CALIBRATE, {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--model", "cubic"});
+  EXPECT_EQ(r.status, 2);
+  r = run(VSR_CALIBRATE, {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--template", "32by32"});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("32by32"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir_ / "c.yaml"));
+}
+
+TEST_F(Cli, RangeWithCalibrationAsJson) {
+  const fs::path cal = dir_ / "calib.yaml";
+  ASSERT_EQ(run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "-q"}).status, 0);
+  const CaptureSet set = loadCaptureSet(kShipped);
+  const CaptureTarget& t = set.targets[5];  // ~5 m
+  const ProcessResult r = run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
+                                std::to_string(t.pixel->y), "--calib", cal.string(), "--json"});
+  ASSERT_EQ(r.status, 0) << r.err << r.out;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["valid"].get<bool>());
+  EXPECT_EQ(j["status"], "ok");
+  EXPECT_NEAR(j["range_m"].get<double>(), t.distance, 0.02 * t.distance);
+  EXPECT_GT(j["sigma_m"].get<double>(), 0.0);
+  EXPECT_GT(j["disparity_px"].get<double>(), 50.0);
+  EXPECT_EQ(j["model"], "inverse");
+
+  // Other settings than the calibration's are refused; a blank point is "not valid" (3).
+  ProcessResult bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "320", "240", "--calib", cal.string(),
+                            "--subsample", "none"});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("other settings"), std::string::npos) << bad.err;
+  bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "60", "420", "--json"});
+  EXPECT_EQ(bad.status, 3) << bad.err;
+  EXPECT_FALSE(nlohmann::json::parse(bad.out)["valid"].get<bool>());
+  bad = run(VSR_RANGE, {(dir_ / "missing.png").string(), t.right.string(), "320", "240"});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("missing.png"), std::string::npos);
+  bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "320"});
+  EXPECT_EQ(bad.status, 2);
+  bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "320", "240", "--dog", "14,10"});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("14"), std::string::npos) << bad.err;
+}
+
+TEST_F(Cli, RangeTextOutputWithoutCalibration) {
+  const CaptureSet set = loadCaptureSet(kShipped);
+  const CaptureTarget& t = set.targets[0];
+  const ProcessResult r = run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
+                                std::to_string(t.pixel->y), "--subsample", "none", "--template", "48x48",
+                                "--dog", "4,8"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("disparity 16"), std::string::npos) << r.out;  // ~161 px at 2 m
+  EXPECT_NE(r.out.find("subsample none, DoG 4/8, template 48x48"), std::string::npos) << r.out;
+}
+
+TEST_F(Cli, MakeCapturesWritesALoadableSet) {
+  const ProcessResult r = run(VSR_MAKE_CAPTURES, {(dir_ / "set").string(), "--seed", "7", "--distances", "2,4,8,inf"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const CaptureSet s = loadCaptureSet(dir_ / "set");
+  ASSERT_EQ(s.targets.size(), 4U);
+  EXPECT_TRUE(std::isinf(s.targets[3].distance));
+  EXPECT_TRUE(fs::exists(s.targets[0].left));
+  EXPECT_EQ(run(VSR_MAKE_CAPTURES, {(dir_ / "x").string(), "--distances", "2,-1"}).status, 1);
+}
+
+}  // namespace
+}  // namespace vsr
