@@ -51,5 +51,8 @@ endif()
 if(VSR_BUILD_TESTS AND NOT VSR_CORE_ONLY)
   add_subdirectory(tests)
 endif()
+if(VSR_CORE_ONLY)
+  add_subdirectory(tests/core_smoke)
+endif()
 
 include(VsrPackage)

@@ -14,6 +14,9 @@ jobs="$(nproc)"
 echo "[test] release build: all tests" >&2
 ctest --test-dir "$root/build" -j "$jobs" --output-on-failure --timeout 900
 
+echo "[test] ARM64 cross build of the core layers, run under qemu-user" >&2
+"$root/scripts/check-cross.sh" "$root/build-arm64"
+
 if [ "$sanitize" -eq 1 ]; then
   "$root/scripts/setup.sh" --sanitize
   echo "[test] ASan+UBSan build: all tests except those labelled slow" >&2
