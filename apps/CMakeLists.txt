@@ -3,6 +3,8 @@ add_subdirectory(common)
 add_subdirectory(vsr-match)
 add_subdirectory(vsr-range)
 add_subdirectory(vsr-demo)
+add_subdirectory(vsr-track)        # track a designated point through image files
+add_subdirectory(vsr-track-eval)   # the tracker against OpenCV and ViSP peers
 if(VSR_BUILD_BENCHMARKS)
   add_subdirectory(vsr-bench)
 endif()

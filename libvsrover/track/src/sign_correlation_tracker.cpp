@@ -1006,6 +1006,15 @@ void vsrSignCorrelationTracker::setScaleHint(double scale) {
 
 void vsrSignCorrelationTracker::clearScaleHint() { impl_->scaleHint.reset(); }
 
+std::vector<Point2d> vsrSignCorrelationTracker::getTemplateOutline(vsr::TrackLevel level) const {
+  const Impl& im = *impl_;
+  if (!im.initialised) return {};
+  if (level == vsr::TrackLevel::kFoveal && !im.foveal.active) return {};
+  if (level == vsr::TrackLevel::kNone) return {};
+  const auto c = im.box(level == vsr::TrackLevel::kFoveal ? im.foveal.geom : im.coarse.geom);
+  return {c.begin(), c.end()};
+}
+
 vpImagePoint vsrSignCorrelationTracker::getSearchTarget() const {
   const Point2d t = impl_->searchTarget();
   return vpImagePoint(t.y, t.x);

@@ -45,6 +45,7 @@
 
 #include <memory>
 #include <optional>
+#include <vector>
 
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColor.h>
@@ -148,6 +149,12 @@ class vsrSignCorrelationTracker : public vpTracker {
   [[nodiscard]] vpImagePoint getSearchTarget() const;
   /// Index of the current search-pattern point (0 = where the target was lost).
   [[nodiscard]] int getSearchStep() const;
+
+  /// Corners (full-resolution pixels, clockwise on screen from the top left before roll) of the
+  /// template footprint of \p level in the current view: the coarse template, or the foveal one
+  /// (empty when that level is off, or before initTracking()).
+  [[nodiscard]] std::vector<vsr::Point2d> getTemplateOutline(
+      vsr::TrackLevel level = vsr::TrackLevel::kCoarse) const;
 
   /// Draws the template box and a cross on \p I through its attached vpDisplay (nothing happens
   /// when none is attached); does not flush.
