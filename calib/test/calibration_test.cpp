@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <numbers>
 #include <sstream>
 #include <string>
 
@@ -104,6 +106,44 @@ TEST(ShippedSet, FullResolutionCalibrationRangesHeldOutDistances) {
   std::printf("%s", r.briefReport().c_str());
   EXPECT_EQ(r.calibration.settings.subsample, std::nullopt);
   checkHeldOut(r, o.correlator, "full resolution, 48x48", true);
+}
+
+TEST(Generator, PlacesTargetsByThePinholeStereoRelation) {
+  calib::SynthOptions o;
+  o.distances = {2.0, 5.0, 10.0, std::numeric_limits<double>::infinity()};
+  o.camera.rollDeg = 0.0;  // measure the pure displacement
+  o.camera.verticalOffsetPx = 0.0;
+  o.noiseSigma = 0.5;
+  const std::vector<calib::SynthTarget> t = calib::renderTargets(o);
+  ASSERT_EQ(t.size(), 4U);
+  EXPECT_NEAR(o.camera.focalPx(), 320.0 / std::tan(14.0 * std::numbers::pi / 180.0), 1e-9);
+  RangeCorrelator rc(RangeCorrelatorOptions::fullResolution());
+  for (const calib::SynthTarget& s : t) {
+    EXPECT_NEAR(s.trueDisparity, o.camera.focalPx() * 0.25 / s.trueDistance + 1.0, 1e-9);
+    const DisparityMeasurement m = rc.measure(view(s.left), view(s.right), s.pixel);
+    ASSERT_TRUE(m.valid) << s.name << ": " << m.reason;
+    EXPECT_NEAR(m.disparity, s.trueDisparity, 0.15) << s.name;
+    EXPECT_NEAR(m.verticalOffset, 0.0, 0.15) << s.name;
+    if (std::isfinite(s.trueDistance)) {
+      EXPECT_NEAR(s.measuredDistance, s.trueDistance, 0.01 * s.trueDistance);
+    }
+  }
+}
+
+TEST(Generator, RegionTargetsCalibrateToo) {
+  const fs::path dir = fs::temp_directory_path() / "vsr_generator_regions";
+  fs::remove_all(dir);
+  calib::SynthOptions o;
+  o.writePixels = false;
+  o.seed = 11;
+  (void)calib::writeCaptureSet(dir, o, "regions");
+  const CaptureSet set = loadCaptureSet(dir);
+  ASSERT_EQ(set.targets.size(), 12U);
+  EXPECT_TRUE(set.targets[0].region.has_value());
+  const CalibrationResult r = calibrate(set);
+  fs::remove_all(dir);
+  for (const TargetMeasurement& t : r.targets) EXPECT_TRUE(t.fromRegion);
+  EXPECT_LT(fitOf(r, RangeModelKind::kInverse).report.looMaxRelative, 0.05);
 }
 
 // A scratch copy of the shipped set whose manifest a test rewrites.
