@@ -8,3 +8,6 @@ add_test(NAME consumer.find_package
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer_test.cmake)
 set_tests_properties(consumer.find_package PROPERTIES LABELS "unit;install" TIMEOUT 600)
+
+# The programs run as a user runs them.
+add_subdirectory(cli)

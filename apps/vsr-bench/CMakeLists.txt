@@ -1,5 +1,10 @@
 find_package(benchmark REQUIRED)
 vsr_add_executable(vsr-bench
-  SOURCES main.cpp bench_correlator.cpp bench_stereo.cpp
+  SOURCES main.cpp bench_correlator.cpp popcount_bound.cpp bench_stereo.cpp bench_sim.cpp
+          bench_tracker.cpp
   LIBS vsrover::correlate vsrover::stereo opencv_calib3d benchmark::benchmark nlohmann_json::nlohmann_json opencv_core
-       opencv_imgproc)
+       opencv_imgproc vsrover::sim visp_robot
+       vsrover::track opencv_tracking opencv_video)
+if(VSR_X86_64)
+  set_source_files_properties(popcount_bound.cpp PROPERTIES COMPILE_OPTIONS "-mpopcnt")
+endif()

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench.h"
+#include "popcount_bound.h"
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
@@ -106,20 +107,14 @@ void opencvFrontEnd(benchmark::State& state) {
   }
 }
 
-// Throughput bound: XOR + hardware-class popcount + add over words in L1, per 64-bit word.
+// Throughput bound: XOR + scalar hardware popcount + add over 512 words in L1.
 void popcountBound(benchmark::State& state) {
   std::vector<std::uint64_t> words(512);
   std::mt19937_64 rng(7);
   for (auto& w : words) w = rng();
   const std::uint64_t t = rng();
   for (auto _ : state) {
-    std::int64_t s0 = 0;
-    std::int64_t s1 = 0;
-    for (std::size_t i = 0; i < words.size(); i += 2) {
-      s0 += std::popcount(words[i] ^ t);
-      s1 += std::popcount(words[i + 1] ^ t);
-    }
-    benchmark::DoNotOptimize(s0 + s1);
+    benchmark::DoNotOptimize(xorPopcountSum(words.data(), words.size(), t));
   }
   state.counters["words"] = static_cast<double>(words.size());
 }
@@ -149,10 +144,13 @@ void registerAll() {
   benchmark::RegisterBenchmark("correlator/popcount_bound_512_words", &popcountBound);
 }
 
-const std::string kBest = "correlator/search_128x120_32x32/" + std::string(kernelName(bestKernel()));
+const std::string kSearch = "correlator/search_128x120_32x32/";
+const std::string kBest = kSearch + std::string(kernelName(bestKernel()));
 
-// 32x32 template, two rows per word: 16 popcounts per position.
-double nsPerPosition(const Results& r) { return r.ns(kBest) / r.counter(kBest, "positions"); }
+// 32x32 template, two rows per word: 16 XOR-popcounts per position.
+double nsPerPosition(const Results& r, const std::string& name) {
+  return r.ns(name) / r.counter(name, "positions");
+}
 double boundPerPosition(const Results& r) {
   const std::string b = "correlator/popcount_bound_512_words";
   return 16.0 * r.ns(b) / r.counter(b, "words");
@@ -168,19 +166,27 @@ const bool registered = addSubcommand(Subcommand{
     {
         speedup("search 128x120 vs OpenCV NCC (best kernel)", "correlator/opencv_ncc_128x120_32x32",
                 kBest, 10.0),
+        speedup("search 128x120 vs OpenCV NCC (AVX2 kernel)", "correlator/opencv_ncc_128x120_32x32",
+                kSearch + "avx2", 10.0),
         speedup("search 640x480 vs OpenCV NCC", "correlator/opencv_ncc_640x480_32x32",
                 "correlator/search_640x480_32x32/auto", 10.0),
         speedup("front end 640x480->128x120 vs OpenCV", "correlator/opencv_front_end_640x480_to_128x120",
                 "correlator/front_end_640x480_to_128x120", 3.0),
         speedup("AVX2 vs scalar kernel (128x120)", "correlator/search_128x120_32x32/scalar",
                 "correlator/search_128x120_32x32/avx2", 1.0),
-        Ratio{"ns per position / popcount bound (16 words)",
-              [](const Results& r) { return nsPerPosition(r) / boundPerPosition(r); }, 2.0, true, "x"},
-        Ratio{"ns per template position (best kernel)", &nsPerPosition, 1e9, true, " ns"},
+        Ratio{"popcnt kernel: ns per position / scalar popcount bound",
+              [](const Results& r) { return nsPerPosition(r, kSearch + "popcnt") / boundPerPosition(r); },
+              2.0, true, "x"},
+        Ratio{"best kernel: ns per position / scalar popcount bound",
+              [](const Results& r) { return nsPerPosition(r, kBest) / boundPerPosition(r); }, 2.0,
+              true, "x"},
     },
     [] {
-      return std::vector<std::string>{"kernel in use: " + std::string(kernelName(bestKernel())) +
-                                      " (override with VSR_KERNEL=scalar|popcnt|avx2)"};
+      return std::vector<std::string>{
+          "kernel in use: " + std::string(kernelName(bestKernel())) +
+              " (override with VSR_KERNEL=scalar|popcnt|avx2|avx512)",
+          "popcount bound: 16 XOR+POPCNT+ADD per 32x32 position (two template rows per word), "
+          "timed on 512 words in L1"};
     }});
 
 }  // namespace

@@ -150,12 +150,14 @@ std::string markdownTable(const std::map<std::string, std::pair<Stats, Stats>>& 
   os << "| condition | trials | refused | sign: mean err | sign: within " << limit
      << " px | NCC: mean err | NCC: within " << limit << " px |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [name, s] : rows) {
-    char line[256];
-    std::snprintf(line, sizeof line, "| %s | %zu | %d | %.3f | %.1f%% | %.3f | %.1f%% |\n",
-                  name.c_str(), s.first.errors.size(), s.first.refused, s.first.mean(),
-                  100 * s.first.fractionWithin(limit),
-                  s.second.mean(), 100 * s.second.fractionWithin(limit));
-    os << line;
+    char sign[96];
+    std::snprintf(sign, sizeof sign, "%.3f | %.1f%%", s.first.mean(), 100 * s.first.fractionWithin(limit));
+    char ncc[96] = "- | -";  // NCC runs beside the default sub-pixel method only
+    if (!s.second.errors.empty()) {
+      std::snprintf(ncc, sizeof ncc, "%.3f | %.1f%%", s.second.mean(), 100 * s.second.fractionWithin(limit));
+    }
+    os << "| " << name << " | " << s.first.errors.size() << " | " << s.first.refused << " | " << sign
+       << " | " << ncc << " |\n";
   }
   return os.str();
 }

@@ -1,0 +1,57 @@
+# Command-line tests: the programs as a user runs them (exit status, output, files written).
+# vsr_cli_test(<name> RC <n> [STDOUT <regex>] [STDERR <regex>] [FILE <path>] COMMAND <prog> <args>...)
+function(vsr_cli_test name)
+  cmake_parse_arguments(ARG "" "RC;STDOUT;STDERR;FILE" "COMMAND" ${ARGN})
+  set(defs -DEXPECT_RC=${ARG_RC})
+  if(DEFINED ARG_STDOUT)
+    list(APPEND defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
+  endif()
+  if(DEFINED ARG_STDERR)
+    list(APPEND defs "-DEXPECT_STDERR=${ARG_STDERR}")
+  endif()
+  if(DEFINED ARG_FILE)
+    list(APPEND defs "-DEXPECT_FILE=${ARG_FILE}")
+  endif()
+  string(JOIN "|" command ${ARG_COMMAND})  # run_cli.cmake splits it again
+  add_test(NAME cli.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${defs}
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake)
+  set_tests_properties(cli.${name} PROPERTIES LABELS "unit;cli" TIMEOUT 180
+    ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR}")
+endfunction()
+
+set(_opencv_data "${VSR_DEBIAN_DATA_DIR}/usr/share/doc/opencv-doc/examples/data")
+set(_left "${_opencv_data}/aloeL.jpg")
+set(_right "${_opencv_data}/aloeR.jpg")
+set(_out "${CMAKE_CURRENT_BINARY_DIR}")
+
+# vsr-match: a stereo pair searched along the epipolar band at full resolution (aloe disparity
+# at (400, 300) is about 54 px), JSON output and the surface picture.
+vsr_cli_test(vsr-match.aloe-band-json RC 0
+  STDOUT "\"found\": {[^}]*\"x\": 34[4-7]\\.[0-9]+[^}]*\"y\": 29[89]\\.[0-9]+|\"found\": {[^}]*\"x\": 34[4-7]\\.[0-9]+[^}]*\"y\": 30[01]\\.[0-9]+"
+  FILE ${_out}/match_surface.png
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 400 300 ${_right} --subsample none
+          --roi 250,290,200,20 --surface ${_out}/match_surface.png --json)
+vsr_cli_test(vsr-match.text-output RC 0 STDOUT "found +[0-9.]+ [0-9.]+.*score +[0-9]+ / 1024"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 640 500 ${_left})
+vsr_cli_test(vsr-match.missing-file RC 1 STDERR "image 'no/such.png' does not exist"
+  COMMAND $<TARGET_FILE:vsr-match> no/such.png 10 10 ${_right})
+vsr_cli_test(vsr-match.point-outside RC 1 STDERR "outside the 1282x1110 reference image"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 5000 10 ${_right})
+vsr_cli_test(vsr-match.template-at-border RC 1 STDERR "crosses the border of the 128x120 sign image"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 5 5 ${_right})
+vsr_cli_test(vsr-match.template-larger-than-image RC 1 STDERR "template 200x200 is larger than the 128x120"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 640 500 ${_right} --template 200x200)
+vsr_cli_test(vsr-match.bad-size RC 1 STDERR "size '32' is not of the form WxH"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 640 500 ${_right} --template 32)
+vsr_cli_test(vsr-match.bad-dog RC 1 STDERR "outer window 10 must be larger than the inner window 14"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 640 500 ${_right} --dog 14,10)
+vsr_cli_test(vsr-match.not-an-image RC 1 STDERR "could not be decoded"
+  COMMAND $<TARGET_FILE:vsr-match> ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake 10 10 ${_right})
+vsr_cli_test(vsr-match.usage RC 2 STDERR "IMAGE is required|required"
+  COMMAND $<TARGET_FILE:vsr-match> ${_left} 10)
+
+# vsr-demo: the interim main job runs to the end and writes its report.
+vsr_cli_test(vsr-demo.report RC 0 STDOUT "tracked 20 frames: mean error 0\\.[0-9]+ px"
+  FILE ${_out}/demo/summary.json
+  COMMAND $<TARGET_FILE:vsr-demo> --out ${_out}/demo --frames 20)
