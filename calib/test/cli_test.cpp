@@ -111,6 +111,26 @@ TEST_F(Cli, CalibrateErrorsAndUsage) {
   EXPECT_FALSE(fs::exists(dir_ / "c.yaml"));
 }
 
+TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
+  std::ofstream(dir_ / "opts.yaml") << "correlator:\n  front_end: {subsample: none, dog: [4, 8]}\n"
+                                       "  template: [48, 48]\nmodels: [inverse]\n";
+  const fs::path cal = dir_ / "c.yaml";
+  ProcessResult r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--config",
+                                        (dir_ / "opts.yaml").string(), "--template", "40x40", "-q"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const StereoCalibration c = StereoCalibration::load(cal);
+  EXPECT_EQ(c.settings.subsample, std::nullopt);
+  EXPECT_EQ(c.settings.dog, (DogOptions{4, 8}));
+  EXPECT_EQ(c.settings.templateSize, (Size{40, 40}));
+  EXPECT_TRUE(c.inverse.has_value());
+  EXPECT_FALSE(c.poly4.has_value());
+  std::ofstream(dir_ / "bad.yaml") << "correlator:\n  max_disparty: 100\n";
+  r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--config", (dir_ / "bad.yaml").string()});
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("bad.yaml:2"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("max_disparty"), std::string::npos) << r.err;
+}
+
 TEST_F(Cli, RangeWithCalibrationAsJson) {
   const fs::path cal = dir_ / "calib.yaml";
   ASSERT_EQ(run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "-q"}).status, 0);

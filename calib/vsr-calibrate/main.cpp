@@ -3,7 +3,7 @@
 //               [--subsample WxH|none] [--template WxH] [--dog A,B] [--max-disparity N]
 //               [--min-disparity N] [--vertical-tolerance N] [--loss none|huber|cauchy]
 //               [--loss-scale S] [--roll auto|DEG] [--roll-range DEG] [--preferred MODEL]
-//               [--report FILE] [--quiet]
+//               [--report FILE] [--config options.yaml] [--quiet]
 //
 // The twelve-target stereo range calibration: measures each target's disparity (after
 // estimating the relative camera roll on the distant targets), fits the range models with
@@ -14,6 +14,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iostream>
+#include <set>
 #include <string>
 
 #include "calibration_plot.h"
@@ -21,6 +22,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/stereo/calibrate.h"
+#include "vsrover/stereo/stereo_yaml.h"
 #include "vsrover_app/cli.h"
 
 namespace vsr {
@@ -43,7 +45,9 @@ struct Args {
   double lossScale = 0.0;
   std::string roll = "auto";
   double rollRange = 3.0;
+  std::string config;
   bool quiet = false;
+  std::set<std::string> given;  // flags given on the command line (they override --config)
 };
 
 double parseNumber(const std::string& flag, const std::string& text) {
@@ -62,25 +66,30 @@ double parseNumber(const std::string& flag, const std::string& text) {
 
 int run(const Args& args) {
   CalibrationOptions o;
-  o.correlator.frontEnd.subsample = config::parseSubsample(args.subsample);
-  o.correlator.templateSize = config::parseSize(args.templ);
-  o.correlator.frontEnd.dog = config::parseDog(args.dog);
-  o.correlator.maxDisparity = args.maxDisparity;
-  o.correlator.minDisparity = args.minDisparity;
-  o.correlator.verticalTolerance = args.verticalTolerance;
-  if (args.model == "both") {
-    o.models = {RangeModelKind::kInverse, RangeModelKind::kPoly4};
-  } else {
-    o.models = {parseRangeModelKind(args.model)};
+  if (!args.config.empty()) config::read(config::loadFile(args.config), o);
+  const auto given = [&](const char* flag) { return args.given.count(flag) > 0; };
+  if (given("--subsample")) o.correlator.frontEnd.subsample = config::parseSubsample(args.subsample);
+  if (given("--template")) o.correlator.templateSize = config::parseSize(args.templ);
+  if (given("--dog")) o.correlator.frontEnd.dog = config::parseDog(args.dog);
+  if (given("--max-disparity")) o.correlator.maxDisparity = args.maxDisparity;
+  if (given("--min-disparity")) o.correlator.minDisparity = args.minDisparity;
+  if (given("--vertical-tolerance")) o.correlator.verticalTolerance = args.verticalTolerance;
+  if (given("--model")) {
+    if (args.model == "both") {
+      o.models = {RangeModelKind::kInverse, RangeModelKind::kPoly4};
+    } else {
+      o.models = {parseRangeModelKind(args.model)};
+      o.preferred = o.models.front();
+    }
   }
-  o.preferred = args.model == "both" ? parseRangeModelKind(args.preferred) : o.models.front();
-  o.fit.loss = parseRobustLoss(args.loss);
-  o.fit.lossScale = args.lossScale;
-  if (args.roll != "auto") {
-    o.roll.estimate = false;
-    o.roll.fixedDeg = parseNumber("--roll", args.roll);
+  if (given("--preferred")) o.preferred = parseRangeModelKind(args.preferred);
+  if (given("--loss")) o.fit.loss = parseRobustLoss(args.loss);
+  if (given("--loss-scale")) o.fit.lossScale = args.lossScale;
+  if (given("--roll")) {
+    o.roll.estimate = args.roll == "auto";
+    if (!o.roll.estimate) o.roll.fixedDeg = parseNumber("--roll", args.roll);
   }
-  o.roll.rangeDeg = args.rollRange;
+  if (given("--roll-range")) o.roll.rangeDeg = args.rollRange;
   o.validate();
 
   const CaptureSet set = loadCaptureSet(args.captures);
@@ -143,11 +152,16 @@ int main(int argc, char** argv) {
   cli.add_option("--roll", args.roll, "auto (estimate on distant targets) or a fixed roll in degrees")
       ->capture_default_str();
   cli.add_option("--roll-range", args.rollRange, "roll search range +-DEG")->capture_default_str();
+  cli.add_option("--config", args.config,
+                 "calibration options as YAML (docs/calibration.md); flags override it");
   cli.add_flag("-q,--quiet", args.quiet, "no progress output");
   try {
     cli.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
+  }
+  for (const CLI::Option* opt : cli.get_options()) {
+    if (opt->count() > 0 && !opt->get_lnames().empty()) args.given.insert("--" + opt->get_lnames().front());
   }
   return vsr::app::runMain("vsr-calibrate", [&] { return vsr::run(args); });
 }
