@@ -11,3 +11,4 @@ set_tests_properties(consumer.find_package PROPERTIES LABELS "unit;install" TIME
 
 # The programs run as a user runs them.
 add_subdirectory(cli)
+add_subdirectory(track)  # tracker sequence suite and vsr-track CLI tests
