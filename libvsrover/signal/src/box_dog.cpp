@@ -8,11 +8,9 @@
 namespace vsr::detail {
 namespace {
 
-// Column sums of rows [first, first + n) of src, each row index clamped into the image, written
-// to out[pad .. pad + width) and replicated into the pad columns on either side.
-void initColumns(const GrayView& src, int first, int n, int pad, std::uint16_t* out) {
+// Column sums of rows [first, first + n) of src, each row index clamped into the image.
+void initColumns(const GrayView& src, int first, int n, std::uint16_t* c) {
   const int w = src.width();
-  std::uint16_t* c = out + pad;
   std::fill(c, c + w, 0);
   for (int j = first; j < first + n; ++j) {
     const std::uint8_t* s = src.row(std::clamp(j, 0, src.height() - 1));
@@ -20,122 +18,144 @@ void initColumns(const GrayView& src, int first, int n, int pad, std::uint16_t* 
   }
 }
 
-// Slides column sums down one row: + the row entering, - the row leaving (16-bit modular
+// The column sums one row further down: + the row entering, - the row leaving (16-bit modular
 // arithmetic; the true sums are non-negative and fit).
-VSR_MULTIVERSION void slideColumns(std::uint16_t* c, const std::uint8_t* in,
-                                   const std::uint8_t* out, int width) {
-  for (int x = 0; x < width; ++x) c[x] = static_cast<std::uint16_t>(c[x] + in[x] - out[x]);
+VSR_MULTIVERSION void slideColumns(const std::uint16_t* above, const std::uint8_t* in,
+                                   const std::uint8_t* out, int width, std::uint16_t* c) {
+  for (int x = 0; x < width; ++x) c[x] = static_cast<std::uint16_t>(above[x] + in[x] - out[x]);
 }
 
+// Border replication commutes with column sums: extend each padded row by its edge values.
 void replicateEdges(std::uint16_t* padded, int pad, int width) {
   std::fill(padded, padded + pad, padded[pad]);
   std::fill(padded + pad + width, padded + pad + width + pad, padded[pad + width - 1]);
 }
 
-// One doubling step: out[x] = in[x] + in[x + step] (a contiguous, vectorised pass).
+// s[i] = sum of n consecutive c[i ...], i in [0, count), over the whole padded image at once (one
+// long loop per pass; positions whose run crosses a row end are garbage and never used). By
+// doubling: level k holds runs of 2^k, then one term per set bit of n.
 template <class T>
-inline void addShifted(const T* in, int step, int count, T* out) {
-  for (int x = 0; x < count; ++x) out[x] = static_cast<T>(in[x] + in[x + step]);
-}
-
-// s[x] = sum of the n adjacent column sums starting at c[x], x in [0, width), by doubling:
-// partial sums of 2, 4, 8, ... columns, then one term per set bit of n. About
-// log2(n) + popcount(n) passes instead of n. `levels` is scratch of (log2(n) + 1) rows of
-// `span` values, span >= width + n.
-template <class T>
-inline void windowSums(const std::uint16_t* c, int n, int width, int span, T* levels, T* s) {
-  // levels row k holds sums of 2^k columns, valid for x in [0, span - 2^k].
+inline void runSums(const std::uint16_t* c, int n, std::ptrdiff_t count, T* levels,
+                    std::ptrdiff_t levelStride, T* s) {
   int top = 0;
   while ((2 << top) <= n) ++top;
-  for (int x = 0; x < span; ++x) levels[x] = c[x];
+  const std::ptrdiff_t total = count + n;  // values of c that runs may read
+  for (std::ptrdiff_t i = 0; i < total; ++i) levels[i] = c[i];
   for (int k = 1; k <= top; ++k) {
-    const int step = 1 << (k - 1);
-    addShifted(levels + (k - 1) * span, step, span - (1 << k) + 1, levels + k * span);
+    const T* in = levels + (k - 1) * levelStride;
+    T* out = levels + k * levelStride;
+    const std::ptrdiff_t step = std::ptrdiff_t{1} << (k - 1);
+    const std::ptrdiff_t m = total - (std::ptrdiff_t{1} << k) + 1;
+    for (std::ptrdiff_t i = 0; i < m; ++i) out[i] = static_cast<T>(in[i] + in[i + step]);
   }
-  // n = sum of its bits, highest first: s[x] = L_top[x] + L_j[x + 2^top] + ...
-  std::fill(s, s + width, T{0});
-  int offset = 0;
-  for (int k = top; k >= 0; --k) {
+  // The top bit is always set: its level initialises s, the other set bits add.
+  const T* first = levels + top * levelStride;
+  for (std::ptrdiff_t i = 0; i < count; ++i) s[i] = first[i];
+  std::ptrdiff_t offset = std::ptrdiff_t{1} << top;
+  for (int k = top - 1; k >= 0; --k) {
     if ((n >> k) & 1) {
-      const T* l = levels + k * span + offset;
-      for (int x = 0; x < width; ++x) s[x] = static_cast<T>(s[x] + l[x]);
-      offset += 1 << k;
+      const T* l = levels + k * levelStride + offset;
+      for (std::ptrdiff_t i = 0; i < count; ++i) s[i] = static_cast<T>(s[i] + l[i]);
+      offset += std::ptrdiff_t{1} << k;
     }
   }
 }
 
-VSR_MULTIVERSION void windowSums16(const std::uint16_t* c, int n, int width, int span,
-                                   std::uint16_t* levels, std::uint16_t* s) {
-  windowSums(c, n, width, span, levels, s);
+VSR_MULTIVERSION void runSums16(const std::uint16_t* c, int n, std::ptrdiff_t count,
+                                std::uint16_t* levels, std::ptrdiff_t levelStride,
+                                std::uint16_t* s) {
+  runSums(c, n, count, levels, levelStride, s);
 }
 
-VSR_MULTIVERSION void windowSums32(const std::uint16_t* c, int n, int width, int span,
-                                   std::uint32_t* levels, std::uint32_t* s) {
-  windowSums(c, n, width, span, levels, s);
+VSR_MULTIVERSION void runSums32(const std::uint16_t* c, int n, std::ptrdiff_t count,
+                                std::uint32_t* levels, std::ptrdiff_t levelStride,
+                                std::uint32_t* s) {
+  runSums(c, n, count, levels, levelStride, s);
 }
 
 // DoG = sum_inner * outer^2 - sum_outer * inner^2, exact in 32 bits (see dog.h).
-VSR_MULTIVERSION void combine16(const std::uint16_t* sa, const std::uint16_t* sb, std::int32_t wa,
-                                std::int32_t wb, int width, std::int32_t* out) {
-  for (int x = 0; x < width; ++x) out[x] = sa[x] * wa - sb[x] * wb;
+template <class T>
+inline void combine(const T* sa, const T* sb, std::uint32_t wa, std::uint32_t wb,
+                    std::ptrdiff_t count, std::int32_t* out) {
+  for (std::ptrdiff_t i = 0; i < count; ++i) {
+    out[i] = static_cast<std::int32_t>(static_cast<std::uint32_t>(sa[i]) * wa -
+                                       static_cast<std::uint32_t>(sb[i]) * wb);
+  }
 }
 
-VSR_MULTIVERSION void combine32(const std::uint32_t* sa, const std::uint32_t* sb, std::uint32_t wa,
-                                std::uint32_t wb, int width, std::int32_t* out) {
-  for (int x = 0; x < width; ++x) out[x] = static_cast<std::int32_t>(sa[x] * wa - sb[x] * wb);
+VSR_MULTIVERSION void combine16(const std::uint16_t* sa, const std::uint16_t* sb,
+                                std::uint32_t wa, std::uint32_t wb, std::ptrdiff_t count,
+                                std::int32_t* out) {
+  combine(sa, sb, wa, wb, count, out);
+}
+
+VSR_MULTIVERSION void combine32(const std::uint32_t* sa, const std::uint32_t* sb,
+                                std::uint32_t wa, std::uint32_t wb, std::ptrdiff_t count,
+                                std::int32_t* out) {
+  combine(sa, sb, wa, wb, count, out);
+}
+
+template <class T>
+void windowSumsAndCombine(const std::vector<std::uint16_t>& ca, const std::vector<std::uint16_t>& cb,
+                          int a, int b, int pad, std::ptrdiff_t count, std::vector<T>& buffer,
+                          std::vector<std::int32_t>& dog,
+                          void (*sums)(const std::uint16_t*, int, std::ptrdiff_t, T*, std::ptrdiff_t, T*),
+                          void (*comb)(const T*, const T*, std::uint32_t, std::uint32_t,
+                                       std::ptrdiff_t, std::int32_t*)) {
+  // Run of n starting at padded column pad - n/2 + x is the window of side n at x.
+  const std::ptrdiff_t levelStride = count + b + 1;
+  const auto levels = static_cast<std::size_t>(7) * static_cast<std::size_t>(levelStride);
+  buffer.resize(levels + 2 * static_cast<std::size_t>(count));
+  T* sa = buffer.data() + levels;
+  T* sb = sa + count;
+  sums(ca.data() + (pad - a / 2), a, count, buffer.data(), levelStride, sa);
+  sums(cb.data() + (pad - b / 2), b, count, buffer.data(), levelStride, sb);
+  comb(sa, sb, static_cast<std::uint32_t>(b * b), static_cast<std::uint32_t>(a * a), count,
+       dog.data());
 }
 
 }  // namespace
 
 void DogRows::prepare(const GrayView& src, const DogOptions& options) {
-  const int w = src.width();
-  const int h = src.height();
+  width_ = src.width();
+  height_ = src.height();
   const int a = options.inner;
   const int b = options.outer;
   // A window of side n at x covers [x - n/2, x - n/2 + n); the padding covers the outer one.
   const int pad = b / 2 + 1;
-  const auto padded = static_cast<std::size_t>(w + 2 * pad);
-  columnsInner_.resize(padded);
-  columnsOuter_.resize(padded);
-  dog_.reshape(w, h);
-  const bool narrow = b <= 16;  // 16 * 16 * 255 < 2^16
-  // Doubling levels: log2(outer) + 1 rows of `padded` values, then the two window sums.
-  const auto levels = static_cast<std::size_t>(7) * padded;  // outer <= 45 < 2^6
-  if (narrow) {
-    sums16_.resize(levels + 2 * static_cast<std::size_t>(w));
-  } else {
-    sums32_.resize(levels + 2 * static_cast<std::size_t>(w));
-  }
-  const int span = static_cast<int>(padded);
-  std::uint16_t* ca = columnsInner_.data();
-  std::uint16_t* cb = columnsOuter_.data();
-  const auto clampedRow = [&](int j) { return src.row(std::clamp(j, 0, h - 1)); };
-  for (int y = 0; y < h; ++y) {
+  stride_ = width_ + 2 * pad;
+  const std::ptrdiff_t n = static_cast<std::ptrdiff_t>(stride_) * height_;
+  // One spare row: runs near the end of the last row read past it (garbage, unused).
+  columnsInner_.resize(static_cast<std::size_t>(n + stride_));
+  columnsOuter_.resize(static_cast<std::size_t>(n + stride_));
+  dog_.resize(static_cast<std::size_t>(n));
+
+  const auto clampedRow = [&](int j) { return src.row(std::clamp(j, 0, height_ - 1)); };
+  for (int y = 0; y < height_; ++y) {
+    std::uint16_t* ra = columnsInner_.data() + static_cast<std::ptrdiff_t>(y) * stride_;
+    std::uint16_t* rb = columnsOuter_.data() + static_cast<std::ptrdiff_t>(y) * stride_;
     if (y == 0) {
-      initColumns(src, -a / 2, a, pad, ca);
-      initColumns(src, -b / 2, b, pad, cb);
+      initColumns(src, -a / 2, a, ra + pad);
+      initColumns(src, -b / 2, b, rb + pad);
     } else {
-      slideColumns(ca + pad, clampedRow(y - a / 2 + a - 1), clampedRow(y - 1 - a / 2), w);
-      slideColumns(cb + pad, clampedRow(y - b / 2 + b - 1), clampedRow(y - 1 - b / 2), w);
+      slideColumns(ra - stride_ + pad, clampedRow(y - a / 2 + a - 1), clampedRow(y - 1 - a / 2),
+                   width_, ra + pad);
+      slideColumns(rb - stride_ + pad, clampedRow(y - b / 2 + b - 1), clampedRow(y - 1 - b / 2),
+                   width_, rb + pad);
     }
-    replicateEdges(ca, pad, w);
-    replicateEdges(cb, pad, w);
-    const std::int32_t wa = b * b;  // weight of the inner sum
-    const std::int32_t wb = a * a;  // weight of the outer sum
-    if (narrow) {
-      std::uint16_t* sa = sums16_.data() + levels;
-      std::uint16_t* sb = sa + w;
-      windowSums16(ca + pad - a / 2, a, w, span - (pad - a / 2), sums16_.data(), sa);
-      windowSums16(cb + pad - b / 2, b, w, span - (pad - b / 2), sums16_.data(), sb);
-      combine16(sa, sb, wa, wb, w, dog_.row(y));
-    } else {
-      std::uint32_t* sa = sums32_.data() + levels;
-      std::uint32_t* sb = sa + w;
-      windowSums32(ca + pad - a / 2, a, w, span - (pad - a / 2), sums32_.data(), sa);
-      windowSums32(cb + pad - b / 2, b, w, span - (pad - b / 2), sums32_.data(), sb);
-      combine32(sa, sb, static_cast<std::uint32_t>(wa), static_cast<std::uint32_t>(wb), w,
-                dog_.row(y));
-    }
+    replicateEdges(ra, pad, width_);
+    replicateEdges(rb, pad, width_);
+  }
+  std::fill(columnsInner_.begin() + n, columnsInner_.end(), 0);
+  std::fill(columnsOuter_.begin() + n, columnsOuter_.end(), 0);
+
+  // Window sums fit 16 bits while outer^2 * 255 does (outer <= 16); 32 bits otherwise.
+  if (b <= 16) {
+    windowSumsAndCombine<std::uint16_t>(columnsInner_, columnsOuter_, a, b, pad, n, sums16_, dog_,
+                                        &runSums16, &combine16);
+  } else {
+    windowSumsAndCombine<std::uint32_t>(columnsInner_, columnsOuter_, a, b, pad, n, sums32_, dog_,
+                                        &runSums32, &combine32);
   }
 }
 
