@@ -2,14 +2,16 @@
 // vsr-bench stereo: one range measurement (left template along the right image's epipolar band)
 // against OpenCV on the same band (matchTemplate, normalised cross-correlation) and against a
 // dense OpenCV StereoBM disparity map of the whole pair (what a dense method pays per frame).
-#include <benchmark/benchmark.h>
+#include <string>
 
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
-#include <string>
+
+#include <benchmark/benchmark.h>
 
 #include "bench.h"
+
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/stereo/range_correlator.h"
 
@@ -55,7 +57,8 @@ void rangeSearch(benchmark::State& state, RangeCorrelatorOptions o) {
     benchmark::DoNotOptimize(m);
   }
   const DisparityMeasurement m = rc.measure(kPoint);
-  state.counters["positions"] = static_cast<double>(m.match.searched.width) * m.match.searched.height;
+  state.counters["positions"] =
+      static_cast<double>(m.match.searched.width) * m.match.searched.height;
   state.counters["disparity"] = m.disparity;
 }
 
@@ -121,31 +124,29 @@ RangeCorrelatorOptions full() {
 }
 
 void registerAll() {
-  benchmark::RegisterBenchmark("stereo/band_search_128x120_32x32",
-                               [](benchmark::State& s) { rangeSearch(s, paper()); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("stereo/band_search_full_48x48",
-                               [](benchmark::State& s) { rangeSearch(s, full()); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("stereo/opencv_ncc_band_128x120_32x32",
-                               [](benchmark::State& s) { opencvBand(s, true, 32); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("stereo/opencv_ncc_band_full_48x48",
-                               [](benchmark::State& s) { opencvBand(s, false, 48); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("stereo/range_cycle_128x120",
-                               [](benchmark::State& s) { rangeCycle(s, paper()); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("stereo/range_cycle_128x120_roll",
-                               [](benchmark::State& s) {
-                                 RangeCorrelatorOptions o = paper();
-                                 o.rollDeg = 0.6;
-                                 rangeCycle(s, o);
-                               })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("stereo/range_cycle_full",
-                               [](benchmark::State& s) { rangeCycle(s, full()); })
-      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/band_search_128x120_32x32", [](benchmark::State& s) {
+    rangeSearch(s, paper());
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/band_search_full_48x48", [](benchmark::State& s) {
+    rangeSearch(s, full());
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/opencv_ncc_band_128x120_32x32", [](benchmark::State& s) {
+    opencvBand(s, true, 32);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/opencv_ncc_band_full_48x48", [](benchmark::State& s) {
+    opencvBand(s, false, 48);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/range_cycle_128x120", [](benchmark::State& s) {
+    rangeCycle(s, paper());
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/range_cycle_128x120_roll", [](benchmark::State& s) {
+    RangeCorrelatorOptions o = paper();
+    o.rollDeg = 0.6;
+    rangeCycle(s, o);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("stereo/range_cycle_full", [](benchmark::State& s) {
+    rangeCycle(s, full());
+  })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("stereo/opencv_stereobm_640x480_dense", &opencvStereoBm)
       ->Unit(benchmark::kMicrosecond);
 }

@@ -10,14 +10,14 @@
 // the command line are the calibration's; given ones must agree with it (a calibration made
 // under other settings is refused). Exit status: 0 valid, 3 measured but not valid (the reason
 // is printed), 1 error, 2 bad command line.
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/core/error.h"
@@ -51,7 +51,9 @@ struct Args {
   bool hasDog = false;
 };
 
-nlohmann::json finiteOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json finiteOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 int run(const Args& args) {
   const cv::Mat left = app::loadGray(args.left);
@@ -119,12 +121,14 @@ int run(const Args& args) {
     std::cout << j.dump(2) << "\n";
   } else {
     if (std::isfinite(m.disparity)) {
-      std::printf("disparity %.3f px (full resolution; left (%.1f, %.1f) -> right (%.2f, %.2f), "
-                  "vertical %+.2f)\n",
-                  m.disparity, m.left.x, m.left.y, m.right.x, m.right.y, m.verticalOffset);
+      std::printf(
+          "disparity %.3f px (full resolution; left (%.1f, %.1f) -> right (%.2f, %.2f), "
+          "vertical %+.2f)\n",
+          m.disparity, m.left.x, m.left.y, m.right.x, m.right.y, m.verticalOffset);
       std::printf("score     %.4f (margin %.4f, second/best %.3f)\n", m.score, m.margin, m.ratio);
     }
-    std::printf("valid     %s%s%s\n", m.valid ? "yes" : "no", m.valid ? "" : ": ", m.reason.c_str());
+    std::printf("valid     %s%s%s\n", m.valid ? "yes" : "no", m.valid ? "" : ": ",
+                m.reason.c_str());
     if (range) {
       if (range->valid) {
         std::printf("range     %.3f m +- %.3f m (%s model%s)\n", range->range, range->sigma,
@@ -155,14 +159,17 @@ int main(int argc, char** argv) {
                   ->capture_default_str();
   auto* tpl = cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
                   ->capture_default_str();
-  auto* dog = cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
+  auto* dog =
+      cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
   cli.add_option("--max-disparity", args.maxDisparity, "largest disparity searched, full-res px")
       ->capture_default_str();
   cli.add_option("--min-disparity", args.minDisparity, "smallest disparity searched, full-res px")
       ->capture_default_str();
   cli.add_option("--vertical-tolerance", args.verticalTolerance,
-                 "largest vertical misalignment searched, full-res rows")->capture_default_str();
-  cli.add_option("--model", args.model, "range model of the calibration to use (default: its preferred)")
+                 "largest vertical misalignment searched, full-res rows")
+      ->capture_default_str();
+  cli.add_option("--model", args.model,
+                 "range model of the calibration to use (default: its preferred)")
       ->check(CLI::IsMember({"inverse", "poly4"}));
   cli.add_flag("--json", args.json, "print one JSON object");
   try {

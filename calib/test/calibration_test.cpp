@@ -2,8 +2,6 @@
 // The twelve-target calibration end to end: the shipped capture set (data/calib/twelve-targets,
 // made by vsr-make-captures with its defaults), ranges at held-out distances rendered by the
 // same generator, and the errors bad capture sets must give.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -12,6 +10,8 @@
 #include <numbers>
 #include <sstream>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
 #include "vsrover/stereo/calibrate.h"
@@ -24,7 +24,9 @@ namespace fs = std::filesystem;
 const fs::path kShipped = fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
 
 // Range goal of the issue: 2 % at 2-5 m, 5 % at 5-10 m.
-double goal(double z) { return z <= 5.0 ? 0.02 : 0.05; }
+double goal(double z) {
+  return z <= 5.0 ? 0.02 : 0.05;
+}
 
 const RangeFit& fitOf(const CalibrationResult& r, RangeModelKind k) {
   for (const RangeFit& f : r.fits) {
@@ -52,7 +54,8 @@ TEST(ShippedSet, CalibratesWithinTheGoalsLeavingEachTargetOut) {
         << s.name << " at " << s.distance << " m, inverse model, left out";
   }
   // Targets measured with the roll taken out line up within the vertical tolerance.
-  for (const TargetMeasurement& t : r.targets) EXPECT_LT(std::abs(t.measurement.verticalOffset), 4.0) << t.name;
+  for (const TargetMeasurement& t : r.targets)
+    EXPECT_LT(std::abs(t.measurement.verticalOffset), 4.0) << t.name;
 }
 
 // Held-out distances rendered like the shipped set (same cameras, other textures crops and noise).
@@ -72,7 +75,8 @@ void checkHeldOut(const CalibrationResult& r, const RangeCorrelatorOptions& used
   RangeCorrelatorOptions o = used;
   r.calibration.apply(o, Size{640, 480});
   RangeCorrelator rc(o);
-  std::printf("\nheld-out ranges, %s:\n| true m | inverse m | err %% | poly4 m | err %% |\n", label);
+  std::printf("\nheld-out ranges, %s:\n| true m | inverse m | err %% | poly4 m | err %% |\n",
+              label);
   for (const calib::SynthTarget& t : held.targets) {
     const DisparityMeasurement m = rc.measure(view(t.left), view(t.right), t.pixel);
     ASSERT_TRUE(m.valid) << t.name << ": " << m.reason;
@@ -151,10 +155,12 @@ class BadCaptures : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           (std::string("vsr_bad_captures_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+           (std::string("vsr_bad_captures_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    for (const auto& e : fs::directory_iterator(kShipped)) fs::copy_file(e.path(), dir_ / e.path().filename());
+    for (const auto& e : fs::directory_iterator(kShipped))
+      fs::copy_file(e.path(), dir_ / e.path().filename());
     std::ifstream in(dir_ / "manifest.yaml");
     std::stringstream ss;
     ss << in.rdbuf();
@@ -185,7 +191,8 @@ TEST_F(BadCaptures, TooFewTargetsForTheModelAndAWarningUnderTwelve) {
   const auto b = manifest_.find("  - name: far");
   manifest_.erase(a, b - a);
   std::ofstream(dir_ / "manifest.yaml") << manifest_;
-  EXPECT_NE(error().find("too few targets for the poly4 model: 4 finite-range"), std::string::npos) << error();
+  EXPECT_NE(error().find("too few targets for the poly4 model: 4 finite-range"), std::string::npos)
+      << error();
   CalibrationOptions inverseOnly;
   inverseOnly.models = {RangeModelKind::kInverse};
   const CalibrationResult r = calibrate(loadCaptureSet(dir_), inverseOnly);
@@ -206,7 +213,8 @@ TEST_F(BadCaptures, DuplicateDistances) {
 }
 
 TEST_F(BadCaptures, DisparitiesThatDoNotDecreaseWithDistance) {
-  rewrite("left: t02_left.jpg\n    right: t02_right.jpg", "left: t09_left.jpg\n    right: t09_right.jpg");
+  rewrite("left: t02_left.jpg\n    right: t02_right.jpg",
+          "left: t09_left.jpg\n    right: t09_right.jpg");
   // t02's pixel now points at t09's board only if they overlap; use t09's pixel as well.
   const auto p9 = manifest_.find("pixel:", manifest_.find("name: t09"));
   const std::string pix9 = manifest_.substr(p9, manifest_.find('\n', p9) - p9);

@@ -1,18 +1,19 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The programs as a user runs them: vsr-calibrate, vsr-range and vsr-make-captures, started
 // with posix_spawn and waited for by process id; exit codes, files written, messages.
-#include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <fcntl.h>
-
 #include <cmath>
+#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <spawn.h>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/stereo/calibration.h"
 #include "vsrover/stereo/capture_set.h"
@@ -70,8 +71,9 @@ ProcessResult run(const std::string& program, const std::vector<std::string>& ar
 class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           (std::string("vsr_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        (std::string("vsr_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
   }
@@ -83,8 +85,8 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
   const fs::path cal = dir_ / "calib.yaml";
   const fs::path png = dir_ / "fig.png";
   const fs::path txt = dir_ / "report.txt";
-  const ProcessResult r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--plot", png.string(),
-                                    "--report", txt.string(), "-q"});
+  const ProcessResult r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--plot",
+                                              png.string(), "--report", txt.string(), "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("leave-one-out"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("t11"), std::string::npos);
@@ -98,14 +100,16 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
 }
 
 TEST_F(Cli, CalibrateErrorsAndUsage) {
-  ProcessResult r = run(VSR_CALIBRATE, {(dir_ / "none").string(), "-o", (dir_ / "c.yaml").string()});
+  ProcessResult r =
+      run(VSR_CALIBRATE, {(dir_ / "none").string(), "-o", (dir_ / "c.yaml").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
   r = run(VSR_CALIBRATE, {kShipped.string()});  // no -o
   EXPECT_EQ(r.status, 2);
   r = run(VSR_CALIBRATE, {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--model", "cubic"});
   EXPECT_EQ(r.status, 2);
-  r = run(VSR_CALIBRATE, {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--template", "32by32"});
+  r = run(VSR_CALIBRATE,
+          {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--template", "32by32"});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("32by32"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "c.yaml"));
@@ -115,8 +119,9 @@ TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
   std::ofstream(dir_ / "opts.yaml") << "correlator:\n  front_end: {subsample: none, dog: [4, 8]}\n"
                                        "  template: [48, 48]\nmodels: [inverse]\n";
   const fs::path cal = dir_ / "c.yaml";
-  ProcessResult r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--config",
-                                        (dir_ / "opts.yaml").string(), "--template", "40x40", "-q"});
+  ProcessResult r =
+      run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--config",
+                          (dir_ / "opts.yaml").string(), "--template", "40x40", "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   const StereoCalibration c = StereoCalibration::load(cal);
   EXPECT_EQ(c.settings.subsample, std::nullopt);
@@ -125,7 +130,8 @@ TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
   EXPECT_TRUE(c.inverse.has_value());
   EXPECT_FALSE(c.poly4.has_value());
   std::ofstream(dir_ / "bad.yaml") << "correlator:\n  max_disparty: 100\n";
-  r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--config", (dir_ / "bad.yaml").string()});
+  r = run(VSR_CALIBRATE,
+          {kShipped.string(), "-o", cal.string(), "--config", (dir_ / "bad.yaml").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("bad.yaml:2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("max_disparty"), std::string::npos) << r.err;
@@ -136,8 +142,9 @@ TEST_F(Cli, RangeWithCalibrationAsJson) {
   ASSERT_EQ(run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "-q"}).status, 0);
   const CaptureSet set = loadCaptureSet(kShipped);
   const CaptureTarget& t = set.targets[5];  // ~5 m
-  const ProcessResult r = run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
-                                std::to_string(t.pixel->y), "--calib", cal.string(), "--json"});
+  const ProcessResult r =
+      run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
+                      std::to_string(t.pixel->y), "--calib", cal.string(), "--json"});
   ASSERT_EQ(r.status, 0) << r.err << r.out;
   const nlohmann::json j = nlohmann::json::parse(r.out);
   EXPECT_TRUE(j["valid"].get<bool>());
@@ -148,8 +155,8 @@ TEST_F(Cli, RangeWithCalibrationAsJson) {
   EXPECT_EQ(j["model"], "inverse");
 
   // Other settings than the calibration's are refused; a blank point is "not valid" (3).
-  ProcessResult bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "320", "240", "--calib", cal.string(),
-                            "--subsample", "none"});
+  ProcessResult bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "320", "240", "--calib",
+                                      cal.string(), "--subsample", "none"});
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("other settings"), std::string::npos) << bad.err;
   bad = run(VSR_RANGE, {t.left.string(), t.right.string(), "60", "420", "--json"});
@@ -168,16 +175,18 @@ TEST_F(Cli, RangeWithCalibrationAsJson) {
 TEST_F(Cli, RangeTextOutputWithoutCalibration) {
   const CaptureSet set = loadCaptureSet(kShipped);
   const CaptureTarget& t = set.targets[0];
-  const ProcessResult r = run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
-                                std::to_string(t.pixel->y), "--subsample", "none", "--template", "48x48",
-                                "--dog", "4,8"});
+  const ProcessResult r =
+      run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
+                      std::to_string(t.pixel->y), "--subsample", "none", "--template", "48x48",
+                      "--dog", "4,8"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("disparity 16"), std::string::npos) << r.out;  // ~161 px at 2 m
   EXPECT_NE(r.out.find("subsample none, DoG 4/8, template 48x48"), std::string::npos) << r.out;
 }
 
 TEST_F(Cli, MakeCapturesWritesALoadableSet) {
-  const ProcessResult r = run(VSR_MAKE_CAPTURES, {(dir_ / "set").string(), "--seed", "7", "--distances", "2,4,8,inf"});
+  const ProcessResult r =
+      run(VSR_MAKE_CAPTURES, {(dir_ / "set").string(), "--seed", "7", "--distances", "2,4,8,inf"});
   ASSERT_EQ(r.status, 0) << r.err;
   const CaptureSet s = loadCaptureSet(dir_ / "set");
   ASSERT_EQ(s.targets.size(), 4U);

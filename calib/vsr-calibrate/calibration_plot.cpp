@@ -11,7 +11,8 @@
 namespace vsr::calib {
 
 void saveCalibrationPlot(const CalibrationResult& result, const std::filesystem::path& png) {
-  report::Figure fig(2, 2, "Stereo range calibration (" + result.calibration.settings.describe() + ")");
+  report::Figure fig(2, 2,
+                     "Stereo range calibration (" + result.calibration.settings.describe() + ")");
 
   // Measured targets (finite ones; the distant target appears as the d0 line).
   std::vector<double> z;
@@ -40,9 +41,8 @@ void saveCalibrationPlot(const CalibrationResult& result, const std::filesystem:
     // Curve sampled over the calibrated disparities (and the inverse model out to 1.5 x range).
     std::vector<double> cz;
     std::vector<double> cd;
-    const double lo = f.model.kind() == RangeModelKind::kInverse
-                          ? f.model.disparityAt(1.5 * zMax)
-                          : f.model.calibratedMin();
+    const double lo = f.model.kind() == RangeModelKind::kInverse ? f.model.disparityAt(1.5 * zMax)
+                                                                 : f.model.calibratedMin();
     const double hi = f.model.calibratedMax();
     for (int i = 0; i <= 200; ++i) {
       const double di = lo + (hi - lo) * i / 200.0;
@@ -77,7 +77,9 @@ void saveCalibrationPlot(const CalibrationResult& result, const std::filesystem:
   res.hline(0.0);
 
   report::Plot& roll = fig.at(1, 0);
-  roll.title("roll search on distant targets").xlabel("roll of right image [deg]").ylabel("mean score");
+  roll.title("roll search on distant targets")
+      .xlabel("roll of right image [deg]")
+      .ylabel("mean score");
   if (!result.roll.curve.empty()) {
     std::vector<double> a;
     std::vector<double> s;

@@ -9,15 +9,16 @@
 // estimating the relative camera roll on the distant targets), fits the range models with
 // Ceres, prints the report and writes the calibration file. docs/calibration.md explains the
 // capture procedure, the formats and how to read the report.
-#include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <set>
 #include <string>
 
+#include <CLI/CLI.hpp>
+
 #include "calibration_plot.h"
+
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/core/error.h"
 #include "vsrover/report/progress.h"
@@ -68,7 +69,8 @@ int run(const Args& args) {
   CalibrationOptions o;
   if (!args.config.empty()) config::read(config::loadFile(args.config), o);
   const auto given = [&](const char* flag) { return args.given.count(flag) > 0; };
-  if (given("--subsample")) o.correlator.frontEnd.subsample = config::parseSubsample(args.subsample);
+  if (given("--subsample"))
+    o.correlator.frontEnd.subsample = config::parseSubsample(args.subsample);
   if (given("--template")) o.correlator.templateSize = config::parseSize(args.templ);
   if (given("--dog")) o.correlator.frontEnd.dog = config::parseDog(args.dog);
   if (given("--max-disparity")) o.correlator.maxDisparity = args.maxDisparity;
@@ -107,7 +109,8 @@ int run(const Args& args) {
   result.calibration.save(args.output);
   const std::string text = result.fullReport();
   std::fputs(text.c_str(), stdout);
-  for (const std::string& w : result.warnings) std::fprintf(stderr, "vsr-calibrate: warning: %s\n", w.c_str());
+  for (const std::string& w : result.warnings)
+    std::fprintf(stderr, "vsr-calibrate: warning: %s\n", w.c_str());
   if (!args.reportFile.empty()) {
     std::ofstream f(args.reportFile);
     f << text;
@@ -126,12 +129,15 @@ int main(int argc, char** argv) {
   vsr::Args args;
   CLI::App cli{"Stereo range calibration from a twelve-target capture set (vsrover)"};
   cli.add_option("CAPTURE_DIR", args.captures,
-                 "capture set folder (manifest.yaml / manifest.csv) or manifest file")->required();
+                 "capture set folder (manifest.yaml / manifest.csv) or manifest file")
+      ->required();
   cli.add_option("-o,--output", args.output, "calibration file to write (YAML)")->required();
   cli.add_option("--model", args.model, "inverse, poly4 or both")
-      ->check(CLI::IsMember({"inverse", "poly4", "both"}))->capture_default_str();
+      ->check(CLI::IsMember({"inverse", "poly4", "both"}))
+      ->capture_default_str();
   cli.add_option("--preferred", args.preferred, "model used for ranging when both are fitted")
-      ->check(CLI::IsMember({"inverse", "poly4"}))->capture_default_str();
+      ->check(CLI::IsMember({"inverse", "poly4"}))
+      ->capture_default_str();
   cli.add_option("--plot", args.plot, "write the Figure-4-like calibration plot (PNG)");
   cli.add_option("--report", args.reportFile, "also write the text report to this file");
   cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
@@ -144,12 +150,16 @@ int main(int argc, char** argv) {
   cli.add_option("--min-disparity", args.minDisparity, "smallest disparity searched, full-res px")
       ->capture_default_str();
   cli.add_option("--vertical-tolerance", args.verticalTolerance,
-                 "largest vertical misalignment searched, full-res rows")->capture_default_str();
+                 "largest vertical misalignment searched, full-res rows")
+      ->capture_default_str();
   cli.add_option("--loss", args.loss, "robust loss: none, huber or cauchy")
-      ->check(CLI::IsMember({"none", "huber", "cauchy"}))->capture_default_str();
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}))
+      ->capture_default_str();
   cli.add_option("--loss-scale", args.lossScale,
-                 "loss scale (0: 0.5 px for inverse, 0.02 for poly4)")->capture_default_str();
-  cli.add_option("--roll", args.roll, "auto (estimate on distant targets) or a fixed roll in degrees")
+                 "loss scale (0: 0.5 px for inverse, 0.02 for poly4)")
+      ->capture_default_str();
+  cli.add_option("--roll", args.roll,
+                 "auto (estimate on distant targets) or a fixed roll in degrees")
       ->capture_default_str();
   cli.add_option("--roll-range", args.rollRange, "roll search range +-DEG")->capture_default_str();
   cli.add_option("--config", args.config,
@@ -161,7 +171,8 @@ int main(int argc, char** argv) {
     return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
   }
   for (const CLI::Option* opt : cli.get_options()) {
-    if (opt->count() > 0 && !opt->get_lnames().empty()) args.given.insert("--" + opt->get_lnames().front());
+    if (opt->count() > 0 && !opt->get_lnames().empty())
+      args.given.insert("--" + opt->get_lnames().front());
   }
   return vsr::app::runMain("vsr-calibrate", [&] { return vsr::run(args); });
 }

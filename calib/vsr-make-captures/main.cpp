@@ -6,13 +6,13 @@
 // pairs of real-texture boards at known distances, by the pinhole stereo relation, with noise,
 // a small relative roll and one distant target) and its manifest.yaml into DIR. The simulator's
 // `vsr-sim capture-calibration` will replace it. docs/calibration.md describes the format.
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <sstream>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "vsrover/core/error.h"
 #include "vsrover_app/cli.h"
@@ -63,12 +63,15 @@ int main(int argc, char** argv) {
   cli.add_option("--roll", o.camera.rollDeg, "relative roll of the right camera, degrees")
       ->capture_default_str();
   cli.add_option("--distant-disparity", o.camera.distantDisparityPx,
-                 "disparity at infinity d0, pixels")->capture_default_str();
+                 "disparity at infinity d0, pixels")
+      ->capture_default_str();
   cli.add_option("--vertical-offset", o.camera.verticalOffsetPx,
-                 "vertical misalignment of the right image, rows")->capture_default_str();
+                 "vertical misalignment of the right image, rows")
+      ->capture_default_str();
   cli.add_option("--noise", o.noiseSigma, "sensor noise sigma, grey levels")->capture_default_str();
   cli.add_option("--distance-noise", o.distanceNoise,
-                 "relative error of the written distances (sigma)")->capture_default_str();
+                 "relative error of the written distances (sigma)")
+      ->capture_default_str();
   cli.add_option("--distances", distances, "comma-separated metres, inf for a distant target");
   cli.add_option("--description", description, "manifest description");
   cli.add_flag("--png", jpg, "write PNG images (larger, no JPEG artefacts) instead of JPEG");
@@ -83,10 +86,10 @@ int main(int argc, char** argv) {
     if (jpg) o.imageExtension = ".png";
     o.writePixels = !regions;
     const vsr::CaptureSet set = vsr::calib::writeCaptureSet(dir, o, description);
-    std::printf("wrote %zu targets to %s (f = %.2f px, f*B = %.2f px*m, d0 = %.2f px, roll %.2f deg)\n",
-                set.targets.size(), set.manifest.string().c_str(), o.camera.focalPx(),
-                o.camera.focalPx() * o.camera.baselineM, o.camera.distantDisparityPx,
-                o.camera.rollDeg);
+    std::printf(
+        "wrote %zu targets to %s (f = %.2f px, f*B = %.2f px*m, d0 = %.2f px, roll %.2f deg)\n",
+        set.targets.size(), set.manifest.string().c_str(), o.camera.focalPx(),
+        o.camera.focalPx() * o.camera.baselineM, o.camera.distantDisparityPx, o.camera.rollDeg);
     return vsr::app::kExitOk;
   });
 }

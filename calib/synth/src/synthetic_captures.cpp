@@ -80,7 +80,8 @@ cv::Mat hazeBackground(Size size) {
   cv::Mat bg(size.height, size.width, CV_32F);
   for (int y = 0; y < size.height; ++y) {
     for (int x = 0; x < size.width; ++x) {
-      bg.at<float>(y, x) = static_cast<float>(70.0 + 60.0 * y / size.height + 8.0 * std::sin(x / 90.0));
+      bg.at<float>(y, x) =
+          static_cast<float>(70.0 + 60.0 * y / size.height + 8.0 * std::sin(x / 90.0));
     }
   }
   return bg;
@@ -93,14 +94,17 @@ double SynthCamera::focalPx() const {
 }
 
 double SynthCamera::disparityAt(double rangeM) const {
-  return std::isinf(rangeM) ? distantDisparityPx : focalPx() * baselineM / rangeM + distantDisparityPx;
+  return std::isinf(rangeM) ? distantDisparityPx
+                            : focalPx() * baselineM / rangeM + distantDisparityPx;
 }
 
 void SynthCamera::validate() const {
   const auto bad = [](const std::string& m) { throw InvalidArgument("synthetic camera: " + m); };
-  if (imageSize.width < 64 || imageSize.height < 64) bad("imageSize " + toString(imageSize) + " is below 64x64");
+  if (imageSize.width < 64 || imageSize.height < 64)
+    bad("imageSize " + toString(imageSize) + " is below 64x64");
   if (!(hfovDeg > 1.0 && hfovDeg < 170.0)) bad("hfovDeg " + num(hfovDeg) + " must be in (1, 170)");
-  if (!(baselineM > 0.0 && baselineM < 10.0)) bad("baselineM " + num(baselineM) + " must be in (0, 10)");
+  if (!(baselineM > 0.0 && baselineM < 10.0))
+    bad("baselineM " + num(baselineM) + " must be in (0, 10)");
   if (!(std::abs(rollDeg) <= 10.0)) bad("rollDeg " + num(rollDeg) + " must be in [-10, 10]");
   if (!(std::abs(distantDisparityPx) <= 50.0)) bad("distantDisparityPx must be in [-50, 50]");
   if (!(std::abs(verticalOffsetPx) <= 20.0)) bad("verticalOffsetPx must be in [-20, 20]");
@@ -122,9 +126,11 @@ void SynthOptions::validate() const {
       boardPx.height >= camera.imageSize.height) {
     bad("boardPx " + toString(boardPx) + " must be at least 16x16 and smaller than the image");
   }
-  if (!(noiseSigma >= 0.0 && noiseSigma <= 50.0)) bad("noiseSigma " + num(noiseSigma) + " must be in [0, 50]");
+  if (!(noiseSigma >= 0.0 && noiseSigma <= 50.0))
+    bad("noiseSigma " + num(noiseSigma) + " must be in [0, 50]");
   if (!(distanceNoise >= 0.0 && distanceNoise <= 0.2)) bad("distanceNoise must be in [0, 0.2]");
-  if (imageExtension != ".png" && imageExtension != ".jpg") bad("imageExtension must be .png or .jpg");
+  if (imageExtension != ".png" && imageExtension != ".jpg")
+    bad("imageExtension must be .png or .jpg");
   if (jpegQuality < 1 || jpegQuality > 100) bad("jpegQuality must be in 1..100");
 }
 
@@ -216,7 +222,8 @@ CaptureSet writeCaptureSet(const fs::path& dir, const SynthOptions& options,
   set.manifest = dir / "manifest.yaml";
   set.description = description;
   set.imageSize = options.camera.imageSize;
-  set.camera = CaptureCamera{options.camera.baselineM, options.camera.hfovDeg, options.camera.vfovDeg};
+  set.camera =
+      CaptureCamera{options.camera.baselineM, options.camera.hfovDeg, options.camera.vfovDeg};
   const std::vector<int> params =
       options.imageExtension == ".jpg"
           ? std::vector<int>{cv::IMWRITE_JPEG_QUALITY, options.jpegQuality}
@@ -227,8 +234,10 @@ CaptureSet writeCaptureSet(const fs::path& dir, const SynthOptions& options,
     c.left = dir / (t.name + "_left" + options.imageExtension);
     c.right = dir / (t.name + "_right" + options.imageExtension);
     for (const auto& [path, img] : {std::pair{c.left, &t.left}, std::pair{c.right, &t.right}}) {
-      const cv::Mat m(img->height(), img->width(), CV_8UC1, const_cast<std::uint8_t*>(img->data()));  // NOLINT
-      if (!cv::imwrite(path.string(), m, params)) throw IoError("cannot write '" + path.string() + "'");
+      const cv::Mat m(img->height(), img->width(), CV_8UC1,
+                      const_cast<std::uint8_t*>(img->data()));  // NOLINT
+      if (!cv::imwrite(path.string(), m, params))
+        throw IoError("cannot write '" + path.string() + "'");
     }
     if (options.writePixels) {
       c.pixel = t.pixel;
@@ -251,8 +260,8 @@ fs::path findDataFile(const std::string& name) {
   roots.emplace_back("/");
   std::string tried;
   for (const fs::path& root : roots) {
-    for (const char* sub : {"usr/lib/python3/dist-packages/skimage/data",
-                            "usr/share/doc/opencv-doc/examples/data"}) {
+    for (const char* sub :
+         {"usr/lib/python3/dist-packages/skimage/data", "usr/share/doc/opencv-doc/examples/data"}) {
       const fs::path candidate = root / sub / name;
       std::error_code ec;
       if (fs::is_regular_file(candidate, ec)) return candidate;
@@ -261,7 +270,8 @@ fs::path findDataFile(const std::string& name) {
   }
   throw IoError("data file '" + name +
                 "' not found (it comes from the python3-skimage / opencv-doc packages; "
-                "scripts/setup.sh unpacks them, or set VSR_DEBIAN_DATA_DIR). Searched:" + tried);
+                "scripts/setup.sh unpacks them, or set VSR_DEBIAN_DATA_DIR). Searched:" +
+                tried);
 }
 
 }  // namespace vsr::calib

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/stereo/calibrate.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
 #include <sstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "vsrover/core/error.h"
 #include "vsrover/stereo/image_file.h"
@@ -26,7 +26,9 @@ std::string fixed(double v, int decimals, bool showSign = false) {
   return buf;
 }
 
-std::string distText(double z) { return std::isinf(z) ? std::string("inf") : fixed(z, 3); }
+std::string distText(double z) {
+  return std::isinf(z) ? std::string("inf") : fixed(z, 3);
+}
 
 }  // namespace
 
@@ -61,15 +63,16 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
   // Too few targets for any requested model: say so before reading images.
   const auto nTargets = static_cast<int>(set.targets.size());
   int finite = 0;
-  for (const CaptureTarget& t : set.targets) finite += t.distance < options.fit.distantRange ? 1 : 0;
+  for (const CaptureTarget& t : set.targets)
+    finite += t.distance < options.fit.distantRange ? 1 : 0;
   for (RangeModelKind k : options.models) {
     const int have = k == RangeModelKind::kInverse ? nTargets : finite;
     if (have < minimumTargets(k)) {
-      throw InvalidArgument("too few targets for the " + rangeModelName(k) + " model: " +
-                            std::to_string(have) +
-                            (k == RangeModelKind::kPoly4 ? " finite-range" : "") +
-                            " targets in '" + set.manifest.string() + "', at least " +
-                            std::to_string(minimumTargets(k)) + " are needed (12 is the normal case)");
+      throw InvalidArgument(
+          "too few targets for the " + rangeModelName(k) + " model: " + std::to_string(have) +
+          (k == RangeModelKind::kPoly4 ? " finite-range" : "") + " targets in '" +
+          set.manifest.string() + "', at least " + std::to_string(minimumTargets(k)) +
+          " are needed (12 is the normal case)");
     }
   }
   if (nTargets < options.recommendedTargets) {
@@ -123,8 +126,8 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
   std::vector<DistantView> distant;
   for (std::size_t i = 0; i < set.targets.size(); ++i) {
     if (set.targets[i].distance >= options.fit.distantRange) {
-      distant.push_back(DistantView{set.targets[i].name, view(pairs[i].left), view(pairs[i].right),
-                                    points[i]});
+      distant.push_back(
+          DistantView{set.targets[i].name, view(pairs[i].left), view(pairs[i].right), points[i]});
     }
   }
   if (!options.roll.estimate) {
@@ -163,7 +166,8 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
   }
   checkSamples(samples, options.fit);
 
-  for (RangeModelKind k : options.models) result.fits.push_back(fitRangeModel(k, samples, options.fit));
+  for (RangeModelKind k : options.models)
+    result.fits.push_back(fitRangeModel(k, samples, options.fit));
 
   StereoCalibration& cal = result.calibration;
   cal.settings = CalibrationSettings::of(co, set.imageSize);
@@ -192,8 +196,8 @@ std::string CalibrationResult::fullReport() const {
   o << "Settings: " << calibration.settings.describe() << "\n";
   o << roll.briefReport() << "\n\n";
   char line[512];
-  std::snprintf(line, sizeof line, "%-10s %9s %11s %7s %7s", "target", "dist_m", "disp_px",
-                "score", "margin");
+  std::snprintf(line, sizeof line, "%-10s %9s %11s %7s %7s", "target", "dist_m", "disp_px", "score",
+                "margin");
   o << line;
   for (const RangeFit& f : fits) {
     const std::string n = rangeModelName(f.model.kind());

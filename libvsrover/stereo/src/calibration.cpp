@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/stereo/calibration.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <fstream>
 #include <sstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/config/yaml.h"
@@ -13,7 +13,9 @@
 namespace vsr {
 namespace {
 
-std::string subsampleText(const std::optional<Size>& s) { return s ? toString(*s) : "none"; }
+std::string subsampleText(const std::optional<Size>& s) {
+  return s ? toString(*s) : "none";
+}
 
 void emitSize(YAML::Emitter& out, Size s) {
   out << YAML::Flow << YAML::BeginSeq << s.width << s.height << YAML::EndSeq;
@@ -21,7 +23,8 @@ void emitSize(YAML::Emitter& out, Size s) {
 
 Size readSize(const config::Node& n) {
   const std::vector<int> v = n.as<std::vector<int>>();
-  if (v.size() != 2 || v[0] <= 0 || v[1] <= 0) n.fail("must be [width, height] with positive values");
+  if (v.size() != 2 || v[0] <= 0 || v[1] <= 0)
+    n.fail("must be [width, height] with positive values");
   return Size{v[0], v[1]};
 }
 
@@ -41,9 +44,9 @@ void emitModel(YAML::Emitter& out, const RangeModel& m) {
   out << YAML::Key << "calibrated_disparity_px" << YAML::Value << YAML::Flow << YAML::BeginSeq
       << m.calibratedMin() << m.calibratedMax() << YAML::EndSeq;
   if (m.kind() == RangeModelKind::kPoly4) {
-    out << YAML::Key << "normalisation" << YAML::Value << YAML::Flow << YAML::BeginMap
-        << YAML::Key << "centre" << YAML::Value << m.centre() << YAML::Key << "scale"
-        << YAML::Value << m.scale() << YAML::EndMap;
+    out << YAML::Key << "normalisation" << YAML::Value << YAML::Flow << YAML::BeginMap << YAML::Key
+        << "centre" << YAML::Value << m.centre() << YAML::Key << "scale" << YAML::Value << m.scale()
+        << YAML::EndMap;
   }
   out << YAML::Key << "extrapolation_margin" << YAML::Value << m.extrapolationMargin();
   out << YAML::Key << "formula" << YAML::Value << m.formula();
@@ -55,10 +58,12 @@ RangeModel readModel(const config::Node& n, RangeModelKind kind) {
                "normalisation", "extrapolation_margin", "formula"});
   const std::vector<double> params = n.child("params").as<std::vector<double>>();
   const std::vector<config::Node> rows = n.child("covariance").elements();
-  Eigen::MatrixXd cov(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows.size()));
+  Eigen::MatrixXd cov(static_cast<Eigen::Index>(rows.size()),
+                      static_cast<Eigen::Index>(rows.size()));
   for (std::size_t r = 0; r < rows.size(); ++r) {
     const std::vector<double> row = rows[r].as<std::vector<double>>();
-    if (row.size() != rows.size()) rows[r].fail("must have " + std::to_string(rows.size()) + " values");
+    if (row.size() != rows.size())
+      rows[r].fail("must have " + std::to_string(rows.size()) + " values");
     for (std::size_t c = 0; c < row.size(); ++c) {
       cov(static_cast<Eigen::Index>(r), static_cast<Eigen::Index>(c)) = row[c];
     }
@@ -254,7 +259,8 @@ StereoCalibration StereoCalibration::parse(const std::string& text, const std::s
   }
   const config::Node models = root.child("models");
   models.allowOnly({"inverse", "poly4"});
-  if (models.has("inverse")) cal.inverse = readModel(models.child("inverse"), RangeModelKind::kInverse);
+  if (models.has("inverse"))
+    cal.inverse = readModel(models.child("inverse"), RangeModelKind::kInverse);
   if (models.has("poly4")) cal.poly4 = readModel(models.child("poly4"), RangeModelKind::kPoly4);
   if (!cal.inverse && !cal.poly4) models.fail("holds no model (inverse or poly4)");
   if ((cal.preferred == RangeModelKind::kInverse && !cal.inverse) ||

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/stereo/capture_set.h"
 
-#include <yaml-cpp/yaml.h>
-
 #include <cmath>
 #include <fstream>
 #include <limits>
 #include <set>
 #include <sstream>
+
+#include <yaml-cpp/yaml.h>
 
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
@@ -27,7 +27,8 @@ std::string num(double v) {
 double readDistance(const config::Node& n) {
   if (n.yaml().IsScalar()) {
     const std::string s = n.yaml().Scalar();
-    if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "inf" || s == "+.inf" || s == "infinity") {
+    if (s == ".inf" || s == ".Inf" || s == ".INF" || s == "inf" || s == "+.inf" ||
+        s == "infinity") {
       return std::numeric_limits<double>::infinity();
     }
   }
@@ -59,7 +60,8 @@ CaptureSet loadYaml(const fs::path& file) {
   root.allowOnly({"format", "description", "image_size", "camera", "targets"});
   const std::string format = root.child("format").as<std::string>();
   if (format != kCaptureFormat) {
-    root.child("format").fail("must be '" + std::string(kCaptureFormat) + "', got '" + format + "'");
+    root.child("format").fail("must be '" + std::string(kCaptureFormat) + "', got '" + format +
+                              "'");
   }
   CaptureSet set;
   set.manifest = file;
@@ -143,7 +145,8 @@ double csvNumber(const std::string& text, const std::string& where, const std::s
                       (distance ? " (or inf)" : "") + ", got '" + text + "'");
   }
   if (distance && v <= 0.0) {
-    throw ConfigError(where + ": field 'distance_m' must be a positive distance, got '" + text + "'");
+    throw ConfigError(where + ": field 'distance_m' must be a positive distance, got '" + text +
+                      "'");
   }
   return v;
 }
@@ -186,7 +189,8 @@ CaptureSet loadCsv(const fs::path& file) {
     }
     t.left = dir / cells[1];
     t.right = dir / cells[2];
-    t.pixel = Point2d{csvNumber(cells[3], where, "x", false), csvNumber(cells[4], where, "y", false)};
+    t.pixel =
+        Point2d{csvNumber(cells[3], where, "x", false), csvNumber(cells[4], where, "y", false)};
     t.distance = csvNumber(cells[5], where, "distance_m", true);
     set.targets.push_back(t);
   }

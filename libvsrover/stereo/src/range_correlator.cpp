@@ -46,13 +46,12 @@ void RangeCorrelatorOptions::validate() const {
           "templateSize " + toString(templateSize) + " is outside " +
               std::to_string(SignTemplate::kMinSide) + ".." +
               std::to_string(SignTemplate::kMaxSide) + " per side");
-  require(std::isfinite(minDisparity) && std::isfinite(maxDisparity) &&
-              maxDisparity > minDisparity,
+  require(std::isfinite(minDisparity) && std::isfinite(maxDisparity) && maxDisparity > minDisparity,
           "disparity range [" + num(minDisparity) + ", " + num(maxDisparity) +
               "] must be finite with maxDisparity > minDisparity");
-  require(std::isfinite(verticalTolerance) && verticalTolerance >= 0.0 &&
-              verticalTolerance <= 256.0,
-          "verticalTolerance " + num(verticalTolerance) + " must be in [0, 256] rows");
+  require(
+      std::isfinite(verticalTolerance) && verticalTolerance >= 0.0 && verticalTolerance <= 256.0,
+      "verticalTolerance " + num(verticalTolerance) + " must be in [0, 256] rows");
   require(std::isfinite(minScore) && minScore >= 0.5 && minScore <= 1.0,
           "minScore " + num(minScore) + " must be in [0.5, 1]");
   require(std::isfinite(minMargin) && minMargin >= 0.0 && minMargin <= 0.5,
@@ -84,8 +83,8 @@ void RangeCorrelator::setImages(const GrayView& left, const GrayView& right) {
     throw InvalidArgument("range correlator: a stereo image is empty");
   }
   if (left.size() != right.size()) {
-    throw SizeError("range correlator: left image " + toString(left.size()) +
-                    " and right image " + toString(right.size()) + " differ in size");
+    throw SizeError("range correlator: left image " + toString(left.size()) + " and right image " +
+                    toString(right.size()) + " differ in size");
   }
   frontEnd_.process(left, leftSigns_);
   if (options_.rollDeg != 0.0) {
@@ -121,8 +120,8 @@ DisparityMeasurement RangeCorrelator::measure(Point2d leftPixel) {
   if (!Rect{0, 0, leftSigns_.width(), leftSigns_.height()}.contains(r)) {
     out.left = leftSigns_.toSource(Point2d{static_cast<double>(ax), static_cast<double>(ay)});
     out.reason = "a " + toString(t) + " template at (" + num(leftPixel.x) + ", " +
-                 num(leftPixel.y) + ") crosses the border of the " +
-                 toString(leftSigns_.size()) + " working image";
+                 num(leftPixel.y) + ") crosses the border of the " + toString(leftSigns_.size()) +
+                 " working image";
     return out;
   }
   const SignTemplate templ = SignTemplate::cut(leftSigns_, ax, ay, t);
@@ -172,8 +171,8 @@ DisparityMeasurement RangeCorrelator::measure(const SignTemplate& templ, Point2d
     out.reason = "best score " + num(out.score) + " is below the minimum " + num(options_.minScore);
   } else if (out.margin < options_.minMargin) {
     out.status = DisparityStatus::kAmbiguous;
-    out.reason = "second peak at disparity " +
-                 num((anchor.x - (m.second ? m.second->x : 0)) * sx) + " px scores " +
+    out.reason = "second peak at disparity " + num((anchor.x - (m.second ? m.second->x : 0)) * sx) +
+                 " px scores " +
                  num(m.second ? static_cast<double>(m.second->score) / m.maxScore : 0.0) +
                  ": margin " + num(out.margin) + " is below the minimum " + num(options_.minMargin);
   } else if (atLimit) {
@@ -188,12 +187,13 @@ DisparityMeasurement RangeCorrelator::measure(const SignTemplate& templ, Point2d
 }
 
 std::optional<Point2d> RangeCorrelator::mostTexturedPoint(const Rect& region, int step) const {
-  if (!hasImages()) throw InvalidArgument("range correlator: mostTexturedPoint() before setImages()");
+  if (!hasImages())
+    throw InvalidArgument("range correlator: mostTexturedPoint() before setImages()");
   if (step < 1) throw InvalidArgument("mostTexturedPoint: step " + std::to_string(step) + " < 1");
-  const Point2d a = leftSigns_.fromSource(Point2d{static_cast<double>(region.x),
-                                                  static_cast<double>(region.y)});
-  const Point2d b = leftSigns_.fromSource(Point2d{static_cast<double>(region.right() - 1),
-                                                  static_cast<double>(region.bottom() - 1)});
+  const Point2d a =
+      leftSigns_.fromSource(Point2d{static_cast<double>(region.x), static_cast<double>(region.y)});
+  const Point2d b = leftSigns_.fromSource(
+      Point2d{static_cast<double>(region.right() - 1), static_cast<double>(region.bottom() - 1)});
   const Size t = options_.templateSize;
   const Rect valid{t.width / 2, t.height / 2, leftSigns_.width() - t.width + 1,
                    leftSigns_.height() - t.height + 1};

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/stereo/range_fit.h"
 
-#include <ceres/ceres.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +10,7 @@
 #include <string>
 
 #include <Eigen/Dense>
+#include <ceres/ceres.h>
 
 #include "vsrover/core/error.h"
 
@@ -26,7 +25,9 @@ std::string num(double v) {
   return buf;
 }
 
-std::string dist(double z) { return std::isinf(z) ? std::string("infinity") : num(z) + " m"; }
+std::string dist(double z) {
+  return std::isinf(z) ? std::string("infinity") : num(z) + " m";
+}
 
 struct InverseResidual {
   double d;
@@ -68,7 +69,7 @@ struct SlopePenalty {
 // The samples a model uses, with the quantities its residuals need.
 struct Prepared {
   std::vector<double> d;
-  std::vector<double> z;  // inf allowed for inverse
+  std::vector<double> z;           // inf allowed for inverse
   std::vector<std::size_t> index;  // into the sorted sample list
 };
 
@@ -119,14 +120,13 @@ Solution solve(RangeModelKind kind, const Prepared& p, double centre, double sca
     const auto ii = static_cast<std::size_t>(i);
     if (inverse) {
       const double invZ = std::isinf(p.z[ii]) ? 0.0 : 1.0 / p.z[ii];
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<InverseResidual, 1, 2>(new InverseResidual{p.d[ii], invZ}),
-          loss, s.params.data());
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<InverseResidual, 1, 2>(
+                                   new InverseResidual{p.d[ii], invZ}),
+                               loss, s.params.data());
     } else {
-      problem.AddResidualBlock(
-          new ceres::AutoDiffCostFunction<Poly4Residual, 1, 5>(
-              new Poly4Residual{(p.d[ii] - centre) / scale, p.z[ii]}),
-          loss, s.params.data());
+      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Poly4Residual, 1, 5>(
+                                   new Poly4Residual{(p.d[ii] - centre) / scale, p.z[ii]}),
+                               loss, s.params.data());
     }
   }
   if (!inverse && o.constrainMonotonic) {
@@ -135,9 +135,9 @@ Solution solve(RangeModelKind kind, const Prepared& p, double centre, double sca
     const double lim = 1.0;
     for (int k = 0; k <= kPoints; ++k) {
       const double t = -lim + 2.0 * lim * k / kPoints;
-      problem.AddResidualBlock(new ceres::AutoDiffCostFunction<SlopePenalty, 1, 5>(
-                                   new SlopePenalty{t, 100.0, 1e-3}),
-                               nullptr, s.params.data());
+      problem.AddResidualBlock(
+          new ceres::AutoDiffCostFunction<SlopePenalty, 1, 5>(new SlopePenalty{t, 100.0, 1e-3}),
+          nullptr, s.params.data());
     }
   }
   ceres::Solver::Options so;
@@ -212,7 +212,9 @@ void RangeFitOptions::validate() const {
   }
 }
 
-int minimumTargets(RangeModelKind kind) { return kind == RangeModelKind::kInverse ? 3 : 6; }
+int minimumTargets(RangeModelKind kind) {
+  return kind == RangeModelKind::kInverse ? 3 : 6;
+}
 
 void checkSamples(const std::vector<RangeSample>& samples, const RangeFitOptions& options) {
   options.validate();
@@ -231,12 +233,14 @@ void checkSamples(const std::vector<RangeSample>& samples, const RangeFitOptions
     }
   }
   std::vector<RangeSample> sorted = samples;
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const RangeSample& a, const RangeSample& b) { return a.distance < b.distance; });
+  std::stable_sort(sorted.begin(), sorted.end(), [](const RangeSample& a, const RangeSample& b) {
+    return a.distance < b.distance;
+  });
   for (std::size_t i = 1; i < sorted.size(); ++i) {
     const RangeSample& a = sorted[i - 1];
     const RangeSample& b = sorted[i];
-    const bool bothDistant = a.distance >= options.distantRange && b.distance >= options.distantRange;
+    const bool bothDistant =
+        a.distance >= options.distantRange && b.distance >= options.distantRange;
     const bool same = a.distance == b.distance ||
                       (std::isfinite(b.distance) &&
                        std::abs(a.distance - b.distance) <= 1e-9 * std::abs(b.distance));
@@ -248,8 +252,8 @@ void checkSamples(const std::vector<RangeSample>& samples, const RangeFitOptions
     if (!bothDistant && !(b.disparity < a.disparity)) {
       throw InvalidArgument("disparity does not decrease with distance: target '" + b.name +
                             "' at " + dist(b.distance) + " has disparity " + num(b.disparity) +
-                            " px, target '" + a.name + "' nearer at " + dist(a.distance) +
-                            " has " + num(a.disparity) +
+                            " px, target '" + a.name + "' nearer at " + dist(a.distance) + " has " +
+                            num(a.disparity) +
                             " px (a wrong distance, a swapped image pair or a false match)");
     }
   }
@@ -261,8 +265,9 @@ RangeFit fitRangeModel(RangeModelKind kind, const std::vector<RangeSample>& samp
   const bool inverse = kind == RangeModelKind::kInverse;
   const std::string name = rangeModelName(kind);
   std::vector<RangeSample> sorted = samples;
-  std::stable_sort(sorted.begin(), sorted.end(),
-                   [](const RangeSample& a, const RangeSample& b) { return a.distance < b.distance; });
+  std::stable_sort(sorted.begin(), sorted.end(), [](const RangeSample& a, const RangeSample& b) {
+    return a.distance < b.distance;
+  });
   Prepared p;
   int finite = 0;
   for (std::size_t i = 0; i < sorted.size(); ++i) {
@@ -275,12 +280,12 @@ RangeFit fitRangeModel(RangeModelKind kind, const std::vector<RangeSample>& samp
   }
   const int need = minimumTargets(kind);
   if (static_cast<int>(p.d.size()) < need || (inverse && finite < 1)) {
-    throw InvalidArgument("too few targets for the " + name + " model: " +
-                          std::to_string(p.d.size()) +
-                          (inverse ? " targets" : " finite-range targets (distant ones do not count)") +
-                          ", at least " + std::to_string(need) +
-                          (inverse ? " (with at least one at a finite range)" : "") +
-                          " are needed (12 is the normal case)");
+    throw InvalidArgument(
+        "too few targets for the " + name + " model: " + std::to_string(p.d.size()) +
+        (inverse ? " targets" : " finite-range targets (distant ones do not count)") +
+        ", at least " + std::to_string(need) +
+        (inverse ? " (with at least one at a finite range)" : "") +
+        " are needed (12 is the normal case)");
   }
   const auto [dLo, dHi] = std::minmax_element(p.d.begin(), p.d.end());
   const double centre = inverse ? 0.0 : 0.5 * (*dLo + *dHi);
@@ -296,8 +301,8 @@ RangeFit fitRangeModel(RangeModelKind kind, const std::vector<RangeSample>& samp
   for (int i = 0; i < n; ++i) {
     const auto ii = static_cast<std::size_t>(i);
     if (inverse) {
-      const double r = p.d[ii] - (sol.params[0] * (std::isinf(p.z[ii]) ? 0.0 : 1.0 / p.z[ii]) +
-                                  sol.params[1]);
+      const double r =
+          p.d[ii] - (sol.params[0] * (std::isinf(p.z[ii]) ? 0.0 : 1.0 / p.z[ii]) + sol.params[1]);
       ssr += r * r;
       ssd += r * r;
     } else {
@@ -322,7 +327,8 @@ RangeFit fitRangeModel(RangeModelKind kind, const std::vector<RangeSample>& samp
   if (inverse) {
     double minFinite = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < p.d.size(); ++i) {
-      if (!std::isinf(p.z[i]) && p.z[i] < options.distantRange) minFinite = std::min(minFinite, p.d[i]);
+      if (!std::isinf(p.z[i]) && p.z[i] < options.distantRange)
+        minFinite = std::min(minFinite, p.d[i]);
     }
     if (!(sol.params[0] > 0.0) || !(sol.params[1] < minFinite)) {
       throw InvalidArgument("inverse range fit is not monotonic over the calibrated range: a = " +

@@ -43,10 +43,9 @@ std::string rangeStatusName(RangeStatus s) {
   return "unknown";
 }
 
-RangeModel::RangeModel(RangeModelKind kind, std::vector<double> params,
-                       Eigen::MatrixXd covariance, double disparitySigma, double calibratedMin,
-                       double calibratedMax, double centre, double scale,
-                       double extrapolationMargin)
+RangeModel::RangeModel(RangeModelKind kind, std::vector<double> params, Eigen::MatrixXd covariance,
+                       double disparitySigma, double calibratedMin, double calibratedMax,
+                       double centre, double scale, double extrapolationMargin)
     : kind_(kind),
       params_(std::move(params)),
       covariance_(std::move(covariance)),
@@ -67,8 +66,8 @@ RangeModel::RangeModel(RangeModelKind kind, std::vector<double> params,
   }
   if (covariance_.rows() != static_cast<Eigen::Index>(n) ||
       covariance_.cols() != static_cast<Eigen::Index>(n) || !covariance_.allFinite()) {
-    throw InvalidArgument(name + " range model: covariance must be a finite " +
-                          std::to_string(n) + "x" + std::to_string(n) + " matrix");
+    throw InvalidArgument(name + " range model: covariance must be a finite " + std::to_string(n) +
+                          "x" + std::to_string(n) + " matrix");
   }
   if (!std::isfinite(disparitySigma_) || disparitySigma_ < 0.0) {
     throw InvalidArgument(name + " range model: disparity sigma " + num(disparitySigma_) +
@@ -82,10 +81,10 @@ RangeModel::RangeModel(RangeModelKind kind, std::vector<double> params,
     throw InvalidArgument(name + " range model: extrapolation margin " + num(margin_) +
                           " must be in [0, 10] (fraction of the calibrated span)");
   }
-  if (kind_ == RangeModelKind::kPoly4 && (!std::isfinite(scale_) || scale_ <= 0.0 ||
-                                          !std::isfinite(centre_))) {
-    throw InvalidArgument("poly4 range model: normalisation centre " + num(centre_) +
-                          " / scale " + num(scale_) + " must be finite with scale > 0");
+  if (kind_ == RangeModelKind::kPoly4 &&
+      (!std::isfinite(scale_) || scale_ <= 0.0 || !std::isfinite(centre_))) {
+    throw InvalidArgument("poly4 range model: normalisation centre " + num(centre_) + " / scale " +
+                          num(scale_) + " must be finite with scale > 0");
   }
   if (kind_ == RangeModelKind::kInverse) {
     if (params_[0] <= 0.0) {
@@ -119,7 +118,9 @@ double RangeModel::acceptedMin() const {
   return kind_ == RangeModelKind::kInverse ? std::max(lo, params_[1]) : lo;
 }
 
-double RangeModel::acceptedMax() const { return dMax_ + margin_ * (dMax_ - dMin_); }
+double RangeModel::acceptedMax() const {
+  return dMax_ + margin_ * (dMax_ - dMin_);
+}
 
 double RangeModel::rangeAt(double d) const {
   if (empty()) return kNaN;
@@ -188,8 +189,8 @@ RangeEstimate RangeModel::estimate(double d) const {
   }
   if (kind_ == RangeModelKind::kInverse && d <= params_[1]) {
     e.status = RangeStatus::kBeyondInfinity;
-    e.reason = "disparity " + num(d) + " px is not above the disparity at infinity d0 = " +
-               num(params_[1]) + " px";
+    e.reason = "disparity " + num(d) +
+               " px is not above the disparity at infinity d0 = " + num(params_[1]) + " px";
     return e;
   }
   if (d < acceptedMin() || d > acceptedMax()) {

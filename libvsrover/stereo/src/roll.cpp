@@ -23,22 +23,28 @@ std::string num(double v) {
 Size fittingTemplate(Size wanted, Size working, Point2d anchor) {
   const auto side = [](int want, int size, double a) {
     const int ai = static_cast<int>(std::lround(a));
-    const int room = 2 * std::min(ai, size - 1 - ai);  // anchor at w/2: need w/2 <= ai, w - w/2 <= size - ai
+    const int room =
+        2 * std::min(ai, size - 1 - ai);  // anchor at w/2: need w/2 <= ai, w - w/2 <= size - ai
     int s = std::min(want, room);
     if (s % 2 != 0) --s;
     return s;
   };
-  return Size{side(wanted.width, working.width, anchor.x), side(wanted.height, working.height, anchor.y)};
+  return Size{side(wanted.width, working.width, anchor.x),
+              side(wanted.height, working.height, anchor.y)};
 }
 
 }  // namespace
 
 void RollOptions::validate() const {
   const auto bad = [](const std::string& m) { throw InvalidArgument("roll options: " + m); };
-  if (!std::isfinite(fixedDeg) || std::abs(fixedDeg) > 45.0) bad("fixedDeg " + num(fixedDeg) + " must be in [-45, 45]");
-  if (!std::isfinite(rangeDeg) || rangeDeg <= 0.0 || rangeDeg > 20.0) bad("rangeDeg " + num(rangeDeg) + " must be in (0, 20]");
-  if (!std::isfinite(stepDeg) || stepDeg <= 0.0 || stepDeg > rangeDeg) bad("stepDeg " + num(stepDeg) + " must be in (0, rangeDeg]");
-  if (!std::isfinite(fitWindowDeg) || fitWindowDeg < stepDeg) bad("fitWindowDeg " + num(fitWindowDeg) + " must be >= stepDeg");
+  if (!std::isfinite(fixedDeg) || std::abs(fixedDeg) > 45.0)
+    bad("fixedDeg " + num(fixedDeg) + " must be in [-45, 45]");
+  if (!std::isfinite(rangeDeg) || rangeDeg <= 0.0 || rangeDeg > 20.0)
+    bad("rangeDeg " + num(rangeDeg) + " must be in (0, 20]");
+  if (!std::isfinite(stepDeg) || stepDeg <= 0.0 || stepDeg > rangeDeg)
+    bad("stepDeg " + num(stepDeg) + " must be in (0, rangeDeg]");
+  if (!std::isfinite(fitWindowDeg) || fitWindowDeg < stepDeg)
+    bad("fitWindowDeg " + num(fitWindowDeg) + " must be >= stepDeg");
   if (templateSize.width < SignTemplate::kMinSide || templateSize.height < SignTemplate::kMinSide ||
       templateSize.width > SignTemplate::kMaxSide || templateSize.height > SignTemplate::kMaxSide) {
     bad("templateSize " + toString(templateSize) + " is outside 4..512 per side");
@@ -69,7 +75,8 @@ RollEstimate estimateRoll(const std::vector<DistantView>& views, const RangeCorr
   RollEstimate est;
   est.estimated = true;
   for (const DistantView& v : views) {
-    if (v.left.empty() || v.right.empty()) throw InvalidArgument("roll: empty image for '" + v.name + "'");
+    if (v.left.empty() || v.right.empty())
+      throw InvalidArgument("roll: empty image for '" + v.name + "'");
     const Size source = v.left.size();
     RangeCorrelatorOptions o = base;
     if (options.fullResolution) o.frontEnd.subsample = std::nullopt;
@@ -100,7 +107,8 @@ RollEstimate estimateRoll(const std::vector<DistantView>& views, const RangeCorr
       RangeCorrelator rc(o);
       const DisparityMeasurement m = rc.measure(views[i].left, views[i].right, jobs[i].pixel);
       if (std::isnan(m.disparity)) {
-        throw SizeError("roll: cannot correlate distant target '" + views[i].name + "': " + m.reason);
+        throw SizeError("roll: cannot correlate distant target '" + views[i].name +
+                        "': " + m.reason);
       }
       sum += m.score;
     }
@@ -148,7 +156,8 @@ RollEstimate estimateRoll(const std::vector<DistantView>& views, const RangeCorr
   if (std::abs(m[1][1]) > 1e-300 && std::abs(m[2][2]) > 1e-300) {
     const double c1 = m[1][3] / m[1][1];
     const double c2 = m[2][3] / m[2][2];
-    if (c2 < 0.0) refined = best + std::clamp(-c1 / (2.0 * c2), -options.fitWindowDeg, options.fitWindowDeg);
+    if (c2 < 0.0)
+      refined = best + std::clamp(-c1 / (2.0 * c2), -options.fitWindowDeg, options.fitWindowDeg);
   }
   est.deg = refined;
   est.bestScore = bestScore;

@@ -21,8 +21,8 @@ void validated(const Node& n, F&& validate) {
   try {
     validate();
   } catch (const InvalidArgument& e) {
-    throw ConfigError(n.where() + ": in '" + (n.path().empty() ? "<root>" : n.path()) + "': " +
-                      e.what());
+    throw ConfigError(n.where() + ": in '" + (n.path().empty() ? "<root>" : n.path()) +
+                      "': " + e.what());
   }
 }
 

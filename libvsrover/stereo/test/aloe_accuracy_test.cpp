@@ -12,14 +12,15 @@
 // - "Textured points" are grid points whose template passes the texture test and where a window
 //   matcher is well posed: the truth is known under the whole template window and varies by at
 //   most 4 px there (no depth discontinuity or occlusion under the template).
-#include <gtest/gtest.h>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <vector>
+
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
-#include <vector>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/stereo/range_correlator.h"
@@ -29,7 +30,7 @@ namespace vsr {
 namespace {
 
 struct Stats {
-  int points = 0;        // textured points with known truth
+  int points = 0;  // textured points with known truth
   int within05 = 0;
   int within10 = 0;
   double medianSigned = 0.0;
@@ -59,7 +60,8 @@ Stats summarise(const std::vector<double>& signedErrors, int points) {
 
 void print(const char* label, const Stats& s) {
   char p90[32];
-  std::snprintf(p90, sizeof p90, s.p90Abs < 1e6 ? "%6.3f" : "  (>10%% fail)", s.p90Abs < 1e6 ? s.p90Abs : 0.0);
+  std::snprintf(p90, sizeof p90, s.p90Abs < 1e6 ? "%6.3f" : "  (>10%% fail)",
+                s.p90Abs < 1e6 ? s.p90Abs : 0.0);
   std::printf("| %-42s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6s |\n", label, s.points,
               100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, p90);
 }
@@ -102,8 +104,10 @@ Stats measure(const RangeCorrelatorOptions& o, const cv::Mat& l, const cv::Mat& 
   int n = 0;
   for (std::size_t i = 0; i < points.size(); ++i) {
     const cv::Point p = points[i];
-    const DisparityMeasurement m = rc.measure(Point2d{static_cast<double>(p.x), static_cast<double>(p.y)});
-    if (m.status == DisparityStatus::kLowTexture || m.status == DisparityStatus::kOutsideImage) continue;
+    const DisparityMeasurement m =
+        rc.measure(Point2d{static_cast<double>(p.x), static_cast<double>(p.y)});
+    if (m.status == DisparityStatus::kLowTexture || m.status == DisparityStatus::kOutsideImage)
+      continue;
     ++n;
     if (used) used->push_back(static_cast<int>(i));
     errors.push_back(m.valid ? m.disparity - truth(p) : 1e9);
@@ -123,13 +127,15 @@ TEST(AloeAccuracy, GroundTruthScaleIsFullResolutionPixels) {
   rc.setImages(view(a.left), view(a.right));
   std::vector<double> ratio;
   for (const cv::Point p : gridPoints(a.gt)) {
-    const DisparityMeasurement m = rc.measure(Point2d{static_cast<double>(p.x), static_cast<double>(p.y)});
+    const DisparityMeasurement m =
+        rc.measure(Point2d{static_cast<double>(p.x), static_cast<double>(p.y)});
     if (m.valid) ratio.push_back(m.disparity / a.gt.at<std::uint8_t>(p));
   }
   ASSERT_GT(ratio.size(), 300U);
   std::sort(ratio.begin(), ratio.end());
   const double median = ratio[ratio.size() / 2];
-  std::printf("aloe: measured / GT disparity, median over %zu points: %.4f\n", ratio.size(), median);
+  std::printf("aloe: measured / GT disparity, median over %zu points: %.4f\n", ratio.size(),
+              median);
   EXPECT_NEAR(median, 1.0, 0.01);
 }
 

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <filesystem>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
 #include "vsrover/stereo/calibration.h"
@@ -15,11 +15,13 @@ namespace {
 StereoCalibration sample() {
   std::vector<RangeSample> s;
   for (double z : {2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0}) {
-    s.push_back(RangeSample{"t" + std::to_string(s.size()), 320.0 / z + 1.0 + 0.05 * std::sin(z * 7), z});
+    s.push_back(
+        RangeSample{"t" + std::to_string(s.size()), 320.0 / z + 1.0 + 0.05 * std::sin(z * 7), z});
   }
   s.push_back(RangeSample{"far", 1.02, INFINITY});
   StereoCalibration c;
-  c.settings = CalibrationSettings{Size{640, 480}, Size{128, 120}, DogOptions{10, 14}, Size{32, 32}};
+  c.settings =
+      CalibrationSettings{Size{640, 480}, Size{128, 120}, DogOptions{10, 14}, Size{32, 32}};
   c.rollDeg = 0.61;
   c.inverse = fitRangeModel(RangeModelKind::kInverse, s).model;
   c.poly4 = fitRangeModel(RangeModelKind::kPoly4, s).model;
@@ -39,7 +41,8 @@ std::string errorOf(const std::string& text) {
 
 TEST(CalibrationFile, RoundTripsModelsRollAndSettings) {
   const StereoCalibration c = sample();
-  const std::filesystem::path f = std::filesystem::temp_directory_path() / "vsr_calibration_test.yaml";
+  const std::filesystem::path f =
+      std::filesystem::temp_directory_path() / "vsr_calibration_test.yaml";
   c.save(f);
   const StereoCalibration r = StereoCalibration::load(f);
   std::filesystem::remove(f);
@@ -94,7 +97,8 @@ TEST(CalibrationFile, RefusesOtherSettings) {
 TEST(CalibrationFile, MalformedFilesGiveConfigErrors) {
   const std::string good = sample().toYaml();
   EXPECT_EQ(errorOf(good), "");
-  EXPECT_NE(errorOf("format: vsrover-stereo-calibration\nversion: [").find("not valid YAML"), std::string::npos);
+  EXPECT_NE(errorOf("format: vsrover-stereo-calibration\nversion: [").find("not valid YAML"),
+            std::string::npos);
   std::string v = good;
   v.replace(v.find("version: 1"), 10, "version: 7");
   EXPECT_NE(errorOf(v).find("this build reads versions 1..1"), std::string::npos) << errorOf(v);

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/stereo/capture_set.h"
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <string>
 
+#include <opencv2/imgcodecs.hpp>
+
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/stereo/capture_set.h"
 
 namespace vsr {
 namespace {
@@ -17,9 +19,10 @@ namespace fs = std::filesystem;
 class CaptureSetTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("vsr_capture_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ =
+        fs::temp_directory_path() /
+        ("vsr_capture_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+         "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     const cv::Mat img(48, 64, CV_8UC1, cv::Scalar(100));
@@ -50,9 +53,12 @@ class CaptureSetTest : public ::testing::Test {
 };
 
 TEST_F(CaptureSetTest, ReadsYamlWithPixelRegionAndDistantTargets) {
-  write("manifest.yaml", yaml("  - {name: t01, left: a_left.png, right: a_right.png, pixel: [32.5, 20], distance_m: 2.0}\n"
-                              "  - {name: t02, left: a_left.png, right: a_right.png, region: [10, 10, 20, 20], distance_m: 3}\n"
-                              "  - {name: far, left: a_left.png, right: a_right.png, pixel: [30, 24], distance_m: .inf}\n"));
+  write("manifest.yaml", yaml("  - {name: t01, left: a_left.png, right: a_right.png, pixel: [32.5, "
+                              "20], distance_m: 2.0}\n"
+                              "  - {name: t02, left: a_left.png, right: a_right.png, region: [10, "
+                              "10, 20, 20], distance_m: 3}\n"
+                              "  - {name: far, left: a_left.png, right: a_right.png, pixel: [30, "
+                              "24], distance_m: .inf}\n"));
   const CaptureSet s = loadCaptureSet(dir_);
   EXPECT_EQ(s.imageSize, (Size{64, 48}));
   ASSERT_TRUE(s.camera.has_value());
@@ -71,9 +77,10 @@ TEST_F(CaptureSetTest, WritesAManifestThatReadsBack) {
   s.manifest = dir_ / "manifest.yaml";
   s.description = "round trip";
   s.imageSize = Size{64, 48};
-  s.targets.push_back(CaptureTarget{"t01", dir_ / "a_left.png", dir_ / "a_right.png", Point2d{1.5, 2.0}, std::nullopt, 4.25});
-  s.targets.push_back(CaptureTarget{"far", dir_ / "a_left.png", dir_ / "a_right.png", Point2d{3, 4}, std::nullopt,
-                                    INFINITY});
+  s.targets.push_back(CaptureTarget{"t01", dir_ / "a_left.png", dir_ / "a_right.png",
+                                    Point2d{1.5, 2.0}, std::nullopt, 4.25});
+  s.targets.push_back(CaptureTarget{"far", dir_ / "a_left.png", dir_ / "a_right.png", Point2d{3, 4},
+                                    std::nullopt, INFINITY});
   saveCaptureManifest(s);
   const CaptureSet r = loadCaptureSet(s.manifest);
   EXPECT_EQ(r.description, "round trip");
@@ -85,10 +92,11 @@ TEST_F(CaptureSetTest, WritesAManifestThatReadsBack) {
 }
 
 TEST_F(CaptureSetTest, ReadsCsv) {
-  write("manifest.csv", "name,left,right,x,y,distance_m\n"
-                        "t01,a_left.png,a_right.png,32,20,2.5\n"
-                        "# a comment\n"
-                        "far,a_left.png,a_right.png,30,24,inf\n");
+  write("manifest.csv",
+        "name,left,right,x,y,distance_m\n"
+        "t01,a_left.png,a_right.png,32,20,2.5\n"
+        "# a comment\n"
+        "far,a_left.png,a_right.png,30,24,inf\n");
   const CaptureSet s = loadCaptureSet(dir_);
   EXPECT_EQ(s.imageSize, (Size{64, 48}));  // from the first image
   ASSERT_EQ(s.targets.size(), 2U);
@@ -103,16 +111,21 @@ TEST_F(CaptureSetTest, ErrorsNameTheProblem) {
     const std::string e = error(dir_);
     EXPECT_NE(e.find(expected), std::string::npos) << "expected '" << expected << "' in: " << e;
   };
-  check("  - {name: t01, " + good + ", pixel: [32, 20]}\n", "missing field 'targets[0].distance_m'");
+  check("  - {name: t01, " + good + ", pixel: [32, 20]}\n",
+        "missing field 'targets[0].distance_m'");
   check("  - {name: t01, left: a_left.png, pixel: [32, 20], distance_m: 2}\n", "right");
   check("  - {name: t01, " + good + ", distance_m: 2}\n", "exactly one of 'pixel'");
-  check("  - {name: t01, " + good + ", pixel: [100, 20], distance_m: 2}\n", "outside the 64x48 image");
+  check("  - {name: t01, " + good + ", pixel: [100, 20], distance_m: 2}\n",
+        "outside the 64x48 image");
   check("  - {name: t01, " + good + ", pixel: [32, 20], distance_m: .nan}\n", "finite");
   check("  - {name: t01, " + good + ", pixel: [32, 20], distance_m: -1}\n", "positive distance");
   check("  - {name: t01, " + good + ", pixel: [32, 20], distance_m: two}\n", "must be a number");
   check("  - {name: t01, " + good + ", pixel: [32, 20], distance: 2}\n", "unknown field");
-  check("  - {name: t01, " + good + ", pixel: [32, 20], distance_m: 2}\n"
-        "  - {name: t01, " + good + ", pixel: [30, 20], distance_m: 3}\n", "repeats the target name");
+  check("  - {name: t01, " + good +
+            ", pixel: [32, 20], distance_m: 2}\n"
+            "  - {name: t01, " +
+            good + ", pixel: [30, 20], distance_m: 3}\n",
+        "repeats the target name");
   check("  - {name: t01, " + good + ", region: [60, 40, 10, 10], distance_m: 2}\n", "region");
   write("manifest.yaml", "format: vsrover-capture-1\ntargets: [\n");
   EXPECT_NE(error(dir_).find("not valid YAML"), std::string::npos) << error(dir_);

@@ -1,11 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/stereo/range_correlator.h"
 
 #include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/stereo/range_correlator.h"
 #include "vsrover/stereo/roll.h"
 #include "vsrover_test/data.h"
 #include "vsrover_test/warp.h"
@@ -149,7 +151,8 @@ TEST(RangeCorrelator, EstimateRollRecoversAKnownRoll) {
     const GrayImage r = test::toGrayImage(rightImage(left, 0.5, roll, 9));
     RollOptions ro;
     const RollEstimate e =
-        estimateRoll({DistantView{"far", view(l), view(r), Point2d{320.0, 240.0}}}, RangeCorrelatorOptions{}, ro);
+        estimateRoll({DistantView{"far", view(l), view(r), Point2d{320.0, 240.0}}},
+                     RangeCorrelatorOptions{}, ro);
     EXPECT_TRUE(e.estimated);
     EXPECT_NEAR(e.deg, roll, 0.15) << e.briefReport();
     EXPECT_GE(e.bestScore, e.zeroScore);

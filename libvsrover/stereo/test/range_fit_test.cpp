@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/stereo/range_fit.h"
 
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/stereo/range_fit.h"
 
 namespace vsr {
 namespace {
@@ -92,7 +93,8 @@ TEST(RangeFit, RejectsBadTargetLists) {
   };
   std::vector<RangeSample> s = twelveTargets(0.0, 1);
   std::vector<RangeSample> few(s.begin(), s.begin() + 5);
-  EXPECT_NE(message(few, RangeModelKind::kPoly4).find("too few targets for the poly4"), std::string::npos);
+  EXPECT_NE(message(few, RangeModelKind::kPoly4).find("too few targets for the poly4"),
+            std::string::npos);
   std::vector<RangeSample> two(s.begin(), s.begin() + 2);
   EXPECT_NE(message(two, RangeModelKind::kInverse).find("too few"), std::string::npos);
 

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/stereo/range_model.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/stereo/range_model.h"
 
 namespace vsr {
 namespace {
@@ -36,8 +37,8 @@ TEST(RangeModel, SigmaGrowsWithRangeAndIncludesCovariance) {
   cov(0, 0) = 4.0;  // sigma_a = 2
   const RangeModel withCov(RangeModelKind::kInverse, {320.0, 1.0}, cov, 0.2, 1.0, 161.0, 0, 1, 0.1);
   EXPECT_GT(withCov.estimate(33.0).sigma, far.sigma);
-  EXPECT_NEAR(withCov.estimate(33.0).sigma,
-              std::hypot(320.0 / (32.0 * 32.0) * 0.2, 2.0 / 32.0), 1e-12);
+  EXPECT_NEAR(withCov.estimate(33.0).sigma, std::hypot(320.0 / (32.0 * 32.0) * 0.2, 2.0 / 32.0),
+              1e-12);
 }
 
 TEST(RangeModel, FlagsExtrapolationAndRefusesFarBeyond) {
@@ -65,8 +66,8 @@ TEST(RangeModel, BeyondInfinityIsRefused) {
 
 TEST(RangeModel, RefusesNonMonotonicPolynomial) {
   // Z = 5 - 2 t + 3 t^2 over t in [-1, 1]: slope 6t - 2 > 0 for t > 1/3: not monotonic.
-  EXPECT_THROW(RangeModel(RangeModelKind::kPoly4, {5, -2, 3, 0, 0}, Eigen::MatrixXd::Zero(5, 5), 0.1,
-                          32.0, 160.0, 96.0, 64.0, 0.1),
+  EXPECT_THROW(RangeModel(RangeModelKind::kPoly4, {5, -2, 3, 0, 0}, Eigen::MatrixXd::Zero(5, 5),
+                          0.1, 32.0, 160.0, 96.0, 64.0, 0.1),
                InvalidArgument);
   // Z = 5 - 3 t: fine.
   const RangeModel ok(RangeModelKind::kPoly4, {5, -3, 0, 0, 0}, Eigen::MatrixXd::Zero(5, 5), 0.1,

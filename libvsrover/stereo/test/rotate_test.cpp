@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/stereo/rotate.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/stereo/rotate.h"
 #include "vsrover_test/data.h"
 #include "vsrover_test/warp.h"
 
@@ -46,7 +47,9 @@ TEST(Rotate, ImageRotationAgreesWithOpenCvWarpOnRealTexture) {
   // The identity is exact.
   GrayImage same;
   rotateImage(view(src), 0.0, same);
-  EXPECT_EQ(std::memcmp(same.data(), src.data(), static_cast<std::size_t>(src.width() * src.height())), 0);
+  EXPECT_EQ(
+      std::memcmp(same.data(), src.data(), static_cast<std::size_t>(src.width() * src.height())),
+      0);
 }
 
 TEST(Rotate, RejectsNonFiniteAngle) {

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/stereo/stereo_yaml.h"
+
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
-#include "vsrover/stereo/stereo_yaml.h"
 
 namespace vsr::config {
 namespace {
@@ -36,8 +37,9 @@ TEST(StereoYaml, ErrorsNameFileLineAndField) {
     }
     return std::string();
   };
-  EXPECT_NE(error("correlator: {max_disparty: 3}\n").find("unknown field 'correlator.max_disparty'"),
-            std::string::npos);
+  EXPECT_NE(
+      error("correlator: {max_disparty: 3}\n").find("unknown field 'correlator.max_disparty'"),
+      std::string::npos);
   EXPECT_NE(error("correlator: {max_disparity: -30}\n").find("maxDisparity"), std::string::npos);
   EXPECT_NE(error("fit: {loss: l1}\n").find("unknown robust loss 'l1'"), std::string::npos);
   EXPECT_NE(error("models: [cubic]\n").find("cubic"), std::string::npos);

@@ -17,8 +17,8 @@
 #pragma once
 
 #include <cstdint>
-#include <limits>
 #include <filesystem>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -30,11 +30,11 @@ namespace vsr::calib {
 
 /// The simulated stereo head.
 struct SynthCamera {
-  Size imageSize{640, 480};   ///< Image size. Default 640x480.
-  double hfovDeg = 28.0;      ///< Horizontal field of view, degrees. Default 28 (the paper's).
-  double vfovDeg = 26.0;      ///< Vertical field of view (informative). Default 26.
-  double baselineM = 0.25;    ///< Baseline, metres. Default 0.25.
-  double rollDeg = 0.6;       ///< Roll of the right image (CCW on screen), degrees. Default 0.6.
+  Size imageSize{640, 480};  ///< Image size. Default 640x480.
+  double hfovDeg = 28.0;     ///< Horizontal field of view, degrees. Default 28 (the paper's).
+  double vfovDeg = 26.0;     ///< Vertical field of view (informative). Default 26.
+  double baselineM = 0.25;   ///< Baseline, metres. Default 0.25.
+  double rollDeg = 0.6;      ///< Roll of the right image (CCW on screen), degrees. Default 0.6.
   double distantDisparityPx = 1.0;  ///< d0: disparity at infinity (slight convergence). Default 1.
   double verticalOffsetPx = 1.5;    ///< Right image shifted down by this many rows. Default 1.5.
 
@@ -51,8 +51,8 @@ struct SynthOptions {
   SynthCamera camera;
   /// Target distances, metres (+infinity for the distant target). Default: the twelve-target
   /// set 2, 2.5, 3, 3.5, 4, 5, 6, 7, 8, 9, 10 m and one distant target.
-  std::vector<double> distances{2.0, 2.5, 3.0, 3.5, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0, 10.0,
-                                std::numeric_limits<double>::infinity()};
+  std::vector<double> distances{2.0, 2.5, 3.0, 3.5, 4.0,  5.0,
+                                6.0, 7.0, 8.0, 9.0, 10.0, std::numeric_limits<double>::infinity()};
   /// Board textures, used in turn (file names found by findDataFile()).
   std::vector<std::string> textures{"gravel.png", "brick.png", "grass.png"};
   /// Texture of the distant scene.
@@ -83,7 +83,7 @@ struct SynthTarget {
   std::string name;
   GrayImage left;
   GrayImage right;
-  Point2d pixel;           ///< Target point in the left image.
+  Point2d pixel;                  ///< Target point in the left image.
   double trueDistance = 0.0;      ///< Metres (inf for distant).
   double measuredDistance = 0.0;  ///< trueDistance with the measurement error.
   double trueDisparity = 0.0;     ///< d = f B / Z + d0, full-resolution pixels.

@@ -38,7 +38,7 @@ struct CalibrationOptions {
 /// A target as measured.
 struct TargetMeasurement {
   std::string name;
-  double distance = 0.0;    ///< Metres (inf for distant).
+  double distance = 0.0;  ///< Metres (inf for distant).
   bool distant = false;
   Point2d pixel;            ///< Point measured (the manifest's, or the region's most textured).
   bool fromRegion = false;  ///< The point was chosen in a region.

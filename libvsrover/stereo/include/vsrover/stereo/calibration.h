@@ -35,10 +35,10 @@ inline constexpr int kCalibrationVersion = 1;
 
 /// The settings a disparity depends on.
 struct CalibrationSettings {
-  Size imageSize;                ///< Camera image size (full resolution).
-  std::optional<Size> subsample; ///< Working size; std::nullopt = full resolution.
-  DogOptions dog;                ///< DoG windows (working pixels).
-  Size templateSize;             ///< Template size (working pixels).
+  Size imageSize;                 ///< Camera image size (full resolution).
+  std::optional<Size> subsample;  ///< Working size; std::nullopt = full resolution.
+  DogOptions dog;                 ///< DoG windows (working pixels).
+  Size templateSize;              ///< Template size (working pixels).
 
   /// The settings of correlator options \p o on images of \p imageSize.
   static CalibrationSettings of(const RangeCorrelatorOptions& o, Size imageSize);
@@ -50,9 +50,9 @@ struct CalibrationSettings {
 /// A stereo calibration.
 struct StereoCalibration {
   CalibrationSettings settings;  ///< Settings the calibration was made under.
-  double rollDeg = 0.0;          ///< Relative roll of the right camera (RangeCorrelatorOptions::rollDeg).
-  std::optional<RangeModel> inverse;  ///< Inverse model, if fitted.
-  std::optional<RangeModel> poly4;    ///< Polynomial model, if fitted.
+  double rollDeg = 0.0;  ///< Relative roll of the right camera (RangeCorrelatorOptions::rollDeg).
+  std::optional<RangeModel> inverse;                    ///< Inverse model, if fitted.
+  std::optional<RangeModel> poly4;                      ///< Polynomial model, if fitted.
   RangeModelKind preferred = RangeModelKind::kInverse;  ///< Model used by range().
   /// Informative: search band of the calibration (full-resolution pixels/rows).
   double minDisparity = 0.0, maxDisparity = 0.0, verticalTolerance = 0.0;
@@ -64,7 +64,8 @@ struct StereoCalibration {
   /// The model of \p kind (default: preferred). \throws vsr::ConfigError when it is absent.
   [[nodiscard]] const RangeModel& model(std::optional<RangeModelKind> kind = std::nullopt) const;
   /// Range at disparity \p d with model \p kind (default: preferred).
-  [[nodiscard]] RangeEstimate range(double d, std::optional<RangeModelKind> kind = std::nullopt) const;
+  [[nodiscard]] RangeEstimate range(double d,
+                                    std::optional<RangeModelKind> kind = std::nullopt) const;
 
   /// Throws vsr::ConfigError listing every setting that differs from \p inUse (e.g.
   /// "calib.yaml was made with subsample 128x120 but the correlator uses none").

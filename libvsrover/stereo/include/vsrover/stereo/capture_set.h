@@ -43,18 +43,18 @@ struct CaptureCamera {
 /// One target of a capture set.
 struct CaptureTarget {
   std::string name;
-  std::filesystem::path left;   ///< Left image (resolved against the manifest's folder).
-  std::filesystem::path right;  ///< Right image.
-  std::optional<Point2d> pixel; ///< Target point in the left image, full-resolution pixels ...
-  std::optional<Rect> region;   ///< ... or a region to search for the most textured patch.
-  double distance = 0.0;        ///< Measured distance, metres (+infinity allowed).
+  std::filesystem::path left;    ///< Left image (resolved against the manifest's folder).
+  std::filesystem::path right;   ///< Right image.
+  std::optional<Point2d> pixel;  ///< Target point in the left image, full-resolution pixels ...
+  std::optional<Rect> region;    ///< ... or a region to search for the most textured patch.
+  double distance = 0.0;         ///< Measured distance, metres (+infinity allowed).
 };
 
 /// A capture set.
 struct CaptureSet {
   std::filesystem::path manifest;  ///< The manifest file it was read from (or is written to).
   std::string description;
-  Size imageSize;                  ///< Size of every image.
+  Size imageSize;  ///< Size of every image.
   std::optional<CaptureCamera> camera;
   std::vector<CaptureTarget> targets;
 };

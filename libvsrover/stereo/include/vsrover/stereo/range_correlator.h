@@ -84,9 +84,9 @@ std::string disparityStatusName(DisparityStatus s);
 
 /// One disparity measurement.
 struct DisparityMeasurement {
-  bool valid = false;                             ///< status == kOk.
+  bool valid = false;  ///< status == kOk.
   DisparityStatus status = DisparityStatus::kOutsideImage;
-  std::string reason;                             ///< Human-readable explanation when invalid.
+  std::string reason;  ///< Human-readable explanation when invalid.
   /// x_left - x_right, full-resolution pixels, sub-pixel (NaN when no search was made).
   double disparity = 0.0;
   /// y_right - y_left of the match, full-resolution rows (after roll correction).
@@ -95,9 +95,9 @@ struct DisparityMeasurement {
   Point2d left;
   /// Where the anchor was found in the (roll-corrected) right image, full-res pixels.
   Point2d right;
-  double score = 0.0;   ///< best / perfect score.
-  double margin = 0.0;  ///< (best - second) / perfect score (best / perfect without a second).
-  double ratio = 0.0;   ///< second / best (0 without a second peak).
+  double score = 0.0;     ///< best / perfect score.
+  double margin = 0.0;    ///< (best - second) / perfect score (best / perfect without a second).
+  double ratio = 0.0;     ///< second / best (0 without a second peak).
   TextureReport texture;  ///< Texture of the left template.
   Match match;            ///< Raw correlator result in working (sign-image) pixels.
 };

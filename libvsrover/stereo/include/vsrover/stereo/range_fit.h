@@ -23,9 +23,9 @@ namespace vsr {
 
 /// One calibration target: its measured disparity and distance.
 struct RangeSample {
-  std::string name;         ///< For messages and reports.
-  double disparity = 0.0;   ///< Full-resolution pixels.
-  double distance = 0.0;    ///< Metres; +infinity (or >= distantRange) for a distant target.
+  std::string name;        ///< For messages and reports.
+  double disparity = 0.0;  ///< Full-resolution pixels.
+  double distance = 0.0;   ///< Metres; +infinity (or >= distantRange) for a distant target.
 };
 
 /// Robust loss applied to the residuals.
@@ -62,34 +62,34 @@ struct RangeFitOptions {
 /// Fit result for one target.
 struct SampleFit {
   std::string name;
-  double distance = 0.0;    ///< Measured, metres (inf for distant).
-  double disparity = 0.0;   ///< Measured, full-resolution pixels.
-  bool distant = false;     ///< At or beyond distantRange.
-  bool used = false;        ///< Used by this model's fit (poly4 skips distant targets).
-  double fittedRange = 0.0;      ///< Model range at the measured disparity (NaN if none).
-  double rangeError = 0.0;       ///< fittedRange - distance, metres (NaN for distant).
-  double relativeError = 0.0;    ///< rangeError / distance.
+  double distance = 0.0;           ///< Measured, metres (inf for distant).
+  double disparity = 0.0;          ///< Measured, full-resolution pixels.
+  bool distant = false;            ///< At or beyond distantRange.
+  bool used = false;               ///< Used by this model's fit (poly4 skips distant targets).
+  double fittedRange = 0.0;        ///< Model range at the measured disparity (NaN if none).
+  double rangeError = 0.0;         ///< fittedRange - distance, metres (NaN for distant).
+  double relativeError = 0.0;      ///< rangeError / distance.
   double disparityResidual = 0.0;  ///< measured - model disparity at the distance, pixels.
-  double looRange = 0.0;         ///< Range predicted by the fit without this target (NaN if none).
-  double looError = 0.0;         ///< looRange - distance, metres.
-  double looRelativeError = 0.0; ///< looError / distance.
-  bool looExtrapolated = false;  ///< The left-out target lay outside the others' range.
-  std::string looNote;           ///< Why there is no leave-one-out figure, if there is none.
+  double looRange = 0.0;          ///< Range predicted by the fit without this target (NaN if none).
+  double looError = 0.0;          ///< looRange - distance, metres.
+  double looRelativeError = 0.0;  ///< looError / distance.
+  bool looExtrapolated = false;   ///< The left-out target lay outside the others' range.
+  std::string looNote;            ///< Why there is no leave-one-out figure, if there is none.
 };
 
 /// Quality figures of one fitted model (finite targets; errors in metres and relative).
 struct RangeFitReport {
   RangeModelKind kind = RangeModelKind::kInverse;
-  std::vector<SampleFit> samples;  ///< In order of distance.
-  int used = 0;                    ///< Targets used by the fit.
-  double rmsError = 0.0, maxError = 0.0;          ///< |fitted - measured|, metres.
-  double rmsRelative = 0.0, maxRelative = 0.0;    ///< Relative.
-  int looCount = 0;                               ///< Targets with a leave-one-out figure.
-  double looRmsError = 0.0, looMaxError = 0.0;    ///< Leave-one-out, metres.
+  std::vector<SampleFit> samples;               ///< In order of distance.
+  int used = 0;                                 ///< Targets used by the fit.
+  double rmsError = 0.0, maxError = 0.0;        ///< |fitted - measured|, metres.
+  double rmsRelative = 0.0, maxRelative = 0.0;  ///< Relative.
+  int looCount = 0;                             ///< Targets with a leave-one-out figure.
+  double looRmsError = 0.0, looMaxError = 0.0;  ///< Leave-one-out, metres.
   double looRmsRelative = 0.0, looMaxRelative = 0.0;
-  double disparitySigma = 0.0;   ///< Disparity noise found by the fit, pixels.
-  std::string loss;              ///< Robust loss used.
-  std::string solver;            ///< Ceres' one-line summary.
+  double disparitySigma = 0.0;  ///< Disparity noise found by the fit, pixels.
+  std::string loss;             ///< Robust loss used.
+  std::string solver;           ///< Ceres' one-line summary.
 
   /// A few lines: model, RMS / max / leave-one-out errors (Ceres' BriefReport style).
   [[nodiscard]] std::string briefReport() const;

@@ -35,11 +35,11 @@ RangeModelKind parseRangeModelKind(const std::string& name);
 
 /// Why an estimate is (in)valid.
 enum class RangeStatus {
-  kOk,            ///< Inside the calibrated disparity range.
-  kExtrapolated,  ///< Outside the calibrated range but within the allowed margin (flagged).
-  kOutOfRange,    ///< Too far outside the calibrated range: refused (range is NaN).
+  kOk,              ///< Inside the calibrated disparity range.
+  kExtrapolated,    ///< Outside the calibrated range but within the allowed margin (flagged).
+  kOutOfRange,      ///< Too far outside the calibrated range: refused (range is NaN).
   kBeyondInfinity,  ///< Inverse model with d <= d0: the point is "further than infinity".
-  kInvalidInput,  ///< Disparity not finite.
+  kInvalidInput,    ///< Disparity not finite.
 };
 
 /// "ok", "extrapolated", "out-of-range", "beyond-infinity", "invalid-input".
@@ -47,12 +47,12 @@ std::string rangeStatusName(RangeStatus s);
 
 /// A range from a disparity.
 struct RangeEstimate {
-  bool valid = false;          ///< kOk or kExtrapolated (a usable range).
+  bool valid = false;  ///< kOk or kExtrapolated (a usable range).
   RangeStatus status = RangeStatus::kInvalidInput;
-  bool extrapolated = false;   ///< Outside the calibrated disparity range.
-  double range = 0.0;          ///< Metres (NaN when refused).
-  double sigma = 0.0;          ///< One-sigma range uncertainty, metres (NaN when refused).
-  std::string reason;          ///< Explanation when not kOk.
+  bool extrapolated = false;  ///< Outside the calibrated disparity range.
+  double range = 0.0;         ///< Metres (NaN when refused).
+  double sigma = 0.0;         ///< One-sigma range uncertainty, metres (NaN when refused).
+  std::string reason;         ///< Explanation when not kOk.
 };
 
 /// A fitted model (see the file comment). Built by the fit (range_fit.h) or read from a

@@ -55,10 +55,10 @@ struct RollSample {
 
 /// Result of the roll search.
 struct RollEstimate {
-  double deg = 0.0;          ///< The roll (right image relative to left, CCW on screen).
-  bool estimated = false;    ///< false: fixedDeg was used.
-  double bestScore = 0.0;    ///< Mean normalised score at the best sampled angle.
-  double zeroScore = 0.0;    ///< Mean normalised score at 0 degrees.
+  double deg = 0.0;                  ///< The roll (right image relative to left, CCW on screen).
+  bool estimated = false;            ///< false: fixedDeg was used.
+  double bestScore = 0.0;            ///< Mean normalised score at the best sampled angle.
+  double zeroScore = 0.0;            ///< Mean normalised score at 0 degrees.
   std::vector<RollSample> curve;     ///< Coarse and fine samples, by angle.
   std::vector<std::string> targets;  ///< Distant targets used.
   std::string note;                  ///< Why the roll was not estimated, if it was not.
