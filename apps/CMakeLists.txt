@@ -5,6 +5,7 @@ add_subdirectory(vsr-range)
 add_subdirectory(vsr-demo)
 add_subdirectory(vsr-track)        # track a designated point through image files
 add_subdirectory(vsr-track-eval)   # the tracker against OpenCV and ViSP peers
+add_subdirectory(vsr-sim)
 if(VSR_BUILD_BENCHMARKS)
   add_subdirectory(vsr-bench)
 endif()

@@ -1,0 +1,20 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The subcommands of vsr-sim. Each file adds one: it registers its options on a CLI11
+// subcommand and sets the function that runs it. Adding one (issue 6: `run`, `batch`) means a
+// new file with an add<Name>Command() and a line in main.cpp.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace vsr::simapp {
+
+/// The subcommand's body, run after parsing; returns the exit code.
+using Action = std::function<int()>;
+
+/// `vsr-sim render SCENARIO.yaml -o DIR [--frames N] [--map]`.
+void addRenderCommand(CLI::App& app, Action& action);
+/// `vsr-sim capture-calibration [--scenario S] -o DIR [--targets 12] [--seed N]`.
+void addCaptureCalibrationCommand(CLI::App& app, Action& action);
+
+}  // namespace vsr::simapp

@@ -1,0 +1,23 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// vsr-sim <subcommand> ...: the Marsokhod simulator from the command line.
+//   render               PNG frames, a top-down map and the truth log of a scenario's traverse
+//   capture-calibration  a simulated twelve-target stereo capture set for vsr-calibrate
+#include <CLI/CLI.hpp>
+
+#include "commands.h"
+#include "vsrover_app/cli.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"vsr-sim: the simulated Marsokhod rover (terrain, chassis, mast, stereo cameras)"};
+  app.require_subcommand(1);
+  vsr::simapp::Action action;
+  vsr::simapp::addRenderCommand(app, action);
+  vsr::simapp::addCaptureCalibrationCommand(app, action);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
+  }
+  return vsr::app::runMain("vsr-sim", [&] { return action(); });
+}

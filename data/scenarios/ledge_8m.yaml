@@ -1,0 +1,33 @@
+# The paper's first run: 8.5 m in 2.4 min to a rock ledge (Wettergreen et al. 1997).
+name: ledge-8m
+description: "Approach a rock ledge 10.5 m ahead over gently rolling gravel; stop 2 m short (8.5 m driven)."
+paper: "8.5 m in 2.4 min to a rock ledge"
+seed: 1
+terrain:
+  origin: [-6, -12]
+  size: [30, 24]
+  spacing: 0.25
+  rolling: [{amplitude: 0.08, wavelength: 5}]
+  random_rocks: {density: 0.05, height: [0.02, 0.06], radius: [0.08, 0.2],
+                 keep_clear: [{x: 4.5, y: 0, radius: 5.5}]}
+ground: {texture: {file: gravel.png}, texel_m: 0.005}
+features:
+  - name: ledge
+    shape: box
+    position: [11.2, 0.2]
+    yaw_deg: 180
+    size: [1.4, 3.2, 0.8]
+    relief: 0.04
+    texture: {file: gravel.png, contrast: 1.2, seed: 3}
+    texel_m: 0.003
+  - name: boulder
+    shape: dome
+    position: [9.0, -3.2]
+    size: [1.0, 1.2, 0.6]
+    relief: 0.05
+    texture: {procedural: cells, scale: 48, seed: 3}
+    texel_m: 0.003
+target: {feature: ledge, point: [0.3, 0.45]}
+rover:
+  start: {x: 0, y: 0, yaw_deg: 0}
+route: {speed: 0.06, stop_distance: 2.7}

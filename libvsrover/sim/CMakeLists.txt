@@ -1,0 +1,25 @@
+# sim/: the simulated world (terrain, rocks, textured features), the rover (skid-steer base,
+# articulated chassis, mast and pan-tilt head), the stereo cameras and a renderer of its own.
+# Depends on core (DataPath), config (scenario YAML), report (PNG, maps), ViSP (poses, camera
+# parameters, vpImageIo for texture files) and Eigen; never on track/stereo/control.
+set(_sim_kernels src/raster_scalar.cpp)
+if(VSR_X86_64)
+  list(APPEND _sim_kernels src/raster_avx2.cpp src/raster_table_x86.cpp)
+  set_source_files_properties(src/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+else()
+  list(APPEND _sim_kernels src/raster_table_portable.cpp)
+endif()
+
+vsr_add_layer(sim
+  SOURCES src/texture.cpp src/terrain.cpp src/feature.cpp src/world.cpp
+          src/camera.cpp src/renderer.cpp src/rover.cpp src/simulator.cpp src/scenario.cpp
+          src/truth_driver.cpp src/capture.cpp src/map.cpp
+          ${_sim_kernels}
+  DEPENDS vsrover::core vsrover::config vsrover::report vsr_ext_visp Eigen3::Eigen
+  PRIVATE_DEPENDS visp_io)
+
+if(VSR_BUILD_TESTS)
+  vsr_add_test(sim_test
+    SOURCES test/geometry_test.cpp test/rover_test.cpp
+    LIBS vsrover::sim LABELS unit)
+endif()

@@ -1,0 +1,137 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// Triangle row walking shared by the span kernels; included by each kernel's .cpp so it is
+// compiled with that kernel's instruction set. Everything here must give bit-identical results
+// in every kernel: plain float arithmetic in a fixed order (no FMA contraction: the project
+// builds in ISO C++ mode and no kernel enables -mfma).
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "raster.h"
+
+namespace vsr::sim::detail {
+
+/// Start of a span: attribute values at pixel (c, r).
+struct SpanStart {
+  float w, s, t, h;
+};
+
+inline float planeAt(const Plane& p, float c, float r) { return p.c0 + p.dx * c + p.dy * r; }
+
+/// Walks the rows of \p tri and calls span(start, count, color, depth) for each covered run.
+/// Coverage rule: pixel centre (c, r) is covered when y_top <= r < y_bottom and
+/// x_left(r) <= c < x_right(r), with edges always evaluated from their upper vertex, so
+/// triangles sharing an edge neither overlap nor leave gaps.
+template <class Span>
+inline long walkTriangle(const Triangle& tri, const Frame& frame, Span&& span) {
+  int i0 = 0;
+  int i1 = 1;
+  int i2 = 2;
+  const auto above = [&](int a, int b) {
+    return tri.y[a] < tri.y[b] || (tri.y[a] == tri.y[b] && tri.x[a] < tri.x[b]);
+  };
+  if (above(i1, i0)) std::swap(i0, i1);
+  if (above(i2, i1)) std::swap(i1, i2);
+  if (above(i1, i0)) std::swap(i0, i1);
+  const float x0 = tri.x[i0];
+  const float y0 = tri.y[i0];
+  const float x1 = tri.x[i1];
+  const float y1 = tri.y[i1];
+  const float x2 = tri.x[i2];
+  const float y2 = tri.y[i2];
+  if (!(y2 > y0)) return 0;
+  const int rBegin = std::max(0, static_cast<int>(std::ceil(y0)));
+  const int rEnd = std::min(frame.height, static_cast<int>(std::ceil(y2)));
+  if (rBegin >= rEnd) return 0;
+  const float slope02 = (x2 - x0) / (y2 - y0);
+  const float slope01 = y1 > y0 ? (x1 - x0) / (y1 - y0) : 0.0F;
+  const float slope12 = y2 > y1 ? (x2 - x1) / (y2 - y1) : 0.0F;
+  // Middle vertex right of the long edge: the long edge bounds the span on the left.
+  const bool longLeft = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0) > 0.0F;
+  const float maxX = static_cast<float>(frame.width);
+  long covered = 0;
+  for (int r = rBegin; r < rEnd; ++r) {
+    const float yr = static_cast<float>(r);
+    const float xl = x0 + (yr - y0) * slope02;
+    const float xs = yr < y1 ? x0 + (yr - y0) * slope01 : x1 + (yr - y1) * slope12;
+    const float left = longLeft ? xl : xs;
+    const float right = longLeft ? xs : xl;
+    const float cl = std::ceil(std::max(left, 0.0F));
+    const float cr = std::ceil(std::min(right, maxX));
+    if (!(cr > cl)) continue;
+    const int c0 = static_cast<int>(cl);
+    const int count = static_cast<int>(cr) - c0;
+    const SpanStart st{planeAt(tri.w, cl, yr), planeAt(tri.s, cl, yr), planeAt(tri.t, cl, yr),
+                       planeAt(tri.h, cl, yr)};
+    const std::size_t offset = static_cast<std::size_t>(r) * static_cast<std::size_t>(frame.width) +
+                               static_cast<std::size_t>(c0);
+    span(st, count, frame.color + offset, frame.depth + offset);
+    covered += count;
+  }
+  return covered;
+}
+
+// Texture coordinates need no clamping before their conversion to int32: the renderer reduces
+// each triangle's coordinates to within one texture period of its first vertex, and a pixel
+// inside a triangle interpolates between its vertices' coordinates, so |s|, |t| stay far below
+// 2^31 (a triangle would have to span thousands of kilometres of texture to overflow).
+
+/// Bilinear lookup (scalar), the reference the vector kernels reproduce.
+inline float bilinearScalar(const TexLevel& L, float s, float t) {
+  const float u = s * L.scale - 0.5F;
+  const float v = t * L.scale - 0.5F;
+  const float fu = std::floor(u);
+  const float fv = std::floor(v);
+  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(fu)) & L.wmask;
+  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(fv)) & L.hmask;
+  const std::uint32_t p = L.texels[(iv << L.wshift) + iu];
+  const float ax = u - fu;
+  const float ay = v - fv;
+  const float b0 = static_cast<float>(p & 255U);
+  const float b1 = static_cast<float>((p >> 8) & 255U);
+  const float b2 = static_cast<float>((p >> 16) & 255U);
+  const float b3 = static_cast<float>(p >> 24);
+  const float top = b0 + ax * (b1 - b0);
+  const float bot = b2 + ax * (b3 - b2);
+  return top + ay * (bot - top);
+}
+
+inline float nearestScalar(const TexLevel& L, float s, float t) {
+  const float u = std::floor(s * L.scale);
+  const float v = std::floor(t * L.scale);
+  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(u)) & L.wmask;
+  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(v)) & L.hmask;
+  return static_cast<float>(L.texels[(iv << L.wshift) + iu] & 255U);
+}
+
+/// Shades pixels [from, count) of a span one at a time (the scalar kernel, and the tails of the
+/// vector kernels).
+inline void shadeScalar(const Triangle& tri, const SpanStart& st, int from, int count,
+                        std::uint8_t* color, float* depth) {
+  for (int i = from; i < count; ++i) {
+    const float fi = static_cast<float>(i);
+    const float w = st.w + tri.w.dx * fi;
+    if (!(w > depth[i])) continue;
+    const float z = 1.0F / w;
+    const float s = (st.s + tri.s.dx * fi) * z;
+    const float t = (st.t + tri.t.dx * fi) * z;
+    const float h = (st.h + tri.h.dx * fi) * z;
+    float v = 0.0F;
+    if (tri.mode == Mode::kTrilinear) {
+      const float va = bilinearScalar(tri.a, s, t);
+      const float vb = bilinearScalar(tri.b, s, t);
+      v = va + tri.blend * (vb - va);
+    } else if (tri.mode == Mode::kBilinear) {
+      v = bilinearScalar(tri.a, s, t);
+    } else {
+      v = nearestScalar(tri.a, s, t);
+    }
+    const float o = std::min(std::max(v * h + 0.5F, 0.0F), 255.0F);
+    color[i] = static_cast<std::uint8_t>(static_cast<int>(o));
+    depth[i] = w;
+  }
+}
+
+}  // namespace vsr::sim::detail
