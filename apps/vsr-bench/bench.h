@@ -15,6 +15,8 @@
 /// and add it to apps/vsr-bench/CMakeLists.txt.
 #pragma once
 
+#include <benchmark/benchmark.h>
+
 #include <functional>
 #include <map>
 #include <string>
@@ -54,6 +56,16 @@ struct Ratio {
 
 /// Ratio "baseline time / subject time": how many times faster \p subject is than \p baseline.
 Ratio speedup(std::string name, std::string baseline, std::string subject, double goal);
+
+/// Runs \p baseline and \p subject alternately, once each per iteration, timing every call,
+/// and sets the counters `baseline_ns` and `subject_ns` (medians) and `ratio` (baseline /
+/// subject). Both see the same machine load, so on a shared machine the ratio is steadier than
+/// one taken from two separately timed benchmarks.
+void pairedRatio(benchmark::State& state, const std::function<void()>& baseline,
+                 const std::function<void()>& subject);
+
+/// A goal on the `ratio` counter of a pairedRatio() benchmark.
+Ratio pairedSpeedup(std::string name, std::string pairedBenchmark, double goal);
 
 /// One subcommand.
 struct Subcommand {

@@ -119,6 +119,54 @@ void popcountBound(benchmark::State& state) {
   state.counters["words"] = static_cast<double>(words.size());
 }
 
+// The goals' ratios, measured pairwise (see pairedRatio).
+void pairedSearch(benchmark::State& state, cv::Size size, Kernel kernel) {
+  const SearchCase c(size);
+  Correlator correlator(kernel);
+  const cv::Mat templ =
+      c.image(cv::Rect(size.width / 2 - 16, size.height / 2 - 16, 32, 32)).clone();
+  cv::Mat result;
+  pairedRatio(
+      state,
+      [&] {
+        cv::matchTemplate(c.image, templ, result, cv::TM_CCOEFF_NORMED);
+        cv::Point maxLoc;
+        cv::minMaxLoc(result, nullptr, nullptr, nullptr, &maxLoc);
+        benchmark::DoNotOptimize(maxLoc);
+      },
+      [&] {
+        Match m = correlator.search(c.templ, c.signs);
+        benchmark::DoNotOptimize(m);
+      });
+}
+
+void pairedFrontEnd(benchmark::State& state, bool weakMask) {
+  const cv::Mat image = textureImage(cv::Size(640, 480));
+  FrontEndOptions options;  // 128x120, DoG 10/14
+  options.weakMask = weakMask;
+  SignFrontEnd fe(options);
+  SignImage out;
+  cv::Mat small;
+  cv::Mat inner;
+  cv::Mat outer;
+  cv::Mat sign;
+  pairedRatio(
+      state,
+      [&] {
+        cv::resize(image, small, cv::Size(128, 120), 0, 0, cv::INTER_AREA);
+        cv::boxFilter(small, inner, CV_32F, cv::Size(10, 10), cv::Point(-1, -1), true,
+                      cv::BORDER_REPLICATE);
+        cv::boxFilter(small, outer, CV_32F, cv::Size(14, 14), cv::Point(-1, -1), true,
+                      cv::BORDER_REPLICATE);
+        cv::compare(inner, outer, sign, cv::CMP_GT);
+        benchmark::DoNotOptimize(sign.data);
+      },
+      [&] {
+        fe.process(view(image), out);
+        benchmark::DoNotOptimize(out.signRow(0));
+      });
+}
+
 void registerAll() {
   const cv::Size paper(128, 120);
   const cv::Size vga(640, 480);
@@ -142,6 +190,23 @@ void registerAll() {
   benchmark::RegisterBenchmark("correlator/opencv_front_end_640x480_to_128x120", &opencvFrontEnd)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("correlator/popcount_bound_512_words", &popcountBound);
+  benchmark::RegisterBenchmark("correlator/paired_ncc_vs_search_128x120/best",
+                               [=](benchmark::State& s) { pairedSearch(s, paper, Kernel::kAuto); })
+      ->Unit(benchmark::kMicrosecond);
+  if (kernelAvailable(Kernel::kAvx2)) {
+    benchmark::RegisterBenchmark("correlator/paired_ncc_vs_search_128x120/avx2",
+                                 [=](benchmark::State& s) { pairedSearch(s, paper, Kernel::kAvx2); })
+        ->Unit(benchmark::kMicrosecond);
+  }
+  benchmark::RegisterBenchmark("correlator/paired_ncc_vs_search_640x480/best",
+                               [=](benchmark::State& s) { pairedSearch(s, vga, Kernel::kAuto); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/paired_opencv_vs_front_end/signs",
+                               [](benchmark::State& s) { pairedFrontEnd(s, false); })
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/paired_opencv_vs_front_end/signs+weak",
+                               [](benchmark::State& s) { pairedFrontEnd(s, true); })
+      ->Unit(benchmark::kMicrosecond);
 }
 
 const std::string kSearch = "correlator/search_128x120_32x32/";
@@ -164,14 +229,16 @@ const bool registered = addSubcommand(Subcommand{
       registerAll();
     },
     {
-        speedup("search 128x120 vs OpenCV NCC (best kernel)", "correlator/opencv_ncc_128x120_32x32",
-                kBest, 10.0),
-        speedup("search 128x120 vs OpenCV NCC (AVX2 kernel)", "correlator/opencv_ncc_128x120_32x32",
-                kSearch + "avx2", 10.0),
-        speedup("search 640x480 vs OpenCV NCC", "correlator/opencv_ncc_640x480_32x32",
-                "correlator/search_640x480_32x32/auto", 10.0),
-        speedup("front end 640x480->128x120 vs OpenCV", "correlator/opencv_front_end_640x480_to_128x120",
-                "correlator/front_end_640x480_to_128x120", 3.0),
+        pairedSpeedup("search 128x120 vs OpenCV NCC (best kernel)",
+                      "correlator/paired_ncc_vs_search_128x120/best", 10.0),
+        pairedSpeedup("search 128x120 vs OpenCV NCC (AVX2 kernel)",
+                      "correlator/paired_ncc_vs_search_128x120/avx2", 10.0),
+        pairedSpeedup("search 640x480 vs OpenCV NCC (best kernel)",
+                      "correlator/paired_ncc_vs_search_640x480/best", 10.0),
+        pairedSpeedup("front end 640x480->128x120 signs vs OpenCV",
+                      "correlator/paired_opencv_vs_front_end/signs", 3.0),
+        pairedSpeedup("front end with weak mask too vs OpenCV (signs only)",
+                      "correlator/paired_opencv_vs_front_end/signs+weak", 3.0),
         speedup("AVX2 vs scalar kernel (128x120)", "correlator/search_128x120_32x32/scalar",
                 "correlator/search_128x120_32x32/avx2", 1.0),
         Ratio{"popcnt kernel: ns per position / scalar popcount bound",

@@ -2,6 +2,8 @@
 // vsr-bench <subcommand>|all|list [--json] [--quick] [-- google-benchmark flags]
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -117,6 +119,38 @@ bool Results::has(const std::string& name) const { return entries_.contains(name
 Ratio speedup(std::string name, std::string baseline, std::string subject, double goal) {
   return Ratio{std::move(name),
                [baseline, subject](const Results& r) { return r.ns(baseline) / r.ns(subject); },
+               goal, false, "x"};
+}
+
+void pairedRatio(benchmark::State& state, const std::function<void()>& baseline,
+                 const std::function<void()>& subject) {
+  using Clock = std::chrono::steady_clock;
+  std::vector<double> base;
+  std::vector<double> subj;
+  for (auto _ : state) {
+    const auto t0 = Clock::now();
+    baseline();
+    const auto t1 = Clock::now();
+    subject();
+    const auto t2 = Clock::now();
+    base.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count());
+    subj.push_back(std::chrono::duration<double, std::nano>(t2 - t1).count());
+  }
+  const auto median = [](std::vector<double>& v) {
+    std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2), v.end());
+    return v[v.size() / 2];
+  };
+  if (base.empty()) return;
+  const double b = median(base);
+  const double s = median(subj);
+  state.counters["baseline_ns"] = b;
+  state.counters["subject_ns"] = s;
+  state.counters["ratio"] = b / s;
+}
+
+Ratio pairedSpeedup(std::string name, std::string pairedBenchmark, double goal) {
+  return Ratio{std::move(name),
+               [pairedBenchmark](const Results& r) { return r.counter(pairedBenchmark, "ratio"); },
                goal, false, "x"};
 }
 

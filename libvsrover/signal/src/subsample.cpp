@@ -54,13 +54,33 @@ class SmallDivider {
 };
 
 // Vertical part: the column sums of ky rows of `width` pixels (16-bit while 255 * ky fits).
+// Rows are added four at a time in one pass (the paper's ratio has ky = 4), so the sums are
+// stored once per four rows.
 VSR_MULTIVERSION void sumRows16(const GrayView& src, int firstRow, int ky, std::size_t width,
                                 std::uint16_t* sums) {
-  const std::uint8_t* first = src.row(firstRow);
-  for (std::size_t i = 0; i < width; ++i) sums[i] = first[i];
-  for (int j = 1; j < ky; ++j) {
-    const std::uint8_t* s = src.row(firstRow + j);
-    for (std::size_t i = 0; i < width; ++i) sums[i] = static_cast<std::uint16_t>(sums[i] + s[i]);
+  int j = 0;
+  for (; j + 4 <= ky; j += 4) {
+    const std::uint8_t* r0 = src.row(firstRow + j);
+    const std::uint8_t* r1 = src.row(firstRow + j + 1);
+    const std::uint8_t* r2 = src.row(firstRow + j + 2);
+    const std::uint8_t* r3 = src.row(firstRow + j + 3);
+    if (j == 0) {
+      for (std::size_t i = 0; i < width; ++i) {
+        sums[i] = static_cast<std::uint16_t>(r0[i] + r1[i] + r2[i] + r3[i]);
+      }
+    } else {
+      for (std::size_t i = 0; i < width; ++i) {
+        sums[i] = static_cast<std::uint16_t>(sums[i] + r0[i] + r1[i] + r2[i] + r3[i]);
+      }
+    }
+  }
+  for (; j < ky; ++j) {
+    const std::uint8_t* r = src.row(firstRow + j);
+    if (j == 0) {
+      for (std::size_t i = 0; i < width; ++i) sums[i] = r[i];
+    } else {
+      for (std::size_t i = 0; i < width; ++i) sums[i] = static_cast<std::uint16_t>(sums[i] + r[i]);
+    }
   }
 }
 
