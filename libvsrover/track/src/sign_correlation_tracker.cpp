@@ -21,6 +21,7 @@
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/signal/adapt_visp.h"
 #include "vsrover/signal/sign_front_end.h"
+#include "vsrover/signal/subsample.h"
 #include "vsrover/track/search_pattern.h"
 
 namespace {
@@ -98,8 +99,12 @@ struct vsrSignCorrelationTracker::Impl {
   Level coarse;
   Level foveal;
   vsr::detail::PatchSource designation;  // full-resolution patch around the designated point
+  double fovealPixel = 1.0;    // camera pixels per foveal sign pixel now
+  double fovealPixel0 = 1.0;   // ... at designation (scale 1)
+  Size fovealCrop;             // camera size of every foveal window
   Point2d designated;
   vsr::detail::BuildScratch scratch;
+  vsr::GrayImage sourceScratch;
   vsr::Correlator correlator;
 
   vsr::TrackResult result;
@@ -134,15 +139,46 @@ struct vsrSignCorrelationTracker::Impl {
 
     foveal = Level{};
     foveal.active = options.foveal.enabled;
-    vsr::FrontEndOptions fo;
-    fo.subsample = std::nullopt;
-    fo.dog = options.foveal.dog;
-    fo.weakThreshold = options.foveal.weakThreshold;
-    fo.weakMask = true;
-    foveal.frontEnd = vsr::SignFrontEnd(fo);
     foveal.geom.dog = options.foveal.dog;
     foveal.geom.weakThreshold = options.foveal.weakThreshold;
     foveal.geom.templateSize = options.foveal.templateSize;
+    configureFoveal(1.0);
+  }
+
+  // Largest foveal pixel: the foveal level stays finer than the coarse one.
+  [[nodiscard]] double maxFovealPixel() const {
+    return std::max(1.0, std::min(coarse.geom.pixelX, coarse.geom.pixelY) / 1.25);
+  }
+
+  // The foveal level at `pixel` camera pixels per sign pixel: a fixed-size window (so every
+  // window's sign image has the same resolution as the templates) area-averaged by `pixel`.
+  void configureFoveal(double pixel) {
+    const Size t = foveal.geom.templateSize;
+    const int m = foveal.geom.dog.outer / 2 + 1;
+    const int reach = 2 * options.foveal.radius;  // the widest foveal search
+    const Size work{t.width + 2 * reach + 2 * m + 1, t.height + 2 * reach + 2 * m + 1};
+    vsr::FrontEndOptions fo;
+    fo.dog = options.foveal.dog;
+    fo.weakThreshold = options.foveal.weakThreshold;
+    fo.weakMask = true;
+    if (pixel <= 1.0 + 1e-9) {
+      fovealPixel = 1.0;
+      fovealCrop = work;
+      fo.subsample = std::nullopt;
+    } else {
+      fovealPixel = pixel;
+      fovealCrop = Size{static_cast<int>(std::lround(work.width * pixel)),
+                        static_cast<int>(std::lround(work.height * pixel))};
+      fo.subsample = work;
+    }
+    foveal.frontEnd = vsr::SignFrontEnd(fo);
+    foveal.geom.pixelX = static_cast<double>(fovealCrop.width) / work.width;
+    foveal.geom.pixelY = static_cast<double>(fovealCrop.height) / work.height;
+    foveal.builtScale = kNaN;
+    foveal.anchorScale = kNaN;
+    // A sign image of this level's resolution, to make templates before the first window.
+    foveal.like = vsr::SignImage(work, true,
+                                 vsr::SignImageInfo{fovealCrop, fo.dog, fo.weakThreshold});
   }
 
   [[nodiscard]] double maxRollDeg() const {
@@ -169,7 +205,22 @@ struct vsrSignCorrelationTracker::Impl {
       const int y0 = static_cast<int>(std::floor(c.y - h.y));
       const int x1 = static_cast<int>(std::ceil(c.x + h.x));
       const int y1 = static_cast<int>(std::ceil(c.y + h.y));
-      level.source.capture(img, Rect{x0, y0, x1 - x0 + 1, y1 - y0 + 1});
+      const Rect r = Rect{x0, y0, x1 - x0 + 1, y1 - y0 + 1}.intersect(
+          Rect{0, 0, img.width(), img.height()});
+      const double px = level.geom.pixelX;
+      const double py = level.geom.pixelY;
+      if ((px > 1.01 || py > 1.01) && !r.empty()) {
+        // Area-average the rectangle to the level's resolution first: templates near the capture
+        // pose are then bilinear samples of it.
+        const Size small{std::max(1, static_cast<int>(std::lround(r.width / px))),
+                         std::max(1, static_cast<int>(std::lround(r.height / py)))};
+        vsr::subsampleArea(img.crop(r), small, sourceScratch);
+        level.source.capture(vsr::view(sourceScratch), Rect{0, 0, small.width, small.height},
+                             static_cast<double>(r.width) / small.width,
+                             static_cast<double>(r.height) / small.height, r.x, r.y);
+      } else {
+        level.source.capture(img, Rect{x0, y0, x1 - x0 + 1, y1 - y0 + 1});
+      }
     }
     level.sourceCentre = c;
     level.sourceScale = scale;
@@ -244,16 +295,15 @@ struct vsrSignCorrelationTracker::Impl {
     return s;
   }
 
-  // Makes the foveal sign image of a window around camera point `c` with room for `radius`.
-  bool prepareFoveal(const vsr::GrayView& img, Point2d c, int radius) {
-    const Size t = foveal.geom.templateSize;
-    const int m = foveal.geom.dog.outer / 2 + 1;
-    const int cx = static_cast<int>(std::lround(c.x));
-    const int cy = static_cast<int>(std::lround(c.y));
-    const Rect want{cx - radius - t.width / 2 - m, cy - radius - t.height / 2 - m,
-                    2 * radius + t.width + 2 * m + 1, 2 * radius + t.height + 2 * m + 1};
-    const Rect r = want.intersect(Rect{0, 0, img.width(), img.height()});
-    if (r.width < t.width + 2 * m || r.height < t.height + 2 * m) return false;
+  // Makes the foveal sign image of the window centred (as far as the image allows) on camera
+  // point `c`. The window has a fixed size (configureFoveal()).
+  bool prepareFoveal(const vsr::GrayView& img, Point2d c, int /*radius*/) {
+    if (fovealCrop.width > img.width() || fovealCrop.height > img.height()) return false;
+    const int x0 = std::clamp(static_cast<int>(std::lround(c.x - 0.5 * fovealCrop.width)), 0,
+                              img.width() - fovealCrop.width);
+    const int y0 = std::clamp(static_cast<int>(std::lround(c.y - 0.5 * fovealCrop.height)), 0,
+                              img.height() - fovealCrop.height);
+    const Rect r{x0, y0, fovealCrop.width, fovealCrop.height};
     foveal.frontEnd.process(img.crop(r), foveal.signs);
     foveal.window = r;
     return true;
@@ -261,17 +311,32 @@ struct vsrSignCorrelationTracker::Impl {
 
   Sighting searchFoveal(const vsr::SignTemplate& t, Point2d c, int radius) {
     Sighting s;
-    const Rect valid = vsr::Correlator::validAnchors(t, foveal.signs);
-    const int qx = static_cast<int>(std::lround(c.x)) - foveal.window.x;
-    const int qy = static_cast<int>(std::lround(c.y)) - foveal.window.y;
+    const vsr::SignImage& img = foveal.signs;
+    const Rect valid = vsr::Correlator::validAnchors(t, img);
+    const Point2d q = img.fromSource({c.x - foveal.window.x, c.y - foveal.window.y});
+    const int qx = static_cast<int>(std::lround(q.x));
+    const int qy = static_cast<int>(std::lround(q.y));
     const Rect w = Rect{qx - radius, qy - radius, 2 * radius + 1, 2 * radius + 1}.intersect(valid);
     if (w.empty()) return s;
-    const vsr::Match m = correlator.search(t, foveal.signs, searchOptions(w));
+    const vsr::Match m = correlator.search(t, img, searchOptions(w));
     s.searched = true;
-    s.pos = Point2d{m.position.x + foveal.window.x, m.position.y + foveal.window.y};
+    const Point2d p = img.toSource(m.position);
+    s.pos = Point2d{p.x + foveal.window.x, p.y + foveal.window.y};
     s.score = m.normalizedScore();
     s.ratio = m.ratio();
     return s;
+  }
+
+  // Whether the designation patch can give a sharp foveal template at scale s: it must not be
+  // magnified more than anchorMaxScale.
+  [[nodiscard]] bool fovealAnchorUsable(double s) const {
+    return fovealPixel / s >= 1.0 / options.foveal.anchorMaxScale - 1e-9;
+  }
+
+  // The foveal pixel the feature's scale asks for (a constant footprint on the feature).
+  [[nodiscard]] double wantedFovealPixel(double s) const {
+    if (!options.foveal.followScale) return fovealPixel;
+    return std::clamp(fovealPixel0 * s, 1.0, maxFovealPixel());
   }
 
   [[nodiscard]] bool acceptNormal(const Sighting& s) const {
@@ -410,19 +475,33 @@ struct vsrSignCorrelationTracker::Impl {
       report.ambiguity = w.ratio;
     }
     if (foveal.active) {
-      if (!prepareFoveal(img, p, options.foveal.radius)) {
-        foveal.active = false;
-        report.fovealReason = "the foveal window does not fit in the image around the point";
-      } else {
-        foveal.like = foveal.signs;
+      // The finest foveal resolution at which the patch has texture (full resolution first; a
+      // smooth feature gets a coarser foveal level, still finer than the coarse one).
+      std::vector<double> pixels{1.0};
+      if (options.foveal.followScale) {
+        for (double px = 1.5; px < maxFovealPixel() * 1.05; px *= 1.5) {
+          pixels.push_back(std::min(px, maxFovealPixel()));
+        }
+      }
+      foveal.active = false;
+      for (double px : pixels) {
+        configureFoveal(px);
+        if (!prepareFoveal(img, p, options.foveal.radius)) {
+          report.fovealReason = "the foveal window does not fit in the image";
+          break;
+        }
         captureSource(foveal, img, p, 1.0, roll0);
         ensureTemplate(foveal, 1.0, roll0);
         const vsr::TextureVerdict fv = vsr::assessTexture(foveal.templ.texture(), options.texture);
-        if (!fv.textured) {
-          foveal.active = false;
-          report.fovealReason = "foveal patch: " + fv.reason;
+        if (fv.textured) {
+          foveal.active = true;
+          fovealPixel0 = px;
+          report.fovealReason.clear();
+          break;
         }
+        report.fovealReason = "foveal patch: " + fv.reason;
       }
+      report.fovealPixel = fovealPixel;
     } else {
       report.fovealReason = "disabled in the options";
     }
@@ -521,23 +600,31 @@ struct vsrSignCorrelationTracker::Impl {
       const double px = std::max(coarse.geom.pixelX, coarse.geom.pixelY);
       Point2d coarseAnchor = coarsePos;
       bool coarseOk = false;
-      if (a.searched && a.score >= options.refresh.anchorMinScore &&
+      // The designation, resampled for the current pose, must itself be textured (a smooth
+      // feature magnified several times is not) for its peak to be trusted.
+      const bool textured =
+          vsr::assessTexture(coarse.anchor.texture(), options.texture).textured;
+      if (a.searched && textured && a.score >= options.refresh.anchorMinScore &&
           dist(a.pos, coarsePos) <= maxShift * px) {
-        coarseAnchor = a.pos;
+        const double w = options.refresh.anchorWeight;
+        coarseAnchor = Point2d{coarsePos.x + w * (a.pos.x - coarsePos.x),
+                               coarsePos.y + w * (a.pos.y - coarsePos.y)};
         coarseOk = true;
         s = as;
         r = ar;
         noteScale(s, cycleNumber);
       }
       bool fovealOk = false;
-      if (foveal.active && s <= options.foveal.anchorMaxScale) {
+      if (foveal.active && fovealAnchorUsable(s)) {
         const int frad = options.foveal.radius;
         const Point2d c = coarseOk ? coarseAnchor : pos;
         if (prepareFoveal(img, c, frad)) {
           const Sighting f = searchFoveal(anchorTemplate(foveal, s, r), c, frad);
-          if (f.searched && f.score >= options.refresh.anchorMinScore &&
+          const bool ftex = vsr::assessTexture(foveal.anchor.texture(), options.texture).textured;
+          if (f.searched && ftex && f.score >= options.refresh.anchorMinScore &&
               dist(f.pos, c) <= options.foveal.maxDisagreement * px) {
-            at = f.pos;
+            const double w = options.refresh.anchorWeight;
+            at = Point2d{pos.x + w * (f.pos.x - pos.x), pos.y + w * (f.pos.y - pos.y)};
             fovealOk = true;
           }
         }
@@ -547,7 +634,12 @@ struct vsrSignCorrelationTracker::Impl {
     }
     if (requireAnchor && !anchoredOut) return std::nullopt;
     captureSource(coarse, img, at, s, r);
-    if (foveal.active) captureSource(foveal, img, at, s, r);
+    if (foveal.active) {
+      // Follow the feature's size: the foveal window keeps its footprint on the feature.
+      const double want = wantedFovealPixel(s);
+      if (std::abs(std::log(want / fovealPixel)) > std::log(1.3)) configureFoveal(want);
+      captureSource(foveal, img, at, s, r);
+    }
     cyclesSinceRefresh = 0;
     return at;
   }
@@ -635,27 +727,42 @@ struct vsrSignCorrelationTracker::Impl {
         ensureTemplate(coarse, s, r);
       }
     }
-    // Scale refinement on a mild decay (an approach): the coarse template at s / sqrt(step) and
-    // s * sqrt(step) around the peak, and a parabola in log scale.
-    if (cOk && !out.bankSearched && options.scale.enabled && !scaleHint &&
-        c.score < 0.96 * decayRef) {
-      const double st = std::sqrt(options.scale.step);
-      const Sighting lo = searchCoarse(build(coarse, s / st, r), c.pos, 1);
-      const Sighting hi = searchCoarse(build(coarse, s * st, r), c.pos, 1);
-      double v = 0.0;
-      if (lo.score > c.score && lo.score >= hi.score) {
-        v = -1.0;
-      } else if (hi.score > c.score) {
-        v = 1.0;
-      } else {
-        v = parabolaVertex(lo.score, c.score, hi.score);
+    // Pose refinement on a mild decay (an approach, a small roll): the coarse template at
+    // s / sqrt(step) and s * sqrt(step), and at r -+ step / 2, around the peak; a parabola on
+    // each axis.
+    if (cOk && !out.bankSearched && c.score < 0.96 * decayRef) {
+      auto vertex = [&](double lo, double mid, double hi) {
+        if (lo > mid && lo >= hi) return -1.0;
+        if (hi > mid) return 1.0;
+        return parabolaVertex(lo, mid, hi);
+      };
+      double ns = s;
+      double nr = r;
+      if (options.scale.enabled && !scaleHint) {
+        const double st = std::sqrt(options.scale.step);
+        const Sighting lo = searchCoarse(build(coarse, s / st, r), c.pos, 1);
+        const Sighting hi = searchCoarse(build(coarse, s * st, r), c.pos, 1);
+        const double v = vertex(lo.score, c.score, hi.score);
+        if (std::abs(v) > 0.05) ns = s * std::pow(st, v);
       }
-      if (std::abs(v) > 0.05) {
-        s = std::clamp(s * std::pow(st, v), options.scale.minScale, options.scale.maxScale);
-        ensureTemplate(coarse, s, r);
+      if (options.roll.enabled && !rollHint && options.roll.rangeDeg > 0.0) {
+        const double h = 0.5 * options.roll.stepDeg;
+        const Sighting lo = searchCoarse(build(coarse, s, r - h), c.pos, 1);
+        const Sighting hi = searchCoarse(build(coarse, s, r + h), c.pos, 1);
+        const double v = vertex(lo.score, c.score, hi.score);
+        if (std::abs(v) > 0.05) nr = r + v * h;
+      }
+      if (ns != s || nr != r) {
+        ensureTemplate(coarse, std::clamp(ns, options.scale.minScale, options.scale.maxScale), nr);
         const Sighting again = searchCoarse(coarse.templ, c.pos, 2);
-        if (acceptNormal(again)) c = again;
-        noteScale(s, out.cycle);
+        if (acceptNormal(again) && again.score >= c.score) {
+          c = again;
+          s = coarse.builtScale;
+          r = coarse.builtRoll;
+          if (ns != prev.scale) noteScale(s, out.cycle);
+        } else {
+          ensureTemplate(coarse, s, r);
+        }
       }
     }
     if (!cOk && options.search.wholeImageFallback && radius != kWhole) {
@@ -804,9 +911,8 @@ struct vsrSignCorrelationTracker::Impl {
       double fs = 0.0;
       if (foveal.active && prepareFoveal(img, pos, options.foveal.radius)) {
         // Re-acquisition: take the foveal template from the designation when it is still sharp.
-        const vsr::SignTemplate t = s <= options.foveal.anchorMaxScale
-                                        ? buildAnchor(foveal, s, r)
-                                        : build(foveal, s, r);
+        const vsr::SignTemplate t =
+            fovealAnchorUsable(s) ? buildAnchor(foveal, s, r) : build(foveal, s, r);
         const Sighting f = searchFoveal(t, pos, options.foveal.radius);
         const double px = std::max(coarse.geom.pixelX, coarse.geom.pixelY);
         if (acceptNormal(f) && dist(f.pos, pos) <= options.foveal.maxDisagreement * px) {

@@ -109,6 +109,7 @@ void TrackerOptions::Refresh::validate() const {
   inRange("refresh.rollChangeDeg", rollChangeDeg, 0.01, 180.0);
   inRange("refresh.anchorMinScore", anchorMinScore, 0.5, 1.0);
   inRange("refresh.anchorMaxShift", anchorMaxShift, 0.0, 100.0);
+  inRange("refresh.anchorWeight", anchorWeight, 0.0, 1.0);
 }
 
 void TrackerOptions::Roll::validate() const {

@@ -81,7 +81,7 @@ void read(const Node& n, TrackerOptions& o) {
   if (n.has("refresh")) {
     const Node r = n.child("refresh");
     r.allowOnly({"policy", "every_n", "score_decay", "scale_change", "roll_change_deg", "anchored",
-                 "anchor_min_score", "anchor_max_shift"});
+                 "anchor_min_score", "anchor_max_shift", "anchor_weight"});
     if (r.has("policy")) {
       const Node p = r.child("policy");
       validated(p, [&] { o.refresh.policy = parseRefreshPolicy(p.as<std::string>()); });
@@ -93,6 +93,7 @@ void read(const Node& n, TrackerOptions& o) {
     r.read("anchored", o.refresh.anchored);
     r.read("anchor_min_score", o.refresh.anchorMinScore);
     r.read("anchor_max_shift", o.refresh.anchorMaxShift);
+    r.read("anchor_weight", o.refresh.anchorWeight);
     validated(r, [&] { o.refresh.validate(); });
   }
   if (n.has("roll")) {
@@ -115,7 +116,7 @@ void read(const Node& n, TrackerOptions& o) {
   if (n.has("foveal")) {
     const Node f = n.child("foveal");
     f.allowOnly({"enabled", "template_size", "dog", "weak_threshold", "radius", "max_disagreement",
-                 "anchor_max_scale"});
+                 "anchor_max_scale", "follow_scale"});
     f.read("enabled", o.foveal.enabled);
     readSize(f, "template_size", o.foveal.templateSize);
     readDog(f, "dog", o.foveal.dog);
@@ -123,6 +124,7 @@ void read(const Node& n, TrackerOptions& o) {
     f.read("radius", o.foveal.radius);
     f.read("max_disagreement", o.foveal.maxDisagreement);
     f.read("anchor_max_scale", o.foveal.anchorMaxScale);
+    f.read("follow_scale", o.foveal.followScale);
     validated(f, [&] { o.foveal.validate(); });
   }
   if (n.has("loss")) {
@@ -184,6 +186,7 @@ void write(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "anchored" << YAML::Value << o.refresh.anchored;
   out << YAML::Key << "anchor_min_score" << YAML::Value << o.refresh.anchorMinScore;
   out << YAML::Key << "anchor_max_shift" << YAML::Value << o.refresh.anchorMaxShift;
+  out << YAML::Key << "anchor_weight" << YAML::Value << o.refresh.anchorWeight;
   out << YAML::EndMap;
   out << YAML::Key << "roll" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "enabled" << YAML::Value << o.roll.enabled;
@@ -205,6 +208,7 @@ void write(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "radius" << YAML::Value << o.foveal.radius;
   out << YAML::Key << "max_disagreement" << YAML::Value << o.foveal.maxDisagreement;
   out << YAML::Key << "anchor_max_scale" << YAML::Value << o.foveal.anchorMaxScale;
+  out << YAML::Key << "follow_scale" << YAML::Value << o.foveal.followScale;
   out << YAML::EndMap;
   out << YAML::Key << "loss" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "loss_count" << YAML::Value << o.loss.lossCount;

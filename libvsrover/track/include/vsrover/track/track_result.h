@@ -77,6 +77,9 @@ struct DesignationReport {
   /// Whether the foveal level is in use, and why not when it is not.
   bool fovealActive = false;
   std::string fovealReason;
+  /// Camera pixels per foveal sign pixel chosen at designation (1 = full resolution; coarser for
+  /// a patch without fine texture).
+  double fovealPixel = 1.0;
 };
 
 }  // namespace vsr

@@ -135,6 +135,10 @@ struct TrackerOptions {
     double anchorMinScore = 0.70;
     /// Largest correction an anchor measurement may make, coarse sign-image pixels. Default 2.
     double anchorMaxShift = 2.0;
+    /// Fraction of the anchor's correction applied (1: move to the anchor's position; less
+    /// averages the anchor's own noise over successive refreshes while still bounding the
+    /// drift). Default 1.
+    double anchorWeight = 1.0;
     void validate() const;
   } refresh;
 
@@ -184,9 +188,16 @@ struct TrackerOptions {
     /// Largest distance between the foveal and the coarse result, in coarse sign-image pixels
     /// (a larger one is a foveal false positive). Default 1.5.
     double maxDisagreement = 1.5;
-    /// The foveal anchor (the designation's full-resolution patch) is used only up to this
-    /// magnification: beyond it the patch is too small to be resampled sharply. Default 2.
+    /// The foveal anchor (the designation's full-resolution patch) is used only while it is
+    /// magnified at most this much: beyond it the patch is too small to be resampled sharply.
+    /// Default 2.
     double anchorMaxScale = 2.0;
+    /// Resolution follows the feature: at designation the finest foveal resolution at which the
+    /// patch has texture is chosen (1, 1.5, 2.25 ... camera pixels per pixel, below the coarse
+    /// level's), and as the feature grows the foveal pixel grows with it (refreshes), so the
+    /// window keeps its footprint on the feature and the designation stays usable as an anchor.
+    /// false: full resolution only. Default true.
+    bool followScale = true;
     void validate() const;
   } foveal;
 
