@@ -147,7 +147,9 @@ int run(const Args& args) {
 }  // namespace
 }  // namespace vsr
 
-int main(int argc, char** argv) {
+namespace {
+
+int mainImpl(int argc, char** argv) {
   vsr::Args args;
   CLI::App cli{"Stereo disparity (and range, with a calibration) of a left-image point (vsrover)"};
   cli.add_option("LEFT", args.left, "left image")->required();
@@ -181,4 +183,17 @@ int main(int argc, char** argv) {
   args.hasTemplate = tpl->count() > 0;
   args.hasDog = dog->count() > 0;
   return vsr::app::runMain("vsr-range", [&] { return vsr::run(args); });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return mainImpl(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", "vsr-range", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: internal error\n", "vsr-range");
+  }
+  return 1;
 }

@@ -21,7 +21,9 @@ namespace vsr {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path kShipped = fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
+fs::path shipped() {
+  return fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
+}
 
 // Range goal of the issue: 2 % at 2-5 m, 5 % at 5-10 m.
 double goal(double z) {
@@ -36,7 +38,7 @@ const RangeFit& fitOf(const CalibrationResult& r, RangeModelKind k) {
 }
 
 TEST(ShippedSet, CalibratesWithinTheGoalsLeavingEachTargetOut) {
-  const CaptureSet set = loadCaptureSet(kShipped);
+  const CaptureSet set = loadCaptureSet(shipped());
   ASSERT_EQ(set.targets.size(), 12U);
   const CalibrationResult r = calibrate(set);
   std::printf("%s", r.fullReport().c_str());
@@ -99,14 +101,14 @@ void checkHeldOut(const CalibrationResult& r, const RangeCorrelatorOptions& used
 }
 
 TEST(ShippedSet, RangesHeldOutDistancesWithinTheGoals) {
-  const CalibrationResult r = calibrate(loadCaptureSet(kShipped));
+  const CalibrationResult r = calibrate(loadCaptureSet(shipped()));
   checkHeldOut(r, RangeCorrelatorOptions{}, "128x120 (the paper's)", true);
 }
 
 TEST(ShippedSet, FullResolutionCalibrationRangesHeldOutDistances) {
   CalibrationOptions o;
   o.correlator = RangeCorrelatorOptions::fullResolution();
-  const CalibrationResult r = calibrate(loadCaptureSet(kShipped), o);
+  const CalibrationResult r = calibrate(loadCaptureSet(shipped()), o);
   std::printf("%s", r.briefReport().c_str());
   EXPECT_EQ(r.calibration.settings.subsample, std::nullopt);
   checkHeldOut(r, o.correlator, "full resolution, 48x48", true);
@@ -159,7 +161,7 @@ class BadCaptures : public ::testing::Test {
             ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::remove_all(dir_);
     fs::create_directories(dir_);
-    for (const auto& e : fs::directory_iterator(kShipped))
+    for (const auto& e : fs::directory_iterator(shipped()))
       fs::copy_file(e.path(), dir_ / e.path().filename());
     std::ifstream in(dir_ / "manifest.yaml");
     std::stringstream ss;

@@ -24,7 +24,9 @@ namespace vsr {
 namespace {
 namespace fs = std::filesystem;
 
-const fs::path kShipped = fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
+fs::path shipped() {
+  return fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
+}
 
 struct ProcessResult {
   int status = -1;
@@ -51,6 +53,7 @@ ProcessResult run(const std::string& program, const std::vector<std::string>& ar
   std::vector<std::string> all{program};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(all.size() + 1);
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
@@ -85,7 +88,7 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
   const fs::path cal = dir_ / "calib.yaml";
   const fs::path png = dir_ / "fig.png";
   const fs::path txt = dir_ / "report.txt";
-  const ProcessResult r = run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--plot",
+  const ProcessResult r = run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "--plot",
                                               png.string(), "--report", txt.string(), "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("leave-one-out"), std::string::npos) << r.out;
@@ -104,12 +107,13 @@ TEST_F(Cli, CalibrateErrorsAndUsage) {
       run(VSR_CALIBRATE, {(dir_ / "none").string(), "-o", (dir_ / "c.yaml").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("does not exist"), std::string::npos) << r.err;
-  r = run(VSR_CALIBRATE, {kShipped.string()});  // no -o
-  EXPECT_EQ(r.status, 2);
-  r = run(VSR_CALIBRATE, {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--model", "cubic"});
+  r = run(VSR_CALIBRATE, {shipped().string()});  // no -o
   EXPECT_EQ(r.status, 2);
   r = run(VSR_CALIBRATE,
-          {kShipped.string(), "-o", (dir_ / "c.yaml").string(), "--template", "32by32"});
+          {shipped().string(), "-o", (dir_ / "c.yaml").string(), "--model", "cubic"});
+  EXPECT_EQ(r.status, 2);
+  r = run(VSR_CALIBRATE,
+          {shipped().string(), "-o", (dir_ / "c.yaml").string(), "--template", "32by32"});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("32by32"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir_ / "c.yaml"));
@@ -120,7 +124,7 @@ TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
                                        "  template: [48, 48]\nmodels: [inverse]\n";
   const fs::path cal = dir_ / "c.yaml";
   ProcessResult r =
-      run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "--config",
+      run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "--config",
                           (dir_ / "opts.yaml").string(), "--template", "40x40", "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   const StereoCalibration c = StereoCalibration::load(cal);
@@ -131,7 +135,7 @@ TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
   EXPECT_FALSE(c.poly4.has_value());
   std::ofstream(dir_ / "bad.yaml") << "correlator:\n  max_disparty: 100\n";
   r = run(VSR_CALIBRATE,
-          {kShipped.string(), "-o", cal.string(), "--config", (dir_ / "bad.yaml").string()});
+          {shipped().string(), "-o", cal.string(), "--config", (dir_ / "bad.yaml").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("bad.yaml:2"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("max_disparty"), std::string::npos) << r.err;
@@ -139,8 +143,8 @@ TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
 
 TEST_F(Cli, RangeWithCalibrationAsJson) {
   const fs::path cal = dir_ / "calib.yaml";
-  ASSERT_EQ(run(VSR_CALIBRATE, {kShipped.string(), "-o", cal.string(), "-q"}).status, 0);
-  const CaptureSet set = loadCaptureSet(kShipped);
+  ASSERT_EQ(run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "-q"}).status, 0);
+  const CaptureSet set = loadCaptureSet(shipped());
   const CaptureTarget& t = set.targets[5];  // ~5 m
   const ProcessResult r =
       run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
@@ -173,7 +177,7 @@ TEST_F(Cli, RangeWithCalibrationAsJson) {
 }
 
 TEST_F(Cli, RangeTextOutputWithoutCalibration) {
-  const CaptureSet set = loadCaptureSet(kShipped);
+  const CaptureSet set = loadCaptureSet(shipped());
   const CaptureTarget& t = set.targets[0];
   const ProcessResult r =
       run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),

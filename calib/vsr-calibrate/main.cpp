@@ -125,7 +125,9 @@ int run(const Args& args) {
 }  // namespace
 }  // namespace vsr
 
-int main(int argc, char** argv) {
+namespace {
+
+int mainImpl(int argc, char** argv) {
   vsr::Args args;
   CLI::App cli{"Stereo range calibration from a twelve-target capture set (vsrover)"};
   cli.add_option("CAPTURE_DIR", args.captures,
@@ -175,4 +177,17 @@ int main(int argc, char** argv) {
       args.given.insert("--" + opt->get_lnames().front());
   }
   return vsr::app::runMain("vsr-calibrate", [&] { return vsr::run(args); });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return mainImpl(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", "vsr-calibrate", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: internal error\n", "vsr-calibrate");
+  }
+  return 1;
 }

@@ -47,7 +47,9 @@ std::vector<double> parseDistances(const std::string& text) {
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+int mainImpl(int argc, char** argv) {
   vsr::calib::SynthOptions o;
   std::string dir;
   std::string distances;
@@ -92,4 +94,17 @@ int main(int argc, char** argv) {
         o.camera.focalPx() * o.camera.baselineM, o.camera.distantDisparityPx, o.camera.rollDeg);
     return vsr::app::kExitOk;
   });
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return mainImpl(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: internal error: %s\n", "vsr-make-captures", e.what());
+  } catch (...) {
+    std::fprintf(stderr, "%s: internal error\n", "vsr-make-captures");
+  }
+  return 1;
 }

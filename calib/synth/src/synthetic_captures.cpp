@@ -262,7 +262,7 @@ fs::path findDataFile(const std::string& name) {
   for (const fs::path& root : roots) {
     for (const char* sub :
          {"usr/lib/python3/dist-packages/skimage/data", "usr/share/doc/opencv-doc/examples/data"}) {
-      const fs::path candidate = root / sub / name;
+      fs::path candidate = root / sub / name;
       std::error_code ec;
       if (fs::is_regular_file(candidate, ec)) return candidate;
       tried += "\n  " + (root / sub).string();

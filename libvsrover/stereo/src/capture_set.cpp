@@ -169,8 +169,11 @@ CaptureSet loadCsv(const fs::path& file) {
     const std::vector<std::string> cells = splitCsv(line);
     if (!header) {
       if (cells != expected) {
-        throw ConfigError(where + ": the header must be 'name,left,right,x,y,distance_m', got '" +
-                          line + "'");
+        std::string message = where;
+        message += ": the header must be 'name,left,right,x,y,distance_m', got '";
+        message += line;
+        message += "'";
+        throw ConfigError(message);
       }
       header = true;
       continue;

@@ -53,7 +53,9 @@ TEST(RangeFit, Poly4FitsFiniteTargetsOnly) {
     EXPECT_NEAR(e.range, z, 0.04 * z);
   }
   // Monotonic over the calibrated range (the constructor checks; sample it here too).
-  for (double d = f.model.calibratedMin(); d <= f.model.calibratedMax(); d += 0.5) {
+  for (int i = 0; i <= 200; ++i) {
+    const double d =
+        f.model.calibratedMin() + (f.model.calibratedMax() - f.model.calibratedMin()) * i / 200.0;
     EXPECT_LT(f.model.slopeAt(d), 0.0) << d;
   }
   // The plain quartic (no monotonicity penalty) is refused on the same targets.
@@ -122,6 +124,7 @@ TEST(RangeFit, RejectsBadTargetLists) {
 TEST(RangeFit, RefusesNonMonotonicPolynomialFit) {
   // Ranges that rise and fall with disparity cannot be fitted by a decreasing curve...
   std::vector<RangeSample> s;
+  s.reserve(7);
   const double z[] = {2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0};
   const double d[] = {160.0, 150.0, 60.0, 58.0, 57.0, 56.0, 20.0};  // decreasing, but a wild kink
   for (int i = 0; i < 7; ++i) s.push_back(RangeSample{"k" + std::to_string(i), d[i], z[i]});
