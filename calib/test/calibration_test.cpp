@@ -251,6 +251,17 @@ TEST_F(BadCaptures, TargetPixelOutsideTheImageOrOnBlankGround) {
   EXPECT_NE(e.find("no valid disparity"), std::string::npos) << e;
 }
 
+TEST_F(BadCaptures, RollAtTheEndOfTheSearchRangeIsWarned) {
+  CalibrationOptions o;
+  o.roll.rangeDeg = 0.3;  // the true roll is 0.6 deg
+  o.roll.fitWindowDeg = 0.3;
+  const CalibrationResult r = calibrate(loadCaptureSet(dir_), o);
+  bool warned = false;
+  for (const std::string& w : r.warnings)
+    warned = warned || w.find("end of the searched") != std::string::npos;
+  EXPECT_TRUE(warned) << r.roll.briefReport();
+}
+
 TEST_F(BadCaptures, MalformedManifest) {
   rewrite("targets:", "targets: [");
   EXPECT_NE(error().find("not valid YAML"), std::string::npos) << error();

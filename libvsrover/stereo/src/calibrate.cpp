@@ -142,6 +142,12 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
     result.roll = estimateRoll(distant, co, options.roll);
   }
   co.rollDeg = result.roll.deg;
+  if (result.roll.estimated &&
+      std::abs(result.roll.deg) >= options.roll.rangeDeg - options.roll.stepDeg - 1e-9) {
+    result.warnings.push_back(
+        "roll estimate " + fixed(result.roll.deg, 3) + " deg is at the end of the searched +-" +
+        fixed(options.roll.rangeDeg, 2) + " deg: widen the roll search range (--roll-range)");
+  }
 
   // Disparities with the roll taken out.
   step("disparities");
@@ -160,6 +166,12 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
       throw InvalidArgument("target '" + t.name + "' (" + t.left.filename().string() + " at (" +
                             fixed(points[i].x, 1) + ", " + fixed(points[i].y, 1) +
                             ")): no valid disparity: " + tm.measurement.reason);
+    }
+    if (tm.measurement.margin < 2.5 * co.minMargin) {
+      result.warnings.push_back("target '" + t.name + "': small margin " +
+                                fixed(tm.measurement.margin, 3) +
+                                " to a second peak along the band (repetitive texture?): check "
+                                "its residual, or move the target point");
     }
     samples.push_back(RangeSample{t.name, tm.measurement.disparity, t.distance});
     result.targets.push_back(tm);
