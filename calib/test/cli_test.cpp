@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The programs as a user runs them: vsr-calibrate, vsr-range and vsr-make-captures, started
 // with posix_spawn and waited for by process id; exit codes, files written, messages.
+#include <algorithm>
 #include <cmath>
 #include <fcntl.h>
 #include <filesystem>
@@ -88,12 +89,18 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
   const fs::path cal = dir_ / "calib.yaml";
   const fs::path png = dir_ / "fig.png";
   const fs::path txt = dir_ / "report.txt";
-  const ProcessResult r = run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "--plot",
-                                              png.string(), "--report", txt.string(), "-q"});
+  const ProcessResult r =
+      run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "--plot", png.string(),
+                          "--report", txt.string(), "--csv", (dir_ / "t.csv").string(), "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("leave-one-out"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("t11"), std::string::npos);
   EXPECT_EQ(slurp(txt).substr(0, 9), "Settings:");
+  const std::string csv = slurp(dir_ / "t.csv");
+  EXPECT_EQ(csv.substr(0, csv.find('\n')),
+            "name,distance_m,disparity_px,vertical_px,score,margin,inverse_range_m,inverse_error_m,"
+            "inverse_loo_error_m,poly4_range_m,poly4_error_m,poly4_loo_error_m");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
   const StereoCalibration c = StereoCalibration::load(cal);
   EXPECT_TRUE(c.inverse && c.poly4);
   EXPECT_NE(c.createdBy.find("vsr-calibrate"), std::string::npos);

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "vsrover/report/csv_writer.h"
 #include "vsrover/report/figure.h"
 
 namespace vsr::calib {
@@ -107,6 +108,36 @@ void saveCalibrationPlot(const CalibrationResult& result, const std::filesystem:
     sig.line(rangeModelName(f.model.kind()), sz, ss);
   }
   fig.save(png, Size{760, 480});
+}
+
+void saveCalibrationCsv(const CalibrationResult& result, const std::filesystem::path& csv) {
+  std::vector<std::string> header{"name",        "distance_m", "disparity_px",
+                                  "vertical_px", "score",      "margin"};
+  for (const RangeFit& f : result.fits) {
+    const std::string n = rangeModelName(f.model.kind());
+    header.push_back(n + "_range_m");
+    header.push_back(n + "_error_m");
+    header.push_back(n + "_loo_error_m");
+  }
+  report::CsvWriter w(csv, header);
+  for (const TargetMeasurement& t : result.targets) {
+    std::vector<report::CsvCell> row{t.name,
+                                     t.distance,
+                                     t.measurement.disparity,
+                                     t.measurement.verticalOffset,
+                                     t.measurement.score,
+                                     t.measurement.margin};
+    for (const RangeFit& f : result.fits) {
+      const auto it = std::find_if(f.report.samples.begin(), f.report.samples.end(),
+                                   [&](const SampleFit& s) { return s.name == t.name; });
+      const bool has = it != f.report.samples.end() && !t.distant;
+      row.emplace_back(has ? it->fittedRange : NAN);
+      row.emplace_back(has ? it->rangeError : NAN);
+      row.emplace_back(has ? it->looError : NAN);
+    }
+    w.writeRow(row);
+  }
+  w.close();
 }
 
 }  // namespace vsr::calib

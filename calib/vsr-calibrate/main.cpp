@@ -3,7 +3,7 @@
 //               [--subsample WxH|none] [--template WxH] [--dog A,B] [--max-disparity N]
 //               [--min-disparity N] [--vertical-tolerance N] [--loss none|huber|cauchy]
 //               [--loss-scale S] [--roll auto|DEG] [--roll-range DEG] [--preferred MODEL]
-//               [--report FILE] [--config options.yaml] [--quiet]
+//               [--report FILE] [--csv FILE] [--config options.yaml] [--quiet]
 //
 // The twelve-target stereo range calibration: measures each target's disparity (after
 // estimating the relative camera roll on the distant targets), fits the range models with
@@ -36,6 +36,7 @@ struct Args {
   std::string preferred = "inverse";
   std::string plot;
   std::string reportFile;
+  std::string csv;
   std::string subsample = "128x120";
   std::string templ = "32x32";
   std::string dog = "10,14";
@@ -117,6 +118,7 @@ int run(const Args& args) {
     if (!f) throw IoError("cannot write report '" + args.reportFile + "'");
   }
   if (!args.plot.empty()) calib::saveCalibrationPlot(result, args.plot);
+  if (!args.csv.empty()) calib::saveCalibrationCsv(result, args.csv);
   std::printf("wrote %s%s%s\n", args.output.c_str(), args.plot.empty() ? "" : " and ",
               args.plot.c_str());
   return app::kExitOk;
@@ -142,6 +144,7 @@ int mainImpl(int argc, char** argv) {
       ->capture_default_str();
   cli.add_option("--plot", args.plot, "write the Figure-4-like calibration plot (PNG)");
   cli.add_option("--report", args.reportFile, "also write the text report to this file");
+  cli.add_option("--csv", args.csv, "write the per-target numbers as CSV");
   cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
       ->capture_default_str();
   cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
