@@ -1,0 +1,335 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/transport/drive.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "check.h"
+#include "vsrover/transport/topics.h"
+
+namespace vsr::transport {
+
+using detail::checkRange;
+using detail::num;
+
+namespace {
+
+double since(std::chrono::steady_clock::time_point t, std::chrono::steady_clock::time_point now) {
+  return std::chrono::duration<double>(now - t).count();
+}
+
+}  // namespace
+
+void DriveServerOptions::validate() const {
+  checkRange("drive", "max_speed", maxSpeed, 0.0, 10.0, " m/s");
+  checkRange("drive", "max_turn_rate", maxTurnRate, 0.0, 10.0, " rad/s");
+  checkRange("drive", "command_timeout", commandTimeout, 0.02, 10.0, " s");
+  checkRange("drive", "max_command_age", maxCommandAge, 0.0, 10.0, " s");
+  checkRange("drive", "state_period", statePeriod, 0.005, 1.0, " s");
+  checkRange("drive", "backend_period", backendPeriod, 0.005, 1.0, " s");
+}
+
+void readDriveOptions(const config::Node& n, DriveServerOptions& o) {
+  n.allowOnly({"max_speed", "max_turn_rate", "command_timeout", "require_deadline",
+               "max_command_age", "state_period", "backend_period", "stop_on_rejected"});
+  n.read("max_speed", o.maxSpeed);
+  n.read("max_turn_rate", o.maxTurnRate);
+  n.read("command_timeout", o.commandTimeout);
+  n.read("require_deadline", o.requireDeadline);
+  n.read("max_command_age", o.maxCommandAge);
+  n.read("state_period", o.statePeriod);
+  n.read("backend_period", o.backendPeriod);
+  n.read("stop_on_rejected", o.stopOnRejected);
+  o.validate();
+}
+
+void readDriveRuntimeParameters(const config::Node& n, DriveServerOptions& o) {
+  for (const char* fixed : {"command_timeout", "require_deadline", "backend_period"}) {
+    if (n.isMap() && n.has(fixed)) {
+      n.child(fixed).fail("cannot change while vsr-drive runs (it sets the command reader's QoS)");
+    }
+  }
+  n.allowOnly({"max_speed", "max_turn_rate", "max_command_age", "state_period", "stop_on_rejected"});
+  n.read("max_speed", o.maxSpeed);
+  n.read("max_turn_rate", o.maxTurnRate);
+  n.read("max_command_age", o.maxCommandAge);
+  n.read("state_period", o.statePeriod);
+  n.read("stop_on_rejected", o.stopOnRejected);
+  o.validate();
+}
+
+std::string toYaml(const DriveServerOptions& o) {
+  std::ostringstream s;
+  s << "max_speed: " << num(o.maxSpeed) << "\nmax_turn_rate: " << num(o.maxTurnRate)
+    << "\ncommand_timeout: " << num(o.commandTimeout)
+    << "\nrequire_deadline: " << (o.requireDeadline ? "true" : "false")
+    << "\nmax_command_age: " << num(o.maxCommandAge) << "\nstate_period: " << num(o.statePeriod)
+    << "\nbackend_period: " << num(o.backendPeriod)
+    << "\nstop_on_rejected: " << (o.stopOnRejected ? "true" : "false") << "\n";
+  return s.str();
+}
+
+std::string checkTwist(const TwistMsg& t, const DriveServerOptions& o) {
+  const double values[6] = {t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
+  const char* names[6] = {"linear.x", "linear.y", "linear.z", "angular.x", "angular.y", "angular.z"};
+  for (int i = 0; i < 6; ++i) {
+    if (!std::isfinite(values[i])) return std::string(names[i]) + " = " + num(values[i]) + " is not finite";
+  }
+  for (int i : {1, 2, 3, 4}) {
+    if (values[i] != 0.0) {
+      return std::string(names[i]) + " = " + num(values[i]) +
+             ": a skid-steer base takes only linear.x and angular.z";
+    }
+  }
+  if (std::abs(t.linear.x) > o.maxSpeed) {
+    return "linear.x = " + num(t.linear.x) + " m/s exceeds max_speed " + num(o.maxSpeed) + " m/s";
+  }
+  if (std::abs(t.angular.z) > o.maxTurnRate) {
+    return "angular.z = " + num(t.angular.z) + " rad/s exceeds max_turn_rate " +
+           num(o.maxTurnRate) + " rad/s";
+  }
+  return {};
+}
+
+DriveReport toDriveReport(const DriveStateMsg& m) {
+  DriveReport r;
+  r.base.time = toSeconds(m.header.stamp);
+  r.base.v = m.v;
+  r.base.w = m.w;
+  r.base.stopped = m.stopped;
+  r.base.stopReason = toString(m.stop_reason);
+  r.base.odometer = m.odometer;
+  r.commandedV = m.commanded_v;
+  r.commandedW = m.commanded_w;
+  r.commandLatency = m.command_latency;
+  r.accepted = m.commands_accepted;
+  r.rejected = m.commands_rejected;
+  r.dropped = m.commands_dropped;
+  r.lastRejection = toString(m.last_rejection);
+  r.maxSpeed = m.max_speed;
+  r.maxTurnRate = m.max_turn_rate;
+  r.commandTimeout = m.command_timeout;
+  return r;
+}
+
+DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backend,
+                         const DriveServerOptions& options, std::string_view ns,
+                         EventHandler events)
+    : backend_(backend),
+      options_((options.validate(), options)),
+      events_(std::move(events)),
+      cmdTopic_(participant, topicName(ns, topic::kCmdVel)),
+      stateTopic_(participant, topicName(ns, topic::kDriveState)),
+      reader_(participant, cmdTopic_,
+              commandReaderQos(options.commandTimeout, options.requireDeadline)),
+      writer_(participant, stateTopic_, stateQos()) {
+  reader_.enableStatusEvents();
+  const auto now = Clock::now();
+  lastCommand_ = lastBackend_ = lastState_ = now;
+  stopTime_ = dds_time();
+  backend_.stop();
+  publishState();
+}
+
+void DriveServer::attach(WaitSet& waitset) const {
+  waitset.attach(reader_.dataCondition());
+  waitset.attach(reader_.handle());
+}
+
+void DriveServer::event(EventLevel level, const std::string& message) const {
+  if (events_) events_(level, message);
+}
+
+double DriveServer::process() {
+  bool changed = false;
+  reader_.take([&](const TwistMsg& t, const SampleMeta& meta) {
+    handleCommand(t, meta);
+    changed = true;
+  });
+  handleStatuses();
+  const auto now = Clock::now();
+  if (moving_ && since(lastCommand_, now) > options_.commandTimeout) {
+    stopBase("watchdog: no valid command for " + num(since(lastCommand_, now)) +
+             " s (command_timeout " + num(options_.commandTimeout) + " s)");
+  }
+  if (since(lastBackend_, now) >= options_.backendPeriod) {
+    if (moving_) {
+      backend_.command(v_, w_);
+    } else {
+      backend_.stop();
+    }
+    lastBackend_ = now;
+  }
+  if (changed || since(lastState_, now) >= options_.statePeriod) publishState();
+  const auto after = Clock::now();
+  double next = std::min(options_.statePeriod - since(lastState_, after),
+                         options_.backendPeriod - since(lastBackend_, after));
+  if (moving_) next = std::min(next, options_.commandTimeout - since(lastCommand_, after) + 1e-4);
+  return std::max(next, 0.0005);
+}
+
+void DriveServer::handleStatuses() {
+  const MatchedStatus m = reader_.matched();
+  if (m.current < matchedWriters_ && moving_ && (m.last == activeWriter_ || m.current == 0)) {
+    stopBase("commander gone: the writer of the command in force on " + cmdTopic_.name() +
+             " disappeared (" + std::to_string(m.current) + " writers left)");
+  }
+  matchedWriters_ = m.current;
+  const LivelinessStatus l = reader_.liveliness();
+  if ((l.alive < aliveWriters_ || l.notAliveChange > 0) && moving_ &&
+      (l.last == activeWriter_ || l.alive == 0)) {
+    stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" +
+             std::to_string(l.alive) + " writers alive)");
+  }
+  aliveWriters_ = l.alive;
+  const DeadlineStatus d = reader_.deadlineMissed();
+  if (d.total > deadlineMisses_ && moving_) {
+    stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +
+             num(options_.commandTimeout) + " s");
+  }
+  deadlineMisses_ = d.total;
+  const IncompatibleQosStatus q = reader_.incompatibleQos();
+  if (q.total > incompatibleSeen_) {
+    event(EventLevel::kWarning,
+          "a writer on " + cmdTopic_.name() + " offers incompatible QoS (" + q.policyName() +
+              "): commanders must be reliable" +
+              (options_.requireDeadline
+                   ? " and offer a deadline of at most " + num(options_.commandTimeout) +
+                         " s (or run the drive with require_deadline: false)"
+                   : std::string()));
+  }
+  incompatibleSeen_ = q.total;
+}
+
+void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
+  const dds_time_t nowRt = dds_time();
+  const double age = toSeconds(nowRt - meta.sourceTimestamp);
+  if (options_.maxCommandAge > 0.0 && age > options_.maxCommandAge) {
+    drop("late sample on " + cmdTopic_.name() + ": " + num(age) + " s old (max_command_age " +
+         num(options_.maxCommandAge) + " s)");
+    return;
+  }
+  if (options_.maxCommandAge > 0.0 && age < -options_.maxCommandAge) {
+    drop("sample on " + cmdTopic_.name() + " stamped " + num(-age) + " s in the future");
+    return;
+  }
+  const auto previous = lastSource_.find(meta.publication);
+  if (previous != lastSource_.end() && meta.sourceTimestamp <= previous->second) {
+    drop("duplicate or out-of-order sample on " + cmdTopic_.name() +
+         " (source timestamp not newer than the previous one from the same writer)");
+    return;
+  }
+  lastSource_[meta.publication] = meta.sourceTimestamp;
+  if (meta.sourceTimestamp < stopTime_) {
+    drop("stale sample on " + cmdTopic_.name() + ": written " +
+         num(toSeconds(stopTime_ - meta.sourceTimestamp)) + " s before the stop (" + stopReason_ +
+         ")");
+    return;
+  }
+  const std::string why = checkTwist(t, options_);
+  if (!why.empty()) {
+    reject(why, options_.stopOnRejected);
+    return;
+  }
+  ++accepted_;
+  v_ = t.linear.x;
+  w_ = t.angular.z;
+  activeWriter_ = meta.publication;
+  lastCommand_ = lastBackend_ = Clock::now();
+  if (v_ == 0.0 && w_ == 0.0) {
+    moving_ = false;
+    stopReason_ = "zero command";
+    backend_.stop();
+  } else {
+    if (!moving_) event(EventLevel::kInfo, "drive moving on fresh commands from " + cmdTopic_.name());
+    moving_ = true;
+    stopReason_.clear();
+    backend_.command(v_, w_);
+  }
+  commandLatency_ = toSeconds(dds_time() - meta.sourceTimestamp);
+}
+
+void DriveServer::reject(const std::string& why, bool stop) {
+  ++rejected_;
+  lastRejection_ = why;
+  event(EventLevel::kWarning, "rejected command on " + cmdTopic_.name() + ": " + why);
+  if (stop) stopBase("rejected command: " + why);
+}
+
+void DriveServer::drop(const std::string& why) {
+  ++dropped_;
+  lastRejection_ = why;
+  event(EventLevel::kWarning, "dropped " + why);
+}
+
+void DriveServer::stopBase(const std::string& reason) {
+  if (moving_) event(EventLevel::kWarning, "drive stopped: " + reason);
+  moving_ = false;
+  v_ = w_ = 0.0;
+  stopReason_ = reason;
+  stopTime_ = dds_time();
+  backend_.stop();
+  lastBackend_ = Clock::now();
+  publishState();
+}
+
+void DriveServer::stop(const std::string& reason) { stopBase(reason); }
+
+void DriveServer::setOptions(const DriveServerOptions& o) {
+  o.validate();
+  if (o.commandTimeout != options_.commandTimeout || o.requireDeadline != options_.requireDeadline ||
+      o.backendPeriod != options_.backendPeriod) {
+    throw InvalidArgument(
+        "drive options command_timeout, require_deadline and backend_period cannot change while "
+        "the drive runs");
+  }
+  options_ = o;
+  if (moving_ && (std::abs(v_) > o.maxSpeed || std::abs(w_) > o.maxTurnRate)) {
+    stopBase("limits lowered below the command in force");
+  }
+}
+
+DriveReport DriveServer::report() const {
+  DriveReport r;
+  r.base = backend_.state();
+  r.base.stopped = !moving_;
+  r.base.stopReason = moving_ ? std::string() : stopReason_;
+  r.commandedV = v_;
+  r.commandedW = w_;
+  r.commandLatency = commandLatency_;
+  r.accepted = accepted_;
+  r.rejected = rejected_;
+  r.dropped = dropped_;
+  r.lastRejection = lastRejection_;
+  r.maxSpeed = options_.maxSpeed;
+  r.maxTurnRate = options_.maxTurnRate;
+  r.commandTimeout = options_.commandTimeout;
+  return r;
+}
+
+void DriveServer::publishState() {
+  const DriveReport r = report();
+  Owned<DriveStateMsg> m;
+  m->header.stamp = toTimeMsg(r.base.time);
+  setString(m->header.frame_id, "base_link");
+  m->v = r.base.v;
+  m->w = r.base.w;
+  m->commanded_v = r.commandedV;
+  m->commanded_w = r.commandedW;
+  m->stopped = r.base.stopped;
+  setString(m->stop_reason, r.base.stopReason);
+  m->odometer = r.base.odometer;
+  m->command_latency = r.commandLatency;
+  m->commands_accepted = r.accepted;
+  m->commands_rejected = r.rejected;
+  m->commands_dropped = r.dropped;
+  setString(m->last_rejection, r.lastRejection);
+  m->max_speed = r.maxSpeed;
+  m->max_turn_rate = r.maxTurnRate;
+  m->command_timeout = r.commandTimeout;
+  writer_.write(*m);
+  lastState_ = Clock::now();
+}
+
+}  // namespace vsr::transport
