@@ -226,14 +226,18 @@ RangeEstimate RangeModel::estimate(double d) const {
 std::string RangeModel::formula() const {
   if (empty()) return "(no model)";
   if (kind_ == RangeModelKind::kInverse) {
-    return "inverse: Z = " + num(params_[0]) + " / (d - " + num(params_[1]) + ")";
+    const double d0 = params_[1];
+    return "inverse: Z = " + num(params_[0]) + " / (d " + (d0 < 0.0 ? "+ " : "- ") +
+           num(std::abs(d0)) + ")";
   }
   std::string s = "poly4: Z = ";
   for (int k = 0; k < 5; ++k) {
-    s += (k == 0 ? "" : " + ") + num(params_[static_cast<std::size_t>(k)]) +
+    const double c = params_[static_cast<std::size_t>(k)];
+    s += (k == 0 ? num(c) : (c < 0.0 ? " - " : " + ") + num(std::abs(c))) +
          (k == 0 ? "" : (k == 1 ? " t" : " t^" + std::to_string(k)));
   }
-  return s + ", t = (d - " + num(centre_) + ") / " + num(scale_);
+  return s + ", t = (d " + (centre_ < 0.0 ? "+ " : "- ") + num(std::abs(centre_)) + ") / " +
+         num(scale_);
 }
 
 }  // namespace vsr
