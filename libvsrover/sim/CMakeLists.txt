@@ -20,6 +20,8 @@ vsr_add_layer(sim
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(sim_test
-    SOURCES test/geometry_test.cpp test/rover_test.cpp
-    LIBS vsrover::sim LABELS unit)
+    SOURCES test/geometry_test.cpp test/rover_test.cpp test/render_test.cpp test/simulator_test.cpp
+            test/scenario_test.cpp test/capture_test.cpp
+    LIBS vsrover::sim yaml-cpp LABELS unit)
+  target_compile_definitions(sim_test PRIVATE VSR_SIM_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 endif()

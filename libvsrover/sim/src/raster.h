@@ -9,13 +9,14 @@
 
 namespace vsr::sim::detail {
 
-/// One mip level as the kernels read it.
-struct TexLevel {
-  const std::uint32_t* texels = nullptr;  ///< Packed 2x2 neighbourhoods (see MipTexture).
-  std::uint32_t wmask = 0;                ///< width - 1 (width a power of two).
-  std::uint32_t hmask = 0;                ///< height - 1.
-  std::uint32_t wshift = 0;               ///< log2(width).
-  float scale = 1.0F;                     ///< 2^-level: level-0 texels to this level's texels.
+/// A mip-mapped texture as the kernels read it: all levels' packed 2x2 neighbourhoods in one
+/// array (see MipTexture), level L of size max(1, W >> L) x max(1, H >> L).
+struct TexInfo {
+  const std::uint32_t* texels = nullptr;
+  std::uint32_t offsets[16] = {};  ///< Start of each level in texels.
+  int log2w = 0;                   ///< log2 of the level-0 width and height.
+  int log2h = 0;
+  int maxLevel = 0;                ///< Last level.
 };
 
 /// An attribute that is linear over the screen: value(c, r) = c0 + dx * c + dy * r.
@@ -27,9 +28,9 @@ struct Plane {
 
 /// How a triangle's texels are filtered.
 enum class Mode : int {
-  kBilinear = 0,   ///< Level a only.
-  kTrilinear = 1,  ///< Levels a and b, b weighted by blend.
-  kNearest = 2,    ///< One texel of level a.
+  kTrilinear = 0,  ///< Blend of the two levels around the pixel's level (within the band).
+  kBilinear = 1,   ///< Nearest level, bilinear.
+  kNearest = 2,    ///< One texel of level 0 (no mip-mapping).
 };
 
 /// A triangle ready for the kernel.
@@ -40,10 +41,13 @@ struct Triangle {
   Plane s;     ///< s / Z (level-0 texels).
   Plane t;     ///< t / Z.
   Plane h;     ///< shade / Z.
-  TexLevel a;
-  TexLevel b;
-  float blend = 0.0F;
-  Mode mode = Mode::kBilinear;
+  /// Mip level (bias included, not clamped), linear over the screen between its values at the
+  /// vertices, where it is computed from the exact screen derivatives of s and t.
+  Plane lod;
+  const TexInfo* tex = nullptr;
+  float bandC0 = 0.0F;      ///< Trilinear band: blend = clamp((frac - bandC0) * bandK, 0, 1).
+  float bandK = 1.0F;
+  Mode mode = Mode::kTrilinear;
 };
 
 /// Where the kernel draws.

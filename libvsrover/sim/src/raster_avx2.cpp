@@ -8,6 +8,7 @@
 namespace vsr::sim::detail {
 namespace {
 
+// One mip level, in registers.
 struct LevelV {
   __m256 scale;
   __m256i wmask;
@@ -16,12 +17,16 @@ struct LevelV {
   const int* base;
 };
 
-LevelV levelV(const TexLevel& L) {
-  return LevelV{_mm256_set1_ps(L.scale), _mm256_set1_epi32(static_cast<int>(L.wmask)),
-                _mm256_set1_epi32(static_cast<int>(L.hmask)),
-                _mm_cvtsi32_si128(static_cast<int>(L.wshift)), reinterpret_cast<const int*>(L.texels)};
+inline LevelV levelV(const TexInfo& T, int L) {
+  const int ws = std::max(T.log2w - L, 0);
+  const int hs = std::max(T.log2h - L, 0);
+  return LevelV{_mm256_set1_ps(bitsToFloat(static_cast<std::uint32_t>(127 - L) << 23)),
+                _mm256_set1_epi32(static_cast<int>((1U << ws) - 1U)),
+                _mm256_set1_epi32(static_cast<int>((1U << hs) - 1U)), _mm_cvtsi32_si128(ws),
+                reinterpret_cast<const int*>(T.texels + T.offsets[L])};
 }
 
+// Bilinear lookup of eight pixels in one level (bilinearLevel()).
 inline __m256 bilinear8(const LevelV& L, __m256 s, __m256 t) {
   const __m256 half = _mm256_set1_ps(0.5F);
   const __m256 u = _mm256_sub_ps(_mm256_mul_ps(s, L.scale), half);
@@ -57,11 +62,11 @@ inline __m128i packMask(__m256 m) {
   return _mm_packs_epi16(p16, p16);
 }
 
-template <bool kTrilinear>
-void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* color, float* depth,
-           const LevelV& A, const LevelV& B) {
+void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+  const TexInfo& T = *tri.tex;
   const __m256 lane = _mm256_setr_ps(0.0F, 1.0F, 2.0F, 3.0F, 4.0F, 5.0F, 6.0F, 7.0F);
   const __m256 one = _mm256_set1_ps(1.0F);
+  const __m256 zero = _mm256_setzero_ps();
   const __m256 w0 = _mm256_set1_ps(st.w);
   const __m256 s0 = _mm256_set1_ps(st.s);
   const __m256 t0 = _mm256_set1_ps(st.t);
@@ -70,7 +75,10 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
   const __m256 ds = _mm256_set1_ps(tri.s.dx);
   const __m256 dt = _mm256_set1_ps(tri.t.dx);
   const __m256 dh = _mm256_set1_ps(tri.h.dx);
-  const __m256 blend = _mm256_set1_ps(tri.blend);
+  int levelA = -1;
+  int levelB = -1;
+  LevelV A{};
+  LevelV B{};
   for (int i = 0; i < count; i += 8) {
     const __m256 fi = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(i)), lane);
     const __m256 w = _mm256_add_ps(w0, _mm256_mul_ps(dw, fi));
@@ -81,18 +89,26 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
     }
     const int bits = _mm256_movemask_ps(pass);
     if (bits == 0) continue;
+    const ChunkLevels lv = chunkLevels(tri, st, i, count);
     const __m256 z = _mm256_div_ps(one, w);
     const __m256 s = _mm256_mul_ps(_mm256_add_ps(s0, _mm256_mul_ps(ds, fi)), z);
     const __m256 t = _mm256_mul_ps(_mm256_add_ps(t0, _mm256_mul_ps(dt, fi)), z);
     const __m256 h = _mm256_mul_ps(_mm256_add_ps(h0, _mm256_mul_ps(dh, fi)), z);
-    __m256 v = bilinear8(A, s, t);
-    if constexpr (kTrilinear) {
-      const __m256 vb = bilinear8(B, s, t);
-      v = _mm256_add_ps(v, _mm256_mul_ps(blend, _mm256_sub_ps(vb, v)));
+    if (lv.L0 != levelA) {
+      A = levelV(T, lv.L0);
+      levelA = lv.L0;
     }
-    const __m256 o = _mm256_min_ps(
-        _mm256_max_ps(_mm256_add_ps(_mm256_mul_ps(v, h), _mm256_set1_ps(0.5F)), _mm256_setzero_ps()),
-        _mm256_set1_ps(255.0F));
+    __m256 v = bilinear8(A, s, t);
+    if (lv.f > 0.0F) {
+      if (lv.L1 != levelB) {
+        B = levelV(T, lv.L1);
+        levelB = lv.L1;
+      }
+      const __m256 vb = bilinear8(B, s, t);
+      v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(lv.f), _mm256_sub_ps(vb, v)));
+    }
+    const __m256 o = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(_mm256_mul_ps(v, h), _mm256_set1_ps(0.5F)), zero),
+                                   _mm256_set1_ps(255.0F));
     const __m128i bytes = packBytes(_mm256_cvttps_epi32(o));
     __m128i* out = reinterpret_cast<__m128i*>(color + i);
     if (bits == 0xFF) {
@@ -106,24 +122,17 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
   }
 }
 
-template <bool kTrilinear>
-long drawSpans(const Triangle& tri, const Frame& frame, const LevelV& A, const LevelV& B) {
-  return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-    span8<kTrilinear>(tri, st, count, color, depth, A, B);
-  });
-}
-
 }  // namespace
 
 long rasterAvx2(const Triangle& tri, const Frame& frame) {
-  if (tri.mode == Mode::kNearest) {
+  if (tri.mode != Mode::kNearest) {
     return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-      shadeScalar(tri, st, 0, count, color, depth);
+      span8(tri, st, count, color, depth);
     });
   }
-  const LevelV A = levelV(tri.a);
-  if (tri.mode == Mode::kTrilinear) return drawSpans<true>(tri, frame, A, levelV(tri.b));
-  return drawSpans<false>(tri, frame, A, A);
+  return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+    shadeScalar(tri, st, 0, count, color, depth);
+  });
 }
 
 void exposeRowAvx2(const std::uint8_t* in, const std::int16_t* noise, int count, float gain,

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <utility>
 
 #include "raster.h"
@@ -15,7 +16,7 @@ namespace vsr::sim::detail {
 
 /// Start of a span: attribute values at pixel (c, r).
 struct SpanStart {
-  float w, s, t, h;
+  float w, s, t, h, lod;
 };
 
 inline float planeAt(const Plane& p, float c, float r) { return p.c0 + p.dx * c + p.dy * r; }
@@ -64,7 +65,7 @@ inline long walkTriangle(const Triangle& tri, const Frame& frame, Span&& span) {
     const int c0 = static_cast<int>(cl);
     const int count = static_cast<int>(cr) - c0;
     const SpanStart st{planeAt(tri.w, cl, yr), planeAt(tri.s, cl, yr), planeAt(tri.t, cl, yr),
-                       planeAt(tri.h, cl, yr)};
+                       planeAt(tri.h, cl, yr), planeAt(tri.lod, cl, yr)};
     const std::size_t offset = static_cast<std::size_t>(r) * static_cast<std::size_t>(frame.width) +
                                static_cast<std::size_t>(c0);
     span(st, count, frame.color + offset, frame.depth + offset);
@@ -78,15 +79,24 @@ inline long walkTriangle(const Triangle& tri, const Frame& frame, Span&& span) {
 // inside a triangle interpolates between its vertices' coordinates, so |s|, |t| stay far below
 // 2^31 (a triangle would have to span thousands of kilometres of texture to overflow).
 
-/// Bilinear lookup (scalar), the reference the vector kernels reproduce.
-inline float bilinearScalar(const TexLevel& L, float s, float t) {
-  const float u = s * L.scale - 0.5F;
-  const float v = t * L.scale - 0.5F;
+inline float bitsToFloat(std::uint32_t b) {
+  float f;
+  std::memcpy(&f, &b, sizeof f);
+  return f;
+}
+
+/// Bilinear lookup in level L at level-0 texel coordinates (scalar reference).
+inline float bilinearLevel(const TexInfo& T, int L, float s, float t) {
+  const int ws = std::max(T.log2w - L, 0);
+  const int hs = std::max(T.log2h - L, 0);
+  const float scale = bitsToFloat(static_cast<std::uint32_t>(127 - L) << 23);  // 2^-L
+  const float u = s * scale - 0.5F;
+  const float v = t * scale - 0.5F;
   const float fu = std::floor(u);
   const float fv = std::floor(v);
-  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(fu)) & L.wmask;
-  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(fv)) & L.hmask;
-  const std::uint32_t p = L.texels[(iv << L.wshift) + iu];
+  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(fu)) & ((1U << ws) - 1U);
+  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(fv)) & ((1U << hs) - 1U);
+  const std::uint32_t p = T.texels[T.offsets[L] + (iv << ws) + iu];
   const float ax = u - fu;
   const float ay = v - fv;
   const float b0 = static_cast<float>(p & 255U);
@@ -98,19 +108,52 @@ inline float bilinearScalar(const TexLevel& L, float s, float t) {
   return top + ay * (bot - top);
 }
 
-inline float nearestScalar(const TexLevel& L, float s, float t) {
-  const float u = std::floor(s * L.scale);
-  const float v = std::floor(t * L.scale);
-  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(u)) & L.wmask;
-  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(v)) & L.hmask;
-  return static_cast<float>(L.texels[(iv << L.wshift) + iu] & 255U);
+inline float nearestLevel0(const TexInfo& T, float s, float t) {
+  const float u = std::floor(s);
+  const float v = std::floor(t);
+  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(u)) & ((1U << T.log2w) - 1U);
+  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(v)) & ((1U << T.log2h) - 1U);
+  return static_cast<float>(T.texels[(iv << T.log2w) + iu] & 255U);
+}
+
+/// Mip levels of one run of up to eight pixels: L0 alone (f == 0) or L0 and L1 blended by f.
+struct ChunkLevels {
+  int L0 = 0;
+  int L1 = 0;
+  float f = 0.0F;
+};
+
+/// The levels of pixels [i, i + 8) of a span (clipped to \p count), from the triangle's level
+/// plane at the middle of the run.
+inline ChunkLevels chunkLevels(const Triangle& tri, const SpanStart& st, int i, int count) {
+  ChunkLevels c;
+  const TexInfo& T = *tri.tex;
+  const int n = std::min(8, count - i);
+  const float ic = static_cast<float>(i) + static_cast<float>(n - 1) * 0.5F;
+  const float lod = std::min(std::max(st.lod + tri.lod.dx * ic, 0.0F), static_cast<float>(T.maxLevel));
+  if (tri.mode == Mode::kBilinear) {
+    c.L0 = static_cast<int>(lod + 0.5F);
+    c.L1 = c.L0;
+    return c;
+  }
+  c.L0 = static_cast<int>(lod);
+  c.L1 = std::min(c.L0 + 1, T.maxLevel);
+  c.f = std::min(std::max((lod - static_cast<float>(c.L0) - tri.bandC0) * tri.bandK, 0.0F), 1.0F);
+  if (c.f >= 1.0F) {
+    c.L0 = c.L1;
+    c.f = 0.0F;
+  }
+  return c;
 }
 
 /// Shades pixels [from, count) of a span one at a time (the scalar kernel, and the tails of the
-/// vector kernels).
+/// vector kernels). \p from must be a multiple of 8 (the level runs start there).
 inline void shadeScalar(const Triangle& tri, const SpanStart& st, int from, int count,
                         std::uint8_t* color, float* depth) {
+  const TexInfo& T = *tri.tex;
+  ChunkLevels lv;
   for (int i = from; i < count; ++i) {
+    if (tri.mode != Mode::kNearest && (i & 7) == 0) lv = chunkLevels(tri, st, i, count);
     const float fi = static_cast<float>(i);
     const float w = st.w + tri.w.dx * fi;
     if (!(w > depth[i])) continue;
@@ -119,14 +162,14 @@ inline void shadeScalar(const Triangle& tri, const SpanStart& st, int from, int 
     const float t = (st.t + tri.t.dx * fi) * z;
     const float h = (st.h + tri.h.dx * fi) * z;
     float v = 0.0F;
-    if (tri.mode == Mode::kTrilinear) {
-      const float va = bilinearScalar(tri.a, s, t);
-      const float vb = bilinearScalar(tri.b, s, t);
-      v = va + tri.blend * (vb - va);
-    } else if (tri.mode == Mode::kBilinear) {
-      v = bilinearScalar(tri.a, s, t);
+    if (tri.mode == Mode::kNearest) {
+      v = nearestLevel0(T, s, t);
     } else {
-      v = nearestScalar(tri.a, s, t);
+      v = bilinearLevel(T, lv.L0, s, t);
+      if (lv.f > 0.0F) {
+        const float vb = bilinearLevel(T, lv.L1, s, t);
+        v = v + lv.f * (vb - v);
+      }
     }
     const float o = std::min(std::max(v * h + 0.5F, 0.0F), 255.0F);
     color[i] = static_cast<std::uint8_t>(static_cast<int>(o));

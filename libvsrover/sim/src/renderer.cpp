@@ -121,6 +121,7 @@ struct Renderer::Impl {
   std::vector<int> levels;                   // per chunk, this frame
   std::vector<std::pair<float, int>> order;  // (distance, chunk) of chunks in view
   std::vector<ProjVertex> verts;             // scratch
+  std::vector<detail::TexInfo> texInfo;      // per world texture
 
   // Per frame.
   Eigen::Matrix3f R;
@@ -298,65 +299,37 @@ void Renderer::Impl::setup(const ProjVertex& a, const ProjVertex& b, const ProjV
   tri.t = plane((a.t - tOff) * wa, (b.t - tOff) * wb, (c.t - tOff) * wc);
   tri.h = plane(a.h * wa, b.h * wb, c.h * wc);
 
-  // Mip level from the texture footprint of a pixel at the (on-screen) centroid.
-  const int maxLevel = tex.levels() - 1;
-  double lod = 0.0;
+  tri.tex = &texInfo[static_cast<std::size_t>(&tex - world->textures().data())];
+  // Mip level at each vertex from the exact screen derivatives of s = (s/Z) Z and t there:
+  // ds/dx = (d(s/Z)/dx - s d(1/Z)/dx) Z, likewise; the footprint is the longer derivative vector
+  // shortened by up to the anisotropy limit, but not below the shorter one. The level is then
+  // interpolated linearly over the triangle.
   if (options.filter != RenderOptions::Filter::kNearest) {
-    const double xc = std::clamp((a.X + b.X + c.X) / 3.0, 0.0, W - 1.0);
-    const double yc = std::clamp((a.Y + b.Y + c.Y) / 3.0, 0.0, H - 1.0);
-    const auto at = [&](const detail::Plane& p) {
-      return static_cast<double>(p.c0) + static_cast<double>(p.dx) * xc + static_cast<double>(p.dy) * yc;
+    const double inv2 = 1.0 / (options.maxAnisotropy * options.maxAnisotropy);
+    const auto lodAt = [&](double X, double Y) {
+      double w = tri.w.c0 + static_cast<double>(tri.w.dx) * X + static_cast<double>(tri.w.dy) * Y;
+      if (!(w > 0.0)) w = std::max({wa, wb, wc});
+      const double z = 1.0 / w;
+      const double s = (tri.s.c0 + static_cast<double>(tri.s.dx) * X + static_cast<double>(tri.s.dy) * Y) * z;
+      const double t = (tri.t.c0 + static_cast<double>(tri.t.dx) * X + static_cast<double>(tri.t.dy) * Y) * z;
+      const double dsx = (tri.s.dx - s * tri.w.dx) * z;
+      const double dtx = (tri.t.dx - t * tri.w.dx) * z;
+      const double dsy = (tri.s.dy - s * tri.w.dy) * z;
+      const double dty = (tri.t.dy - t * tri.w.dy) * z;
+      const double a2 = dsx * dsx + dtx * dtx;
+      const double b2 = dsy * dsy + dty * dty;
+      const double r2 = std::max(std::min(a2, b2), std::max(a2, b2) * inv2);
+      return r2 > 1e-30 ? 0.5 * std::log2(r2) + options.lodBias : -50.0;
     };
-    double w = at(tri.w);
-    if (!(w > 0.0)) w = std::max({wa, wb, wc});
-    const double s = at(tri.s) / w;
-    const double t = at(tri.t) / w;
-    const double j00 = (tri.s.dx - s * tri.w.dx) / w;
-    const double j01 = (tri.s.dy - s * tri.w.dy) / w;
-    const double j10 = (tri.t.dx - t * tri.w.dx) / w;
-    const double j11 = (tri.t.dy - t * tri.w.dy) / w;
-    const double e = j00 * j00 + j01 * j01 + j10 * j10 + j11 * j11;
-    const double det = std::abs(j00 * j11 - j01 * j10);
-    const double smax = std::sqrt(std::max(0.0, (e + std::sqrt(std::max(0.0, e * e - 4 * det * det))) / 2));
-    const double smin = smax > 0.0 ? det / smax : 0.0;
-    const double rho = std::max(smin, smax / options.maxAnisotropy);
-    lod = rho > 0.0 ? std::log2(rho) + options.lodBias : 0.0;
+    tri.lod = plane(lodAt(a.X, a.Y), lodAt(b.X, b.Y), lodAt(c.X, c.Y));
   }
-  const auto level = [&](int l) {
-    detail::TexLevel L;
-    L.texels = tex.packed(l);
-    L.wmask = static_cast<std::uint32_t>(tex.width(l) - 1);
-    L.hmask = static_cast<std::uint32_t>(tex.height(l) - 1);
-    L.wshift = static_cast<std::uint32_t>(std::countr_zero(static_cast<unsigned>(tex.width(l))));
-    L.scale = static_cast<float>(std::ldexp(1.0, -l));
-    return L;
-  };
+  const double band = options.trilinearBand;
+  tri.bandC0 = static_cast<float>((1.0 - band) / 2);
+  tri.bandK = band > 0.0 ? static_cast<float>(1.0 / band) : 1e30F;
   switch (options.filter) {
-    case RenderOptions::Filter::kNearest:
-      tri.mode = detail::Mode::kNearest;
-      tri.a = level(0);
-      break;
-    case RenderOptions::Filter::kBilinear:
-      tri.mode = detail::Mode::kBilinear;
-      tri.a = level(std::clamp(static_cast<int>(std::lround(lod)), 0, maxLevel));
-      break;
-    case RenderOptions::Filter::kTrilinear: {
-      const double l = std::clamp(lod, 0.0, static_cast<double>(maxLevel));
-      const int l0 = static_cast<int>(std::floor(l));
-      const double band = options.trilinearBand;
-      const double f = band > 0.0 ? std::clamp((l - l0 - (1.0 - band) / 2) / band, 0.0, 1.0)
-                                  : (l - l0 < 0.5 ? 0.0 : 1.0);
-      if (l0 < maxLevel && f > 1.0 / 64 && f < 1.0 - 1.0 / 64) {
-        tri.mode = detail::Mode::kTrilinear;
-        tri.a = level(l0);
-        tri.b = level(l0 + 1);
-        tri.blend = static_cast<float>(f);
-      } else {
-        tri.mode = detail::Mode::kBilinear;
-        tri.a = level(f >= 0.5 && l0 < maxLevel ? l0 + 1 : l0);
-      }
-      break;
-    }
+    case RenderOptions::Filter::kTrilinear: tri.mode = detail::Mode::kTrilinear; break;
+    case RenderOptions::Filter::kBilinear: tri.mode = detail::Mode::kBilinear; break;
+    case RenderOptions::Filter::kNearest: tri.mode = detail::Mode::kNearest; break;
   }
   stats.pixelsCovered += raster(tri, frame);
   ++stats.trianglesDrawn;
@@ -546,6 +519,15 @@ Renderer::Renderer(const World& world, const RenderOptions& options) : impl_(std
   impl_->raster = detail::rasterFunction(k == RasterKernel::kAvx2 ? 2 : 1);
   impl_->sky = detail::skyRowFunction(k == RasterKernel::kAvx2 ? 2 : 1);
   impl_->buildChunks();
+  for (const MipTexture& t : world.textures()) {
+    detail::TexInfo info;
+    info.texels = t.packedAll();
+    for (int l = 0; l < t.levels() && l < 16; ++l) info.offsets[l] = t.levelOffset(l);
+    info.log2w = std::countr_zero(static_cast<unsigned>(t.width(0)));
+    info.log2h = std::countr_zero(static_cast<unsigned>(t.height(0)));
+    info.maxLevel = std::min(t.levels(), 16) - 1;
+    impl_->texInfo.push_back(info);
+  }
 }
 
 Renderer::~Renderer() = default;

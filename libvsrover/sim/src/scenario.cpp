@@ -56,7 +56,7 @@ void readSeed(const Node& n, std::string_view key, std::uint64_t& seed) {
 }
 
 void readTexture(const Node& n, TextureSpec& t, const DataPath& path) {
-  n.allowOnly({"file", "procedural", "size", "mean", "contrast", "scale", "octaves", "seed", "seamless"});
+  n.allowOnly({"file", "procedural", "size", "mean", "contrast", "scale", "octaves", "seed", "seamless", "highpass"});
   if (!n.isMap()) n.fail("must be a map (e.g. {file: gravel.png} or {procedural: fbm})");
   if (n.has("file") && n.has("procedural")) n.fail("has both 'file' and 'procedural'");
   n.read("file", t.file);
@@ -71,6 +71,7 @@ void readTexture(const Node& n, TextureSpec& t, const DataPath& path) {
   n.read("octaves", t.octaves);
   readSeed(n, "seed", t.seed);
   n.read("seamless", t.seamless);
+  n.read("highpass", t.highpass);
   validated(n, [&] { t.validate(); });
   if (!t.file.empty()) {
     try {

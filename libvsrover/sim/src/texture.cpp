@@ -167,6 +167,10 @@ void TextureSpec::validate() const {
                           " must be a power of two in [8, 2048]");
   }
   if (mean > 255.0) throw InvalidArgument("texture mean " + std::to_string(mean) + " must be <= 255");
+  if (highpass < 0 || highpass > size / 2) {
+    throw InvalidArgument("texture highpass " + std::to_string(highpass) + " texels must be in [0, size/2=" +
+                          std::to_string(size / 2) + "]");
+  }
   if (!(contrast >= 0.0) || !std::isfinite(contrast)) {
     throw InvalidArgument("texture contrast " + std::to_string(contrast) + " must be >= 0");
   }
@@ -247,6 +251,55 @@ GrayImage resampleImage(const GrayImage& src, int width, int height) {
   return out;
 }
 
+GrayImage highpassImage(const GrayImage& img, int radius) {
+  const int W = img.width();
+  const int H = img.height();
+  const int n = 2 * radius + 1;
+  std::vector<double> tmp(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
+  std::vector<double> blur(tmp.size());
+  const auto at = [&](std::vector<double>& v, int x, int y) -> double& {
+    return v[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x)];
+  };
+  const auto wrap = [](int i, int m) { return ((i % m) + m) % m; };
+  for (int y = 0; y < H; ++y) {  // horizontal running sums, wrapping
+    double sum = 0.0;
+    for (int k = -radius; k <= radius; ++k) sum += img(wrap(k, W), y);
+    for (int x = 0; x < W; ++x) {
+      at(tmp, x, y) = sum / n;
+      sum += img(wrap(x + radius + 1, W), y) - img(wrap(x - radius, W), y);
+    }
+  }
+  for (int x = 0; x < W; ++x) {  // vertical
+    double sum = 0.0;
+    for (int k = -radius; k <= radius; ++k) sum += at(tmp, x, wrap(k, H));
+    for (int y = 0; y < H; ++y) {
+      at(blur, x, y) = sum / n;
+      sum += at(tmp, x, wrap(y + radius + 1, H)) - at(tmp, x, wrap(y - radius, H));
+    }
+  }
+  const double N = static_cast<double>(W) * H;
+  double m = 0.0;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) m += img(x, y);
+  }
+  m /= N;
+  double v0 = 0.0;
+  double v1 = 0.0;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      const double d = img(x, y) - at(blur, x, y);
+      v0 += (img(x, y) - m) * (img(x, y) - m);
+      v1 += d * d;
+    }
+  }
+  const double k = v1 > 0.0 ? std::sqrt(v0 / v1) : 0.0;
+  GrayImage out(W, H);
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) out(x, y) = clampByte(m + k * (img(x, y) - at(blur, x, y)));
+  }
+  return out;
+}
+
 GrayImage makeSeamless(const GrayImage& img) {
   const int W = img.width();
   const int H = img.height();
@@ -295,6 +348,7 @@ GrayImage makeTextureImage(const TextureSpec& spec, const DataPath& path) {
     }
     img = std::move(n);
   }
+  if (spec.highpass > 0) img = highpassImage(img, spec.highpass);
   if (spec.mean >= 0.0 || spec.contrast != 1.0) {
     double sum = 0.0;
     const std::size_t n = static_cast<std::size_t>(img.size().area());
@@ -335,6 +389,7 @@ MipTexture::MipTexture(const GrayImage& image) {
     levels_.push_back(std::move(next));
   }
   for (const GrayImage& l : levels_) {
+    offsets_.push_back(static_cast<std::uint32_t>(packed_.size()));
     std::vector<std::uint32_t> words(static_cast<std::size_t>(l.size().area()));
     const int w = l.width();
     const int h = l.height();
@@ -348,7 +403,7 @@ MipTexture::MipTexture(const GrayImage& image) {
             (static_cast<std::uint32_t>(l(x1, y1)) << 24);
       }
     }
-    packed_.push_back(std::move(words));
+    packed_.insert(packed_.end(), words.begin(), words.end());
   }
   double sum = 0.0;
   for (std::size_t i = 0; i < static_cast<std::size_t>(image.size().area()); ++i) {

@@ -92,6 +92,7 @@ void Material::validate() const {
 WorldSpec::WorldSpec() {
   ground.texture.procedural = "fbm";
   ground.texture.scale = 64;
+  ground.texture.highpass = 32;
   ground.texelSize = 0.004;
   rock.texture.procedural = "cells";
   rock.texture.scale = 32;

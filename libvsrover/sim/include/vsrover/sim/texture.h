@@ -39,6 +39,10 @@ struct TextureSpec {
   /// File images: make the image tile without visible seams by cross-fading it with copies
   /// shifted by half its size (contrast preserved). Procedural textures tile anyway. Default true.
   bool seamless = true;
+  /// Removes brightness variations longer than this many texels (a high-pass: the image minus
+  /// its box-blurred self, contrast restored), so a tiled texture shows no lattice at a distance
+  /// where single texels blur away. 0 (default): off; the ground material uses 32.
+  int highpass = 0;
 
   /// \throws vsr::InvalidArgument naming the field and its range.
   void validate() const;
@@ -55,6 +59,10 @@ GrayImage makeTextureImage(const TextureSpec& spec, const DataPath& path);
 /// Makes \p img tile seamlessly: a variance-preserving cross-fade of the image with its copies
 /// shifted by half the width and/or height, weighted so each edge shows the interior of a copy.
 GrayImage makeSeamless(const GrayImage& img);
+
+/// \p img minus its wrap-around box blur of half-width \p radius, rescaled to the original
+/// standard deviation around the original mean (see TextureSpec::highpass).
+GrayImage highpassImage(const GrayImage& img, int radius);
 
 /// Resamples \p src to \p width x \p height (area average when shrinking, bilinear when
 /// enlarging; sizes > 0).
@@ -79,8 +87,11 @@ class MipTexture {
   [[nodiscard]] const GrayImage& level(int l) const { return levels_[static_cast<std::size_t>(l)]; }
   /// The packed words of level \p l (width(l) * height(l) entries, row-major).
   [[nodiscard]] const std::uint32_t* packed(int l) const {
-    return packed_[static_cast<std::size_t>(l)].data();
+    return packed_.data() + offsets_[static_cast<std::size_t>(l)];
   }
+  /// All levels' packed words, level after level; level l starts at levelOffset(l).
+  [[nodiscard]] const std::uint32_t* packedAll() const { return packed_.data(); }
+  [[nodiscard]] std::uint32_t levelOffset(int l) const { return offsets_[static_cast<std::size_t>(l)]; }
   [[nodiscard]] int width(int l = 0) const { return level(l).width(); }
   [[nodiscard]] int height(int l = 0) const { return level(l).height(); }
   /// Mean grey of the texture.
@@ -93,7 +104,8 @@ class MipTexture {
 
  private:
   std::vector<GrayImage> levels_;
-  std::vector<std::vector<std::uint32_t>> packed_;
+  std::vector<std::uint32_t> packed_;
+  std::vector<std::uint32_t> offsets_;
   double mean_ = 0.0;
 };
 

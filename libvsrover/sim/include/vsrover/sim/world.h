@@ -46,11 +46,12 @@ struct Material {
 /// Everything a World is built from.
 struct WorldSpec {
   TerrainOptions terrain;  ///< Extent, shape, rocks.
-  /// Ground material (world x, y mapped onto the texture). Default: procedural fbm, 4 mm texels.
+  /// Ground material (world x, y mapped onto the texture). Default: procedural fbm, 4 mm texels,
+  /// high-pass 32 texels (the low frequencies come from albedoVariation instead).
   Material ground;
   /// Slow brightness variation of the ground, so the tiled texture does not repeat visibly:
-  /// albedo * (1 + albedoVariation * noise(x / albedoWavelength)). Default 0.25, 4 m.
-  double albedoVariation = 0.25;
+  /// albedo * (1 + albedoVariation * noise(x / albedoWavelength)). Default 0.3, 4 m.
+  double albedoVariation = 0.3;
   double albedoWavelength = 4.0;
   /// Rock material (rocks are mapped from above). Default: procedural cells, 2 mm texels.
   Material rock;
