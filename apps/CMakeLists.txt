@@ -6,6 +6,12 @@ add_subdirectory(vsr-demo)
 add_subdirectory(vsr-track)        # track a designated point through image files
 add_subdirectory(vsr-track-eval)   # the tracker against OpenCV and ViSP peers
 add_subdirectory(vsr-sim)
+add_subdirectory(dds-common)      # what the DDS programs share
+add_subdirectory(vsr-drive)       # drive base as a DDS device (limits, watchdog)
+add_subdirectory(vsr-pantilt)     # pan-tilt head as a DDS device
+add_subdirectory(vsr-camera)      # stereo pair as a DDS device (image files, simulator)
+add_subdirectory(vsr-world)       # the simulated world in its own process
+add_subdirectory(vsr-dds)         # DDS command-line tool
 if(VSR_BUILD_BENCHMARKS)
   add_subdirectory(vsr-bench)
 endif()

@@ -402,6 +402,15 @@ void PanTiltServer::handleCommand(const JointStateMsg& msg, const SampleMeta& me
     panRate_ = tiltRate_ = sentPanRate_ = sentTiltRate_ = 0.0;
     backend_.commandAngles(targetPan_, targetTilt_);
     lastBackend_ = Clock::now();
+  } else if (c->pan.value_or(0.0) == 0.0 && c->tilt.value_or(0.0) == 0.0) {
+    // Zero rates: stop and hold (no refresh needed).
+    mode_ = HeadMode::kHold;
+    const robot::HeadState s = backend_.state();
+    targetPan_ = s.pan;
+    targetTilt_ = s.tilt;
+    panRate_ = tiltRate_ = sentPanRate_ = sentTiltRate_ = 0.0;
+    backend_.commandRates(0.0, 0.0);
+    lastBackend_ = Clock::now();
   } else {
     mode_ = HeadMode::kRate;
     panRate_ = c->pan.value_or(0.0);

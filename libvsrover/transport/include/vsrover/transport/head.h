@@ -6,7 +6,8 @@
 /// Topics:
 ///  - `head/command`, sensor_msgs/JointState: `name` lists "pan" and/or "tilt"; either
 ///    `position` (angles, rad: move there at the head's rate limit and hold) or `velocity`
-///    (rates, rad/s: move until the next command) has one value per name; `effort` is empty.
+///    (rates, rad/s: move until the next command; all zero: stop and hold) has one value per
+///    name; `effort` is empty.
 ///    Angles outside the joint limits, rates above max_rate, non-finite values, unknown or
 ///    repeated names, both or neither of position and velocity: rejected, never applied.
 ///  - `head/joint_states`, sensor_msgs/JointState: name [pan, tilt], position, velocity.
