@@ -160,6 +160,23 @@ TEST(RangeCorrelator, EstimateRollRecoversAKnownRoll) {
   }
 }
 
+TEST(RangeCorrelator, RangesWithTheTrackersOwnTemplate) {
+  const cv::Mat left = leftImage();
+  const GrayImage l = test::toGrayImage(left);
+  const GrayImage r = test::toGrayImage(rightImage(left, 63.7));
+  RangeCorrelator rc;
+  rc.setImages(view(l), view(r));
+  // A template cut by someone else (as the tracker does) from the same front end's left image.
+  const SignTemplate t = SignTemplate::cut(rc.leftSigns(), 80, 60, Size{32, 32});
+  const DisparityMeasurement m = rc.measure(t, Point2d{80.0, 60.0});
+  ASSERT_TRUE(m.valid) << m.reason;
+  EXPECT_NEAR(m.disparity, 63.7, 1.0);
+  // The same as measuring at the template's camera-image position.
+  const DisparityMeasurement p = rc.measure(rc.leftSigns().toSource(Point2d{80.0, 60.0}));
+  EXPECT_DOUBLE_EQ(p.disparity, m.disparity);
+  EXPECT_GT(rc.surface().anchors.width, 40);  // the band: 256 px / 5 px per working pixel
+}
+
 TEST(RangeCorrelator, MostTexturedPointAvoidsBlankParts) {
   cv::Mat left = leftImage("gravel.png");
   left(cv::Rect(0, 0, 320, 480)).setTo(100);  // left half blank
