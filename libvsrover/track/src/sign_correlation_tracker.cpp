@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <limits>
 #include <numbers>
 #include <string>
@@ -114,6 +115,7 @@ struct vsrSignCorrelationTracker::Impl {
   // Last scale measured against the designation (anchor) or a bank, and its cycle.
   double measuredScale = 1.0;
   long measuredCycle = 0;
+  std::deque<std::pair<long, double>> scaleHistory;  // (cycle, log scale) measurements
   long cyclesSinceRefresh = 0;
   long searchCycles = 0;
   Point2d lastSeen;
@@ -273,6 +275,62 @@ struct vsrSignCorrelationTracker::Impl {
 
   // Searches `t` in the coarse sign image around camera point `c` (radius in sign pixels, or
   // kWhole).
+  // Sub-pixel offset of a peak from its two neighbours (the correlator's methods).
+  [[nodiscard]] double subpixel(double left, double centre, double right) const {
+    switch (options.subpixel) {
+      case vsr::SubpixelMethod::kNone: return 0.0;
+      case vsr::SubpixelMethod::kParabola: {
+        const double d = left - 2.0 * centre + right;
+        return d < 0.0 ? 0.5 * (left - right) / d : 0.0;
+      }
+      case vsr::SubpixelMethod::kEquiangular: {
+        const double rise = right >= left ? centre - left : centre - right;
+        return rise > 0.0 ? 0.5 * (right - left) / rise : 0.0;
+      }
+    }
+    return 0.0;
+  }
+
+  // Consistency with the prediction: when the window's best peak lies away from the predicted
+  // anchor position `q` but a local maximum within 1.5 pixels of it scores almost as well
+  // (periodic texture, look-alikes), the near one is kept. Works on the last search's surface.
+  void preferNear(vsr::Match& m, Point2d q) const {
+    const double margin = options.accept.preferNearMargin;
+    if (margin <= 0.0) return;
+    const vsr::CorrelationSurface& sf = correlator.surface();
+    const Rect a = sf.anchors;
+    if (std::max(std::abs(m.best.x - q.x), std::abs(m.best.y - q.y)) <= 1.5) return;
+    int bx = 0;
+    int by = 0;
+    int bs = -1;
+    for (int y = static_cast<int>(std::ceil(q.y - 1.5)); y <= static_cast<int>(std::floor(q.y + 1.5)); ++y) {
+      for (int x = static_cast<int>(std::ceil(q.x - 1.5)); x <= static_cast<int>(std::floor(q.x + 1.5)); ++x) {
+        if (!a.contains(x, y)) continue;
+        const int v = sf.at(x, y);
+        if (v > bs) {
+          bs = v;
+          bx = x;
+          by = y;
+        }
+      }
+    }
+    if (bs < 0 || m.best.score - bs >= margin * m.maxScore) return;
+    // It must be a peak, not the slope of the far one.
+    for (int dy = -1; dy <= 1; ++dy) {
+      for (int dx = -1; dx <= 1; ++dx) {
+        if ((dx != 0 || dy != 0) && a.contains(bx + dx, by + dy) && sf.at(bx + dx, by + dy) > bs) return;
+      }
+    }
+    m.best = vsr::Peak{bx, by, bs};
+    m.position = Point2d{static_cast<double>(bx), static_cast<double>(by)};
+    if (a.contains(bx - 1, by) && a.contains(bx + 1, by)) {
+      m.position.x += subpixel(sf.at(bx - 1, by), bs, sf.at(bx + 1, by));
+    }
+    if (a.contains(bx, by - 1) && a.contains(bx, by + 1)) {
+      m.position.y += subpixel(sf.at(bx, by - 1), bs, sf.at(bx, by + 1));
+    }
+  }
+
   Sighting searchCoarse(const vsr::SignTemplate& t, Point2d c, int radius) {
     Sighting s;
     const vsr::SignImage& img = coarse.signs;
@@ -286,7 +344,8 @@ struct vsrSignCorrelationTracker::Impl {
       if (w.empty()) return s;
       window = w;
     }
-    const vsr::Match m = correlator.search(t, img, searchOptions(window));
+    vsr::Match m = correlator.search(t, img, searchOptions(window));
+    if (radius != kWhole && radius > 1) preferNear(m, img.fromSource(c));
     s.searched = true;
     s.pos = img.toSource(m.position);
     s.score = m.normalizedScore();
@@ -318,7 +377,8 @@ struct vsrSignCorrelationTracker::Impl {
     const int qy = static_cast<int>(std::lround(q.y));
     const Rect w = Rect{qx - radius, qy - radius, 2 * radius + 1, 2 * radius + 1}.intersect(valid);
     if (w.empty()) return s;
-    const vsr::Match m = correlator.search(t, img, searchOptions(w));
+    vsr::Match m = correlator.search(t, img, searchOptions(w));
+    if (radius > 1) preferNear(m, q);
     s.searched = true;
     const Point2d p = img.toSource(m.position);
     s.pos = Point2d{p.x + foveal.window.x, p.y + foveal.window.y};
@@ -492,7 +552,9 @@ struct vsrSignCorrelationTracker::Impl {
         }
         captureSource(foveal, img, p, 1.0, roll0);
         ensureTemplate(foveal, 1.0, roll0);
-        const vsr::TextureVerdict fv = vsr::assessTexture(foveal.templ.texture(), options.texture);
+        vsr::TextureOptions ft = options.texture;
+        ft.minStrongFraction = options.foveal.minStrongFraction;
+        const vsr::TextureVerdict fv = vsr::assessTexture(foveal.templ.texture(), ft);
         if (fv.textured) {
           foveal.active = true;
           fovealPixel0 = px;
@@ -520,6 +582,7 @@ struct vsrSignCorrelationTracker::Impl {
     scaleRate = 1.0;
     measuredScale = 1.0;
     measuredCycle = 0;
+    scaleHistory.clear();
     cyclesSinceRefresh = 0;
     searchCycles = 0;
     lastSeen = p;
@@ -529,14 +592,36 @@ struct vsrSignCorrelationTracker::Impl {
 
   // ---- refresh ------------------------------------------------------------------------------
 
-  // A scale (or roll) measured at `cycle`: updates the scale rate used for prediction.
+  // A scale measured at `cycle` (anchor, bank or refinement): the scale rate used for the
+  // prediction is the least-squares slope of log(scale) over the recent measurements, so that
+  // one noisy measurement does not set the rate.
   void noteScale(double scale, long cycle) {
-    if (cycle > measuredCycle && measuredScale > 0.0) {
-      const double rate = std::pow(scale / measuredScale, 1.0 / static_cast<double>(cycle - measuredCycle));
-      scaleRate = std::clamp(0.5 * rate + 0.5 * scaleRate, 0.8, 1.25);
+    if (!scaleHistory.empty() && scaleHistory.back().first == cycle) scaleHistory.pop_back();
+    scaleHistory.emplace_back(cycle, std::log(scale));
+    while (!scaleHistory.empty() && (scaleHistory.front().first < cycle - 12 || scaleHistory.size() > 10)) {
+      scaleHistory.pop_front();
     }
     measuredScale = scale;
     measuredCycle = cycle;
+    if (scaleHistory.size() < 3 || scaleHistory.back().first - scaleHistory.front().first < 3) {
+      return;
+    }
+    double n = 0.0;
+    double sx = 0.0;
+    double sy = 0.0;
+    double sxx = 0.0;
+    double sxy = 0.0;
+    for (const auto& [c, ls] : scaleHistory) {
+      const auto x = static_cast<double>(c);
+      n += 1.0;
+      sx += x;
+      sy += ls;
+      sxx += x * x;
+      sxy += x * ls;
+    }
+    const double d = n * sxx - sx * sx;
+    if (d <= 0.0) return;
+    scaleRate = std::clamp(std::exp((n * sxy - sx * sy) / d), 0.9, 1.1);
   }
 
   // Refines (s, r) against the designation around camera point `c` of the coarse level: a
@@ -547,35 +632,22 @@ struct vsrSignCorrelationTracker::Impl {
     if (!a0.searched) return a0;
     bool moved = false;
     if (options.scale.enabled && !scaleHint) {
-      const double st = options.scale.step;
+      const double st = std::sqrt(options.scale.step);
       const Sighting lo = searchCoarse(buildAnchor(coarse, s / st, r), c, rad);
       const Sighting hi = searchCoarse(buildAnchor(coarse, s * st, r), c, rad);
-      double v = 0.0;
-      if (lo.score > a0.score && lo.score >= hi.score) {
-        v = -1.0;
-      } else if (hi.score > a0.score) {
-        v = 1.0;
-      } else {
-        v = parabolaVertex(lo.score, a0.score, hi.score);
-      }
+      // A refinement, not a search (the bank searches): half steps, at most one of them.
+      const double v = std::clamp(parabolaVertex(lo.score, a0.score, hi.score), -1.0, 1.0);
       s = std::clamp(s * std::pow(st, v), options.scale.minScale, options.scale.maxScale);
       moved = moved || std::abs(v) > 0.02;
     }
     // Roll is found by the bank search (when the score decays); here it is only refined, and
     // only when there is some (saves two template builds per refresh on level ground).
     if (options.roll.enabled && !rollHint && std::abs(r) > 0.5) {
-      const double h = 0.5 * options.roll.stepDeg;
+      const double h = 0.25 * options.roll.stepDeg;
       const Sighting lo = searchCoarse(buildAnchor(coarse, s, r - h), c, rad);
       const Sighting hi = searchCoarse(buildAnchor(coarse, s, r + h), c, rad);
       const Sighting mid = moved ? searchCoarse(anchorTemplate(coarse, s, r), c, rad) : a0;
-      double v = 0.0;
-      if (lo.score > mid.score && lo.score >= hi.score) {
-        v = -1.0;
-      } else if (hi.score > mid.score) {
-        v = 1.0;
-      } else {
-        v = parabolaVertex(lo.score, mid.score, hi.score);
-      }
+      const double v = std::clamp(parabolaVertex(lo.score, mid.score, hi.score), -1.0, 1.0);
       r += v * h;
       moved = moved || std::abs(v) > 0.02;
     }
@@ -602,8 +674,9 @@ struct vsrSignCorrelationTracker::Impl {
       bool coarseOk = false;
       // The designation, resampled for the current pose, must itself be textured (a smooth
       // feature magnified several times is not) for its peak to be trusted.
-      const bool textured =
-          vsr::assessTexture(coarse.anchor.texture(), options.texture).textured;
+      vsr::TextureOptions anchorTexture = options.texture;
+      anchorTexture.minStrongFraction = options.refresh.anchorMinStrongFraction;
+      const bool textured = vsr::assessTexture(coarse.anchor.texture(), anchorTexture).textured;
       if (a.searched && textured && a.score >= options.refresh.anchorMinScore &&
           dist(a.pos, coarsePos) <= maxShift * px) {
         const double w = options.refresh.anchorWeight;
@@ -620,7 +693,7 @@ struct vsrSignCorrelationTracker::Impl {
         const Point2d c = coarseOk ? coarseAnchor : pos;
         if (prepareFoveal(img, c, frad)) {
           const Sighting f = searchFoveal(anchorTemplate(foveal, s, r), c, frad);
-          const bool ftex = vsr::assessTexture(foveal.anchor.texture(), options.texture).textured;
+          const bool ftex = vsr::assessTexture(foveal.anchor.texture(), anchorTexture).textured;
           if (f.searched && ftex && f.score >= options.refresh.anchorMinScore &&
               dist(f.pos, c) <= options.foveal.maxDisagreement * px) {
             const double w = options.refresh.anchorWeight;
@@ -940,6 +1013,7 @@ struct vsrSignCorrelationTracker::Impl {
       out.anchored = anchored;
       velocity = {};
       scaleRate = 1.0;
+      scaleHistory.clear();
       lastSeen = pos;
       searchCycles = 0;
       return out;

@@ -94,6 +94,7 @@ void TrackerOptions::Accept::validate() const {
   inRange("accept.maxRatio", maxRatio, 0.0, 1.0);
   inRange("accept.reacquireScore", reacquireScore, minScore, 1.0);
   inRange("accept.maxJump", maxJump, 0.0, 1e6);
+  inRange("accept.preferNearMargin", preferNearMargin, 0.0, 1.0);
 }
 
 void TrackerOptions::Search::validate() const {
@@ -110,6 +111,7 @@ void TrackerOptions::Refresh::validate() const {
   inRange("refresh.anchorMinScore", anchorMinScore, 0.5, 1.0);
   inRange("refresh.anchorMaxShift", anchorMaxShift, 0.0, 100.0);
   inRange("refresh.anchorWeight", anchorWeight, 0.0, 1.0);
+  inRange("refresh.anchorMinStrongFraction", anchorMinStrongFraction, 0.0, 1.0);
 }
 
 void TrackerOptions::Roll::validate() const {
@@ -131,6 +133,7 @@ void TrackerOptions::Foveal::validate() const {
     throw InvalidArgument(std::string("tracker option foveal.dog: ") + e.what());
   }
   inRange("foveal.weakThreshold", weakThreshold, 0.0, 255.0);
+  inRange("foveal.minStrongFraction", minStrongFraction, 0.0, 1.0);
   atLeast("foveal.radius", radius, 1);
   inRange("foveal.maxDisagreement", maxDisagreement, 0.0, 100.0);
   inRange("foveal.anchorMaxScale", anchorMaxScale, 1.0, 100.0);
@@ -163,6 +166,7 @@ TrackerOptions TrackerOptions::paper() {
   o.accept.maxRatio = 1.0;  // the paper had no second-peak test ("false positives")
   o.accept.weakScore = o.accept.minScore;
   o.accept.reacquireScore = o.accept.minScore;
+  o.accept.preferNearMargin = 0.0;  // the paper took the highest peak
   o.search.predict = false;
   o.search.radius = 0;  // peak over the whole image
   o.search.growPerMiss = 0;

@@ -60,12 +60,14 @@ void read(const Node& n, TrackerOptions& o) {
   }
   if (n.has("accept")) {
     const Node a = n.child("accept");
-    a.allowOnly({"min_score", "weak_score", "max_ratio", "reacquire_score", "max_jump"});
+    a.allowOnly({"min_score", "weak_score", "max_ratio", "reacquire_score", "max_jump",
+                 "prefer_near_margin"});
     a.read("min_score", o.accept.minScore);
     a.read("weak_score", o.accept.weakScore);
     a.read("max_ratio", o.accept.maxRatio);
     a.read("reacquire_score", o.accept.reacquireScore);
     a.read("max_jump", o.accept.maxJump);
+    a.read("prefer_near_margin", o.accept.preferNearMargin);
     validated(a, [&] { o.accept.validate(); });
   }
   if (n.has("search")) {
@@ -81,7 +83,8 @@ void read(const Node& n, TrackerOptions& o) {
   if (n.has("refresh")) {
     const Node r = n.child("refresh");
     r.allowOnly({"policy", "every_n", "score_decay", "scale_change", "roll_change_deg", "anchored",
-                 "anchor_min_score", "anchor_max_shift", "anchor_weight"});
+                 "anchor_min_score", "anchor_max_shift", "anchor_weight",
+                 "anchor_min_strong_fraction"});
     if (r.has("policy")) {
       const Node p = r.child("policy");
       validated(p, [&] { o.refresh.policy = parseRefreshPolicy(p.as<std::string>()); });
@@ -94,6 +97,7 @@ void read(const Node& n, TrackerOptions& o) {
     r.read("anchor_min_score", o.refresh.anchorMinScore);
     r.read("anchor_max_shift", o.refresh.anchorMaxShift);
     r.read("anchor_weight", o.refresh.anchorWeight);
+    r.read("anchor_min_strong_fraction", o.refresh.anchorMinStrongFraction);
     validated(r, [&] { o.refresh.validate(); });
   }
   if (n.has("roll")) {
@@ -115,12 +119,14 @@ void read(const Node& n, TrackerOptions& o) {
   }
   if (n.has("foveal")) {
     const Node f = n.child("foveal");
-    f.allowOnly({"enabled", "template_size", "dog", "weak_threshold", "radius", "max_disagreement",
+    f.allowOnly({"enabled", "template_size", "dog", "weak_threshold", "min_strong_fraction",
+                 "radius", "max_disagreement",
                  "anchor_max_scale", "follow_scale"});
     f.read("enabled", o.foveal.enabled);
     readSize(f, "template_size", o.foveal.templateSize);
     readDog(f, "dog", o.foveal.dog);
     f.read("weak_threshold", o.foveal.weakThreshold);
+    f.read("min_strong_fraction", o.foveal.minStrongFraction);
     f.read("radius", o.foveal.radius);
     f.read("max_disagreement", o.foveal.maxDisagreement);
     f.read("anchor_max_scale", o.foveal.anchorMaxScale);
@@ -169,6 +175,7 @@ void write(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "max_ratio" << YAML::Value << o.accept.maxRatio;
   out << YAML::Key << "reacquire_score" << YAML::Value << o.accept.reacquireScore;
   out << YAML::Key << "max_jump" << YAML::Value << o.accept.maxJump;
+  out << YAML::Key << "prefer_near_margin" << YAML::Value << o.accept.preferNearMargin;
   out << YAML::EndMap;
   out << YAML::Key << "search" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "predict" << YAML::Value << o.search.predict;
@@ -187,6 +194,8 @@ void write(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "anchor_min_score" << YAML::Value << o.refresh.anchorMinScore;
   out << YAML::Key << "anchor_max_shift" << YAML::Value << o.refresh.anchorMaxShift;
   out << YAML::Key << "anchor_weight" << YAML::Value << o.refresh.anchorWeight;
+  out << YAML::Key << "anchor_min_strong_fraction" << YAML::Value
+      << o.refresh.anchorMinStrongFraction;
   out << YAML::EndMap;
   out << YAML::Key << "roll" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "enabled" << YAML::Value << o.roll.enabled;
@@ -205,6 +214,7 @@ void write(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "dog" << YAML::Value << YAML::Flow << YAML::BeginSeq << o.foveal.dog.inner
       << o.foveal.dog.outer << YAML::EndSeq;
   out << YAML::Key << "weak_threshold" << YAML::Value << o.foveal.weakThreshold;
+  out << YAML::Key << "min_strong_fraction" << YAML::Value << o.foveal.minStrongFraction;
   out << YAML::Key << "radius" << YAML::Value << o.foveal.radius;
   out << YAML::Key << "max_disagreement" << YAML::Value << o.foveal.maxDisagreement;
   out << YAML::Key << "anchor_max_scale" << YAML::Value << o.foveal.anchorMaxScale;

@@ -92,6 +92,11 @@ struct TrackerOptions {
     /// predicted position (full-resolution pixels) is rejected while tracking; 0: no limit (the
     /// reacquireScore and maxRatio tests still apply). Default 0.
     double maxJump = 0.0;
+    /// Consistency with the prediction inside the search window: a local peak within 1.5
+    /// pixels of the predicted position is kept unless a farther one scores higher by more than
+    /// this (normalised score), so periodic texture (bricks, furrows) and look-alikes do not make
+    /// the track jump by a period. 0 disables. Default 0.03.
+    double preferNearMargin = 0.03;
     void validate() const;
   } accept;
 
@@ -135,6 +140,10 @@ struct TrackerOptions {
     double anchorMinScore = 0.70;
     /// Largest correction an anchor measurement may make, coarse sign-image pixels. Default 2.
     double anchorMaxShift = 2.0;
+    /// Texture (TextureReport::strongFraction) the designation template, resampled for the
+    /// current pose, needs for its peak to be used. Lower than the designation requirement: a
+    /// magnified patch has weaker DoG values, and the score test still applies. Default 0.3.
+    double anchorMinStrongFraction = 0.3;
     /// Fraction of the anchor's correction applied (1: move to the anchor's position; less
     /// averages the anchor's own noise over successive refreshes while still bounding the
     /// drift). Default 1.
@@ -182,6 +191,10 @@ struct TrackerOptions {
     DogOptions dog{6, 10};
     /// Weak threshold, grey levels. Default 1.5.
     double weakThreshold = 1.5;
+    /// Texture the foveal patch needs (TextureReport::strongFraction); below it the foveal level
+    /// tries a coarser resolution, then stays off. Lower than the coarse level's requirement:
+    /// the coarse level vets every foveal result. Default 0.35.
+    double minStrongFraction = 0.35;
     /// Half-size of the foveal search window around the coarse result, full-resolution pixels.
     /// Default 5.
     int radius = 5;

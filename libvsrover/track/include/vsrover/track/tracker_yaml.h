@@ -11,15 +11,16 @@
 ///   texture: {min_strong_fraction: 0.5, min_sign_balance: 0.3}
 ///   subpixel: equiangular
 ///   accept: {min_score: 0.65, weak_score: 0.72, max_ratio: 0.93, reacquire_score: 0.76,
-///            max_jump: 0}
+///            max_jump: 0, prefer_near_margin: 0.03}
 ///   search: {predict: true, velocity_smoothing: 0.7, radius: 6, grow_per_miss: 4,
 ///            whole_image_fallback: true}
 ///   refresh: {policy: adaptive, every_n: 5, score_decay: 0.85, scale_change: 0.10,
 ///             roll_change_deg: 4, anchored: true, anchor_min_score: 0.70, anchor_max_shift: 2,
-///             anchor_weight: 1}
+///             anchor_weight: 1, anchor_min_strong_fraction: 0.3}
 ///   roll: {enabled: true, range_deg: 10, step_deg: 5}
 ///   scale: {enabled: true, step: 1.06, min_scale: 0.5, max_scale: 16}
 ///   foveal: {enabled: true, template_size: [32, 32], dog: [6, 10], weak_threshold: 1.5,
+///            min_strong_fraction: 0.35,
 ///            radius: 5, max_disagreement: 1.5, anchor_max_scale: 2, follow_scale: true}
 ///   loss: {loss_count: 3, pattern: {step: 0.5, rings: 3, dwell_cycles: 4}}
 /// \endcode
