@@ -11,4 +11,5 @@ set_tests_properties(consumer.find_package PROPERTIES LABELS "unit;install" TIME
 
 # The programs run as a user runs them.
 add_subdirectory(cli)
+add_subdirectory(dds)    # multi-process DDS suites: fail-safe, ROS 2 compatibility, world
 add_subdirectory(track)  # tracker sequence suite and vsr-track CLI tests

@@ -2,10 +2,11 @@
 // vsr-dds: talks to vsrover's DDS devices from the command line.
 //
 //   vsr-dds config                                  print the built-in loopback configuration
-//   vsr-dds drive V W [--rate 10] [--for S] [--linger S]
-//                                                   publish Twist commands (m/s, rad/s); with
-//                                                   --linger, delete the writer after --for and
-//                                                   keep the participant S more seconds
+//   vsr-dds drive V W [--rate 10] [--for S] [--idle S | --linger S]
+//                                                   publish Twist commands (m/s, rad/s); after
+//                                                   --for: --idle keeps the writer S seconds
+//                                                   without writing, --linger deletes the writer
+//                                                   and keeps the participant S seconds
 //   vsr-dds head (--pan P --tilt T | --pan-rate R --tilt-rate R) [--rate 10] [--for S]
 //   vsr-dds echo drive|head|truth|camera [--count N] [--timeout S]
 //                                                   print samples as JSON lines
@@ -72,12 +73,13 @@ int main(int argc, char** argv) {
   app.add_subcommand("config", "print the built-in loopback Cyclone DDS configuration");
 
   auto* drive = app.add_subcommand("drive", "publish geometry_msgs/Twist on cmd_vel");
-  double v = 0.0, w = 0.0, rate = 10.0, duration = 0.0, linger = -1.0;
+  double v = 0.0, w = 0.0, rate = 10.0, duration = 0.0, linger = -1.0, idle = -1.0;
   drive->add_option("v", v, "forward speed (m/s)")->required();
   drive->add_option("w", w, "turn rate (rad/s)")->required();
   drive->add_option("--rate", rate, "commands per second (default 10)");
   drive->add_option("--for", duration, "seconds (default: until Ctrl-C)");
   drive->add_option("--linger", linger, "after --for: delete the writer, stay S seconds");
+  drive->add_option("--idle", idle, "after --for: keep the writer S seconds without writing");
 
   auto* head = app.add_subcommand("head", "publish sensor_msgs/JointState on head/command");
   std::optional<double> pan, tilt, panRate, tiltRate;
@@ -121,6 +123,11 @@ int main(int argc, char** argv) {
       if (!client->waitForServer(10.0)) throw tr::DdsError("no drive answers on namespace '" + common.ns + "'");
       std::cout << "commanding " << v << " m/s, " << w << " rad/s" << std::endl;
       repeat(rate, duration, [&] { client->command(v, w); });
+      std::cout << "commands stopped" << std::endl;
+      if (idle >= 0.0) {
+        const auto start = Clock::now();
+        while (!tr::stopRequested() && since(start) < idle) sleepSeconds(0.02);
+      }
       if (linger >= 0.0) {
         client.reset();  // the writer goes, the participant stays
         std::cout << "writer deleted" << std::endl;

@@ -86,13 +86,13 @@ DdsDevices::DdsDevices(const Participant& participant, const DdsDevicesOptions& 
       head_(participant, DdsPanTiltOptions{options.ns, options.commandDeadline}),
       camera_(participant, DdsStereoCameraOptions{options.ns}) {
   if (options.useSimTime) {
-    auto c = std::make_unique<DdsClock>(participant);
+    auto c = std::make_unique<DdsClock>(participant, options.ns);
     simClock_ = c.get();
     clock_ = std::move(c);
   } else {
     clock_ = std::make_unique<SystemClock>();
   }
-  if (options.attitude) attitude_ = std::make_unique<DdsAttitudeSensor>(participant);
+  if (options.attitude) attitude_ = std::make_unique<DdsAttitudeSensor>(participant, options.ns);
 }
 
 robot::Devices DdsDevices::devices() {
