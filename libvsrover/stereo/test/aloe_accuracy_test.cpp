@@ -33,9 +33,14 @@ struct Stats {
   int points = 0;  // textured points with known truth
   int within05 = 0;
   int within10 = 0;
+  int within05Centred = 0;  // within 0.5 px after removing the median (the offset both
+                            // matchers share against the integer truth)
   double medianSigned = 0.0;
   double p90Abs = 0.0;
   [[nodiscard]] double f05() const { return points ? static_cast<double>(within05) / points : 0.0; }
+  [[nodiscard]] double f05Centred() const {
+    return points ? static_cast<double>(within05Centred) / points : 0.0;
+  }
   [[nodiscard]] double f10() const { return points ? static_cast<double>(within10) / points : 0.0; }
 };
 
@@ -54,6 +59,7 @@ Stats summarise(const std::vector<double>& signedErrors, int points) {
     std::sort(a.begin(), a.end());
     s.medianSigned = e[e.size() / 2];
     s.p90Abs = a[a.size() * 9 / 10];
+    for (double v : e) s.within05Centred += std::abs(v - s.medianSigned) <= 0.5 ? 1 : 0;
   }
   return s;
 }
@@ -62,8 +68,9 @@ void print(const char* label, const Stats& s) {
   char p90[32];
   std::snprintf(p90, sizeof p90, s.p90Abs < 1e6 ? "%6.3f" : "  (>10%% fail)",
                 s.p90Abs < 1e6 ? s.p90Abs : 0.0);
-  std::printf("| %-42s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6s |\n", label, s.points,
-              100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, p90);
+  std::printf("| %-42s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6s | %6.1f %% |\n", label,
+              s.points, 100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, p90,
+              100.0 * s.f05Centred());
 }
 
 struct Aloe {
@@ -188,8 +195,8 @@ TEST(AloeAccuracy, FullResolutionAgainstGroundTruthAndOpenCvNcc) {
   const Stats sNcc = summarise(ncc, static_cast<int>(ncc.size()));
 
   std::printf("\nAloe vs its integer ground truth (textured points on a 25 px grid):\n");
-  std::printf("| %-42s | %6s | %8s | %8s | %7s | %6s |\n", "mode", "points", "<=0.5 px", "<=1 px",
-              "median", "p90|e|");
+  std::printf("| %-42s | %6s | %8s | %8s | %7s | %6s | %8s |\n", "mode", "points", "<=0.5 px",
+              "<=1 px", "median", "p90|e|", "<=0.5 px about the median");
   print("full res 48x48 DoG 4/8 (well-posed points)", sFull);
   print("OpenCV NCC 49x49 (same points)", sNcc);
   print("full res 48x48 DoG 4/8 (all points)", sFullAll);
@@ -246,8 +253,8 @@ TEST(AloeAccuracy, HalfPixelOnAloeTextureWithExactTruth) {
   const Stats sFull = measure(full, a.left, noisy, points, truth);
   const Stats sLow = measure(low, a.left, noisy, points, truth);
   std::printf("\nAloe texture, exact truth (slanted plane, 60-105 px, noise 1.5):\n");
-  std::printf("| %-42s | %6s | %8s | %8s | %7s | %6s |\n", "mode", "points", "<=0.5 px", "<=1 px",
-              "median", "p90|e|");
+  std::printf("| %-42s | %6s | %8s | %8s | %7s | %6s | %8s |\n", "mode", "points", "<=0.5 px",
+              "<=1 px", "median", "p90|e|", "<=0.5 px about the median");
   print("full resolution, 48x48, DoG 4/8", sFull);
   print("128x120, 32x32, DoG 10/14", sLow);
   ASSERT_GT(sFull.points, 500);
