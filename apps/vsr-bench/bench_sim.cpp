@@ -6,6 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <memory>
 #include <numbers>
 #include <string>
@@ -23,6 +24,13 @@ namespace {
 
 const char* kTraverse = "scenarios/vegetation_12m.yaml";
 
+// CPU time of this thread (s): the "one core" the goal speaks of, whatever else the machine runs.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
+}
+
 sim::Scenario traverseScenario() { return sim::loadScenario(DataPath::standard().find(kTraverse)); }
 
 // The whole 12.3 m traverse: truth-guided driver, stereo frame every 0.1 s.
@@ -30,9 +38,11 @@ void traverse(benchmark::State& state, sim::RasterKernel kernel) {
   sim::Scenario s = traverseScenario();
   s.sim.render.kernel = kernel;
   double simulated = 0.0;
+  double cpu = 0.0;
   long frames = 0;
   for (auto _ : state) {
     sim::Simulator simulator(s);
+    const double cpu0 = threadCpuSeconds();
     sim::TruthDriver driver(s.route);
     sim::StereoFrame frame;
     const double dt = 1.0 / s.route.controlRate;
@@ -43,8 +53,10 @@ void traverse(benchmark::State& state, sim::RasterKernel kernel) {
       ++frames;
     }
     simulated += simulator.time();
+    cpu += threadCpuSeconds() - cpu0;
   }
   state.counters["simulated_s"] = simulated / static_cast<double>(state.iterations());
+  state.counters["cpu_s"] = cpu / static_cast<double>(state.iterations());
   state.counters["frames"] = static_cast<double>(frames) / static_cast<double>(state.iterations());
 }
 
@@ -169,17 +181,14 @@ void fivePlanesVisp(benchmark::State& state) {
 }
 
 void registerAll() {
-  const bool avx2 = sim::rasterKernelAvailable(sim::RasterKernel::kAvx2);
   benchmark::RegisterBenchmark("sim/traverse_12m_stereo_640x480_10hz/auto",
                                [](benchmark::State& s) { traverse(s, sim::RasterKernel::kAuto); })
       ->Unit(benchmark::kMillisecond)
       ->Iterations(1);
-  benchmark::RegisterBenchmark("sim/stereo_frame_640x480/scalar",
-                               [](benchmark::State& s) { stereoFrame(s, sim::RasterKernel::kScalar); })
-      ->Unit(benchmark::kMicrosecond);
-  if (avx2) {
-    benchmark::RegisterBenchmark("sim/stereo_frame_640x480/avx2",
-                                 [](benchmark::State& s) { stereoFrame(s, sim::RasterKernel::kAvx2); })
+  for (const sim::RasterKernel k : {sim::RasterKernel::kScalar, sim::RasterKernel::kAvx2, sim::RasterKernel::kAvx512}) {
+    if (!sim::rasterKernelAvailable(k)) continue;
+    benchmark::RegisterBenchmark(("sim/stereo_frame_640x480/" + std::string(sim::rasterKernelName(k))).c_str(),
+                                 [k](benchmark::State& s) { stereoFrame(s, k); })
         ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("sim/physics_step_0.1s", &physicsStep)->Unit(benchmark::kMicrosecond);
@@ -190,11 +199,16 @@ void registerAll() {
 
 const std::string kTraverseBench = "sim/traverse_12m_stereo_640x480_10hz/auto/iterations:1";
 
-double realTimeRatio(const Results& r) {
+// Simulated seconds per second of CPU time on one core (the goal), and per wall second (what a
+// loaded machine gives; the world is built before the clocks start).
+double cpuRatio(const Results& r) {
+  return r.counter(kTraverseBench, "simulated_s") / r.counter(kTraverseBench, "cpu_s");
+}
+double wallRatio(const Results& r) {
   return r.counter(kTraverseBench, "simulated_s") / (r.ns(kTraverseBench) * 1e-9);
 }
-double msPerFrame(const Results& r) {
-  return r.ns(kTraverseBench) * 1e-6 / r.counter(kTraverseBench, "frames");
+double msPerCycle(const Results& r) {
+  return r.counter(kTraverseBench, "cpu_s") * 1e3 / r.counter(kTraverseBench, "frames");
 }
 
 const bool registered = addSubcommand(Subcommand{
@@ -202,18 +216,22 @@ const bool registered = addSubcommand(Subcommand{
     "simulator: 12 m traverse vs real time, stereo frame cost, renderer vs vpImageSimulator",
     [] { registerAll(); },
     {
-        Ratio{"simulated s per wall s, 12 m traverse, stereo @ 10 Hz", &realTimeRatio, 20.0, false, "x"},
-        Ratio{"wall ms per control cycle (stereo frame + step), traverse", &msPerFrame, 1e9, true, " ms"},
+        Ratio{"simulated s per CPU s, 12 m traverse, stereo @ 10 Hz", &cpuRatio, 20.0, false, "x"},
+        Ratio{"simulated s per wall s, same run", &wallRatio, 20.0, false, "x"},
+        Ratio{"CPU ms per control cycle (stereo pair + step)", &msPerCycle, 1e9, true, " ms"},
         speedup("five planes: ours vs vpImageSimulator (bilinear)", "sim/five_planes_640x480/vpImageSimulator",
                 "sim/five_planes_640x480/ours", 5.0),
         speedup("stereo frame: AVX2 vs scalar kernel", "sim/stereo_frame_640x480/scalar",
                 "sim/stereo_frame_640x480/avx2", 1.0),
+        speedup("stereo frame: AVX-512 vs AVX2 kernel", "sim/stereo_frame_640x480/avx2",
+                "sim/stereo_frame_640x480/avx512", 1.0),
     },
     [] {
-      return std::vector<std::string>{
-          std::string("span kernel in use: ") +
-          (sim::rasterKernelAvailable(sim::RasterKernel::kAvx2) ? "avx2" : "scalar") +
-          "; traverse scenario data/" + kTraverse + " (truth-guided driver)"};
+      const sim::RasterKernel best = sim::rasterKernelAvailable(sim::RasterKernel::kAvx512) ? sim::RasterKernel::kAvx512
+                                     : sim::rasterKernelAvailable(sim::RasterKernel::kAvx2) ? sim::RasterKernel::kAvx2
+                                                                                            : sim::RasterKernel::kScalar;
+      return std::vector<std::string>{std::string("span kernel in use: ") + sim::rasterKernelName(best) +
+                                      "; traverse scenario data/" + kTraverse + " (truth-guided driver)"};
     }});
 
 }  // namespace

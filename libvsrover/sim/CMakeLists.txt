@@ -2,10 +2,16 @@
 # articulated chassis, mast and pan-tilt head), the stereo cameras and a renderer of its own.
 # Depends on core (DataPath), config (scenario YAML), report (PNG, maps), ViSP (poses, camera
 # parameters, vpImageIo for texture files) and Eigen; never on track/stereo/control.
+# The kernels must give identical pixels: no fused multiply-add contraction anywhere in them
+# (GCC contracts by default in C++ once the target has FMA, as -mavx512f does).
 set(_sim_kernels src/raster_scalar.cpp)
+set_source_files_properties(src/raster_scalar.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
 if(VSR_X86_64)
-  list(APPEND _sim_kernels src/raster_avx2.cpp src/raster_table_x86.cpp)
-  set_source_files_properties(src/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2")
+  list(APPEND _sim_kernels src/raster_avx2.cpp src/raster_avx512.cpp src/raster_table_x86.cpp)
+  set_source_files_properties(src/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-ffp-contract=off")
+  # -Wno-maybe-uninitialized: GCC 12 warns inside its own <avx512fintrin.h> (GCC bug 105593).
+  set_source_files_properties(src/raster_avx512.cpp PROPERTIES
+    COMPILE_OPTIONS "-mavx512f;-mavx512bw;-mavx512vl;-mavx2;-ffp-contract=off;-Wno-maybe-uninitialized")
 else()
   list(APPEND _sim_kernels src/raster_table_portable.cpp)
 endif()

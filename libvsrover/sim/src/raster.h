@@ -62,11 +62,12 @@ struct Frame {
 using RasterFn = long (*)(const Triangle& tri, const Frame& frame);
 
 long rasterScalar(const Triangle& tri, const Frame& frame);
-long rasterAvx2(const Triangle& tri, const Frame& frame);  // x86-64 builds only
+long rasterAvx2(const Triangle& tri, const Frame& frame);    // x86-64 builds only
+long rasterAvx512(const Triangle& tri, const Frame& frame);  // x86-64 builds only
 
 /// The kernel for a RasterKernel value (raster_table_*.cpp); nullptr when not built in.
 RasterFn rasterFunction(int kernel);
-/// Whether the CPU runs kernel (1 = scalar, 2 = AVX2).
+/// Whether the CPU runs kernel (1 = scalar, 2 = AVX2, 3 = AVX-512 F+BW+VL).
 bool rasterCpuSupports(int kernel);
 
 /// out = clamp(round(gain * in + offset + noise)), one row; noise in 1/16 grey levels.

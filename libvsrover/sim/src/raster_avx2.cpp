@@ -77,6 +77,7 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
   const __m256 dh = _mm256_set1_ps(tri.h.dx);
   int levelA = -1;
   int levelB = -1;
+  ChunkLevels lv;
   LevelV A{};
   LevelV B{};
   for (int i = 0; i < count; i += 8) {
@@ -87,9 +88,9 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
     if (count - i < 8) {
       pass = _mm256_and_ps(pass, _mm256_cmp_ps(lane, _mm256_set1_ps(static_cast<float>(count - i)), _CMP_LT_OQ));
     }
+    if (i % kLevelRun == 0) lv = chunkLevels(tri, st, i, count);
     const int bits = _mm256_movemask_ps(pass);
     if (bits == 0) continue;
-    const ChunkLevels lv = chunkLevels(tri, st, i, count);
     const __m256 z = _mm256_div_ps(one, w);
     const __m256 s = _mm256_mul_ps(_mm256_add_ps(s0, _mm256_mul_ps(ds, fi)), z);
     const __m256 t = _mm256_mul_ps(_mm256_add_ps(t0, _mm256_mul_ps(dt, fi)), z);

@@ -123,12 +123,16 @@ struct ChunkLevels {
   float f = 0.0F;
 };
 
-/// The levels of pixels [i, i + 8) of a span (clipped to \p count), from the triangle's level
-/// plane at the middle of the run.
+/// Pixels per level run: every kernel takes one set of mip levels per run of this many pixels
+/// from the start of a span, so all kernels fetch from the same levels.
+inline constexpr int kLevelRun = 16;
+
+/// The levels of pixels [i, i + kLevelRun) of a span (clipped to \p count), from the
+/// triangle's level plane at the middle of the run.
 inline ChunkLevels chunkLevels(const Triangle& tri, const SpanStart& st, int i, int count) {
   ChunkLevels c;
   const TexInfo& T = *tri.tex;
-  const int n = std::min(8, count - i);
+  const int n = std::min(kLevelRun, count - i);
   const float ic = static_cast<float>(i) + static_cast<float>(n - 1) * 0.5F;
   const float lod = std::min(std::max(st.lod + tri.lod.dx * ic, 0.0F), static_cast<float>(T.maxLevel));
   if (tri.mode == Mode::kBilinear) {
@@ -147,13 +151,13 @@ inline ChunkLevels chunkLevels(const Triangle& tri, const SpanStart& st, int i, 
 }
 
 /// Shades pixels [from, count) of a span one at a time (the scalar kernel, and the tails of the
-/// vector kernels). \p from must be a multiple of 8 (the level runs start there).
+/// vector kernels). \p from must be a multiple of kLevelRun (the level runs start there).
 inline void shadeScalar(const Triangle& tri, const SpanStart& st, int from, int count,
                         std::uint8_t* color, float* depth) {
   const TexInfo& T = *tri.tex;
   ChunkLevels lv;
   for (int i = from; i < count; ++i) {
-    if (tri.mode != Mode::kNearest && (i & 7) == 0) lv = chunkLevels(tri, st, i, count);
+    if (tri.mode != Mode::kNearest && i % kLevelRun == 0) lv = chunkLevels(tri, st, i, count);
     const float fi = static_cast<float>(i);
     const float w = st.w + tri.w.dx * fi;
     if (!(w > depth[i])) continue;

@@ -8,6 +8,7 @@ RasterFn rasterFunction(int kernel) {
   switch (kernel) {
     case 1: return &rasterScalar;
     case 2: return &rasterAvx2;
+    case 3: return &rasterAvx512;
     default: return nullptr;
   }
 }
@@ -32,6 +33,10 @@ bool rasterCpuSupports(int kernel) {
   __builtin_cpu_init();
   if (kernel == 1) return true;
   if (kernel == 2) return __builtin_cpu_supports("avx2") != 0;
+  if (kernel == 3) {
+    return __builtin_cpu_supports("avx512f") != 0 && __builtin_cpu_supports("avx512bw") != 0 &&
+           __builtin_cpu_supports("avx512vl") != 0;
+  }
   return false;
 }
 

@@ -40,6 +40,7 @@ const char* rasterKernelName(RasterKernel kernel) {
     case RasterKernel::kAuto: return "auto";
     case RasterKernel::kScalar: return "scalar";
     case RasterKernel::kAvx2: return "avx2";
+    case RasterKernel::kAvx512: return "avx512";
   }
   return "?";
 }
@@ -50,6 +51,8 @@ bool rasterKernelAvailable(RasterKernel kernel) {
     case RasterKernel::kScalar: return true;
     case RasterKernel::kAvx2:
       return detail::rasterFunction(2) != nullptr && detail::rasterCpuSupports(2);
+    case RasterKernel::kAvx512:
+      return detail::rasterFunction(3) != nullptr && detail::rasterCpuSupports(3);
   }
   return false;
 }
@@ -513,11 +516,14 @@ Renderer::Renderer(const World& world, const RenderOptions& options) : impl_(std
   impl_->options = options;
   RasterKernel k = options.kernel;
   if (k == RasterKernel::kAuto) {
-    k = rasterKernelAvailable(RasterKernel::kAvx2) ? RasterKernel::kAvx2 : RasterKernel::kScalar;
+    k = rasterKernelAvailable(RasterKernel::kAvx512) ? RasterKernel::kAvx512
+        : rasterKernelAvailable(RasterKernel::kAvx2) ? RasterKernel::kAvx2
+                                                      : RasterKernel::kScalar;
   }
   impl_->kernel = k;
-  impl_->raster = detail::rasterFunction(k == RasterKernel::kAvx2 ? 2 : 1);
-  impl_->sky = detail::skyRowFunction(k == RasterKernel::kAvx2 ? 2 : 1);
+  const int id = k == RasterKernel::kAvx512 ? 3 : k == RasterKernel::kAvx2 ? 2 : 1;
+  impl_->raster = detail::rasterFunction(id);
+  impl_->sky = detail::skyRowFunction(std::min(id, 2));
   impl_->buildChunks();
   for (const MipTexture& t : world.textures()) {
     detail::TexInfo info;

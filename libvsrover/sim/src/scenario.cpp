@@ -309,8 +309,10 @@ void readRender(const Node& n, RenderOptions& r) {
       r.kernel = RasterKernel::kScalar;
     } else if (s == "avx2") {
       r.kernel = RasterKernel::kAvx2;
+    } else if (s == "avx512") {
+      r.kernel = RasterKernel::kAvx512;
     } else {
-      k.fail("must be one of auto, scalar, avx2, got '" + s + "'");
+      k.fail("must be one of auto, scalar, avx2, avx512, got '" + s + "'");
     }
   }
   n.read("trilinear_band", r.trilinearBand);

@@ -156,6 +156,7 @@ TEST(Render, EveryKernelGivesTheSamePixels) {
   const World world(busyWorld(), DataPath(), 3);
   std::vector<RasterKernel> kernels{RasterKernel::kScalar};
   if (rasterKernelAvailable(RasterKernel::kAvx2)) kernels.push_back(RasterKernel::kAvx2);
+  if (rasterKernelAvailable(RasterKernel::kAvx512)) kernels.push_back(RasterKernel::kAvx512);
   for (const RenderOptions::Filter filter :
        {RenderOptions::Filter::kTrilinear, RenderOptions::Filter::kBilinear, RenderOptions::Filter::kNearest}) {
     std::vector<RenderTarget> out(kernels.size());

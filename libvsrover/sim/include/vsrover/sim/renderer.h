@@ -25,8 +25,8 @@
 namespace vsr::sim {
 
 /// Span kernel of the renderer (all give identical pixels).
-enum class RasterKernel { kAuto, kScalar, kAvx2 };
-/// "auto", "scalar", "avx2".
+enum class RasterKernel { kAuto, kScalar, kAvx2, kAvx512 };
+/// "auto", "scalar", "avx2", "avx512".
 const char* rasterKernelName(RasterKernel kernel);
 /// Whether this CPU can run \p kernel (kAuto and kScalar always).
 bool rasterKernelAvailable(RasterKernel kernel);
@@ -59,7 +59,7 @@ struct RenderOptions {
   double terrainErrorPixels = 2.0;
   /// Rocks whose image radius is below this many pixels are not drawn (0 .. 10). Default 0.5.
   double rockMinPixels = 0.5;
-  /// Span kernel. Default kAuto (AVX2 when the CPU has it).
+  /// Span kernel. Default kAuto: the widest the CPU has (AVX-512, AVX2, scalar).
   RasterKernel kernel = RasterKernel::kAuto;
 
   /// \throws vsr::InvalidArgument naming the field and its range (also an unavailable kernel).
