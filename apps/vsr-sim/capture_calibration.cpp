@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-sim capture-calibration [--scenario S] -o DIR [--targets 12] [--distant 1] [--seed N]
-//                             [--format png|jpg]
+//                             [--format png|jpg] [--jpeg-quality Q]
 //
 // Renders a stereo calibration capture set (targets at known distances, plus distant ones for
 // the roll calibration) in the vsrover-capture-1 format that vsr-calibrate reads. The cameras
@@ -59,6 +59,7 @@ void addCaptureCalibrationCommand(CLI::App& app, Action& action) {
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "seed (default: the scenario's, else 1)");
   sub->add_option("--format", args->capture.imageFormat, "image format: png or jpg")->capture_default_str();
+  sub->add_option("--jpeg-quality", args->capture.jpegQuality, "JPEG quality (50 .. 100)")->capture_default_str();
   sub->add_option("--max-offset", args->capture.maxOffsetPixels, "largest offset of the target from the image centre (px)")
       ->capture_default_str();
   sub->callback([&action, args] { action = [args] { return runCapture(*args); }; });

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// vsr-sim render SCENARIO.yaml -o DIR [--frames N] [--map] [--prefix P]
+// vsr-sim render SCENARIO.yaml -o DIR [--frames N] [--map] [--prefix P] [--sheet H]
 //
 // Drives the scenario's traverse with the truth-guided driver (TruthDriver: ground truth, not
 // vision) and writes to DIR: N stereo frames spread over the traverse (P000_left.png,
 // P000_right.png, ...), truth.csv (every control cycle), truth.json (summary and the truth of
-// the written frames) and, with --map, map.png (top-down view with the path).
+// the written frames), with --map map.png (top-down view with the path) and with --sheet H
+// sheet.png (the first and last left frames and the map, H pixels high: the pictures in
+// docs/simulator.md).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -17,6 +19,7 @@
 #include "commands.h"
 #include "vsrover/core/error.h"
 #include "vsrover/report/csv_writer.h"
+#include "vsrover/report/overlay.h"
 #include "vsrover/report/png.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/sim/map.h"
@@ -34,7 +37,67 @@ struct RenderArgs {
   int frames = 3;
   bool map = false;
   std::string prefix = "frame";
+  int sheet = 0;
+  int sheetLevels = 64;
 };
+
+// Area-averaged to height h, grey levels quantised to `levels` (smaller PNG files), as colour.
+report::RgbImage thumbnail(const GrayImage& g, int h, int levels) {
+  const int w = std::max(1, static_cast<int>(std::lround(static_cast<double>(g.width()) * h / g.height())));
+  const GrayImage small = sim::resampleImage(g, w, h);
+  const int step = std::max(1, 256 / std::max(2, levels));
+  report::RgbImage out(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const int v = std::min(255, (small(x, y) / step) * step + step / 2);
+      const auto b = static_cast<std::uint8_t>(v);
+      out(x, y) = report::Rgb{b, b, b};
+    }
+  }
+  return out;
+}
+
+report::RgbImage thumbnail(const report::RgbImage& c, int h) {
+  const int w = std::max(1, static_cast<int>(std::lround(static_cast<double>(c.width()) * h / c.height())));
+  GrayImage ch[3];
+  for (int k = 0; k < 3; ++k) {
+    GrayImage g(c.width(), c.height());
+    for (int y = 0; y < c.height(); ++y) {
+      for (int x = 0; x < c.width(); ++x) g(x, y) = k == 0 ? c(x, y).r : k == 1 ? c(x, y).g : c(x, y).b;
+    }
+    ch[k] = sim::resampleImage(g, w, h);
+  }
+  report::RgbImage out(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) out(x, y) = report::Rgb{ch[0](x, y), ch[1](x, y), ch[2](x, y)};
+  }
+  return out;
+}
+
+// Panels side by side with a 4-pixel white gap, each with a caption.
+report::RgbImage sheetOf(const std::vector<std::pair<report::RgbImage, std::string>>& panels) {
+  int w = 0;
+  int h = 0;
+  for (const auto& p : panels) {
+    w += p.first.width() + (w > 0 ? 4 : 0);
+    h = std::max(h, p.first.height());
+  }
+  report::RgbImage out(w, h, report::colors::kWhite);
+  int x0 = 0;
+  for (const auto& [img, caption] : panels) {
+    for (int y = 0; y < img.height(); ++y) {
+      for (int x = 0; x < img.width(); ++x) out(x0 + x, y) = img(x, y);
+    }
+    x0 += img.width() + 4;
+  }
+  report::Overlay ov(out, 1);
+  x0 = 0;
+  for (const auto& [img, caption] : panels) {
+    ov.text(Point2d{x0 + 4.0, 4.0}, caption, report::colors::kYellow, 0.4);
+    x0 += img.width() + 4;
+  }
+  return ov.image();
+}
 
 nlohmann::json cameraJson(const sim::CameraTruth& c) {
   nlohmann::json j{{"pixel", {c.pixel.x, c.pixel.y}}, {"depth_m", c.depth}, {"in_front", c.inFront},
@@ -64,6 +127,10 @@ nlohmann::json truthJson(const sim::Truth& t) {
 
 int runRender(const RenderArgs& a) {
   if (a.frames < 0) throw InvalidArgument("--frames " + std::to_string(a.frames) + " must be >= 0");
+  if (a.sheet < 0 || a.sheet > 2000) throw InvalidArgument("--sheet " + std::to_string(a.sheet) + " must be in [0, 2000]");
+  if (a.sheetLevels < 2 || a.sheetLevels > 256) {
+    throw InvalidArgument("--sheet-levels " + std::to_string(a.sheetLevels) + " must be in [2, 256]");
+  }
   const sim::Scenario scenario = sim::loadScenario(a.scenario);
   const std::filesystem::path out(a.out);
   std::filesystem::create_directories(out);
@@ -99,6 +166,7 @@ int runRender(const RenderArgs& a) {
   const sim::ChassisState start = sim.truth().chassis;
   report::Progress progress("rendering " + scenario.name, static_cast<std::uint64_t>(cycles + 1));
   sim::StereoFrame frame;
+  std::vector<std::pair<GrayImage, std::string>> shots;  // for the sheet
   std::size_t next = 0;
   for (long cycle = 0; cycle <= cycles; ++cycle) {
     const sim::Truth t = sim.truth();
@@ -121,6 +189,11 @@ int runRender(const RenderArgs& a) {
       j["left_image"] = left;
       j["right_image"] = right;
       frames.push_back(j);
+      if (a.sheet > 0) {
+        char caption[96];
+        std::snprintf(caption, sizeof caption, "t %.0f s, range %.1f m", frame.truth.time, frame.truth.range);
+        shots.emplace_back(frame.left, caption);
+      }
       ++next;
     }
     const bool driving = driver.update(sim);
@@ -130,9 +203,17 @@ int runRender(const RenderArgs& a) {
   progress.finish();
   csv.close();
   const sim::Truth last = sim.truth();
-  if (a.map) {
-    report::saveRgb(out / "map.png", sim::renderMap(sim.world(), path, start, last.chassis, scenario.sim.drive,
-                                                    sim.target(), sim.targetFeature()));
+  if (a.map || a.sheet > 0) {
+    const report::RgbImage map = sim::renderMap(sim.world(), path, start, last.chassis, scenario.sim.drive,
+                                                sim.target(), sim.targetFeature());
+    if (a.map) report::saveRgb(out / "map.png", map);
+    if (a.sheet > 0) {
+      std::vector<std::pair<report::RgbImage, std::string>> panels;
+      if (!shots.empty()) panels.emplace_back(thumbnail(shots.front().first, a.sheet, a.sheetLevels), shots.front().second);
+      if (shots.size() > 1) panels.emplace_back(thumbnail(shots.back().first, a.sheet, a.sheetLevels), shots.back().second);
+      panels.emplace_back(thumbnail(map, a.sheet), "map");
+      report::saveRgb(out / "sheet.png", sheetOf(panels));
+    }
   }
   nlohmann::json summary{{"scenario", scenario.name},
                          {"description", scenario.description},
@@ -167,6 +248,10 @@ void addRenderCommand(CLI::App& app, Action& action) {
   sub->add_option("--frames", args->frames, "stereo frames spread over the traverse (0: none)")->capture_default_str();
   sub->add_flag("--map", args->map, "also write map.png (top-down view with the path)");
   sub->add_option("--prefix", args->prefix, "file name prefix of the frames")->capture_default_str();
+  sub->add_option("--sheet", args->sheet, "also write sheet.png: first and last left frame and the map, this many pixels high (0: none)")
+      ->capture_default_str();
+  sub->add_option("--sheet-levels", args->sheetLevels, "grey levels of the sheet's frames (2 .. 256; fewer: smaller file)")
+      ->capture_default_str();
   sub->callback([&action, args] { action = [args] { return runRender(*args); }; });
 }
 

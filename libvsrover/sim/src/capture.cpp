@@ -37,7 +37,7 @@ Eigen::Vector3d apply(const vpHomogeneousMatrix& m, const Eigen::Vector3d& p) {
   return q;
 }
 
-void writeImage(const std::filesystem::path& file, const GrayImage& img, const std::string& format) {
+void writeImage(const std::filesystem::path& file, const GrayImage& img, const std::string& format, int quality) {
   if (format == "png") {
     report::saveGray(file, img);
     return;
@@ -45,7 +45,7 @@ void writeImage(const std::filesystem::path& file, const GrayImage& img, const s
   vpImage<unsigned char> I(static_cast<unsigned>(img.height()), static_cast<unsigned>(img.width()));
   std::copy(img.data(), img.data() + img.size().area(), I.bitmap);
   try {
-    vpImageIo::writeJPEG(I, file.string(), vpImageIo::IO_DEFAULT_BACKEND, 92);
+    vpImageIo::writeJPEG(I, file.string(), vpImageIo::IO_DEFAULT_BACKEND, quality);
   } catch (const std::exception& e) {
     throw IoError("cannot write image '" + file.string() + "': " + e.what());
   }
@@ -68,6 +68,9 @@ void CaptureOptions::validate() const {
   }
   if (!(maxOffsetPixels >= 0.0 && maxOffsetPixels <= 200.0)) {
     throw InvalidArgument("capture max offset " + num(maxOffsetPixels) + " px must be in [0, 200]");
+  }
+  if (jpegQuality < 50 || jpegQuality > 100) {
+    throw InvalidArgument("capture JPEG quality " + std::to_string(jpegQuality) + " must be in [50, 100]");
   }
   if (imageFormat != "png" && imageFormat != "jpg") {
     throw InvalidArgument("capture image format '" + imageFormat + "' must be png or jpg");
@@ -107,7 +110,9 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
   world.ground.texture.procedural = "fbm";
   world.ground.texture.seed = capture.seed + 11;
   world.ground.texelSize = 0.006;
-  const char* files[4] = {"gravel.png", "brick.png", "moon.png", "grass.png"};
+  // Natural, non-repeating textures (a periodic one, like skimage's brick, gives false stereo
+  // matches one period off).
+  const char* files[4] = {"gravel.png", "moon.png", "grass.png", ""};
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < distances.size(); ++i) {
     const double d = distances[i];
@@ -121,6 +126,11 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
     f.height = 0.75 * f.width;
     f.z = std::max(0.0, 1.0 - f.height / 2);
     f.texture.file = files[i % 4];
+    if (f.texture.file.empty()) {
+      f.texture.procedural = "cells";
+      f.texture.scale = 32;
+      f.texture.seed = capture.seed * 100 + i;
+    }
     f.texture.contrast = 1.2;
     f.texelSize = f.width / 512.0 * 1.3;
     f.yawDeg = az / kDeg + 180.0;
@@ -175,8 +185,8 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
       throw InvalidArgument("capture target " + t.name + " fell outside the image at pixel (" + num(t.pixel.x) +
                             ", " + num(t.pixel.y) + ")");
     }
-    writeImage(dir / t.left, frame.left, capture.imageFormat);
-    writeImage(dir / t.right, frame.right, capture.imageFormat);
+    writeImage(dir / t.left, frame.left, capture.imageFormat, capture.jpegQuality);
+    writeImage(dir / t.right, frame.right, capture.imageFormat, capture.jpegQuality);
     out.push_back(t);
   }
 
@@ -187,12 +197,15 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
   std::string desc = capture.description;
   if (desc.empty()) {
     desc = "Simulated capture (vsr-sim capture-calibration): " + std::to_string(capture.targets) +
-           " real-texture boards from " + num(capture.nearest) + " to " + num(capture.farthest) + " m and " +
+           " textured boards from " + num(capture.nearest) + " to " + num(capture.farthest) + " m and " +
            std::to_string(capture.distantTargets) + " distant, seed " + std::to_string(capture.seed) +
            "; right camera roll " + num(c.rightRollDeg) + " deg, vertical " + num(c.rightVerticalDeg) +
            " deg, noise sigma " + num(c.noiseSigma);
   }
   m << "format: vsrover-capture-1\n";
+  for (char& ch : desc) {
+    if (ch == '"' || ch == '\\' || ch == '\n') ch = ' ';
+  }
   m << "description: \"" << desc << "\"\n";
   m << "image_size: [" << c.width << ", " << c.height << "]\n";
   m << "camera: {baseline_m: " << num(c.baseline) << ", hfov_deg: " << num(c.hfovDeg)

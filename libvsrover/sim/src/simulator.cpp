@@ -107,6 +107,9 @@ struct Simulator::Impl {
   Eigen::Vector3d target = Eigen::Vector3d::Zero();
   double time = 0.0;
   std::uint64_t frames = 0;
+  double rollRate = 0.0;
+  double pitchRate = 0.0;
+  double yawRate = 0.0;
   RenderTarget views[2];
 
   Impl(const WorldSpec& w, const SimulatorOptions& o, const TargetSpec& t, const DataPath& path, std::uint64_t s)
@@ -162,9 +165,14 @@ void Simulator::setHeadRates(double panRate, double tiltRate) {
 
 void Simulator::step(double dt) {
   if (!(dt > 0.0 && dt <= 60.0)) throw InvalidArgument("simulation step " + num(dt) + " s must be in (0, 60]");
+  const ChassisState before = impl_->base.chassis();
   impl_->base.step(impl_->time, dt);
   impl_->head.step(impl_->time, dt);
   impl_->time += dt;
+  const ChassisState& after = impl_->base.chassis();
+  impl_->rollRate = (after.roll - before.roll) / dt;
+  impl_->pitchRate = (after.pitch - before.pitch) / dt;
+  impl_->yawRate = std::remainder(after.yaw - before.yaw, 2.0 * std::numbers::pi) / dt;
 }
 
 double Simulator::time() const { return impl_->time; }
@@ -178,6 +186,9 @@ Truth Simulator::truth() const {
   t.tilt = m.head.tilt();
   t.panRate = m.head.panRate();
   t.tiltRate = m.head.tiltRate();
+  t.rollRate = m.rollRate;
+  t.pitchRate = m.pitchRate;
+  t.yawRate = m.yawRate;
   t.drive = m.base.status();
   t.head = m.head.status();
   t.odometer = m.base.odometer();
@@ -275,7 +286,12 @@ void Simulator::pointHeadAt(const Eigen::Vector3d& p) {
   impl_->head.place(pan, tilt);
 }
 
-void Simulator::placeRover(double x, double y, double yaw) { impl_->base.place(x, y, yaw); }
+void Simulator::placeRover(double x, double y, double yaw) {
+  impl_->base.place(x, y, yaw);
+  impl_->rollRate = 0.0;
+  impl_->pitchRate = 0.0;
+  impl_->yawRate = 0.0;
+}
 
 World& Simulator::world() { return impl_->world; }
 const World& Simulator::world() const { return impl_->world; }

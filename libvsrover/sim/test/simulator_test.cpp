@@ -76,6 +76,9 @@ TEST(Simulator, SameSeedSameImagesOtherSeedOtherNoise) {
   // The rover moved and the noise is fresh from frame to frame.
   EXPECT_GT(fa.back().truth.odometer, 0.15);
   EXPECT_GT(fa.back().truth.chassis.yaw, 0.05);
+  // Yaw rate: the commanded turn rate once the command is through the latency and the ramp.
+  EXPECT_NEAR(fa.back().truth.yawRate, 0.05, 1e-3);
+  EXPECT_NEAR(fa.back().truth.yawRate, fa.back().truth.drive.w, 1e-3);
 }
 
 TEST(Simulator, SensorNoiseHasTheConfiguredSigma) {

@@ -39,7 +39,8 @@ struct CaptureOptions {
   /// The target point lands up to this many pixels away from the image centre (seeded). Default 60.
   double maxOffsetPixels = 60.0;
   std::uint64_t seed = 1;      ///< Seed of offsets, textures and sensor noise.
-  std::string imageFormat = "png";  ///< "png" (lossless) or "jpg" (quality 92, smaller files).
+  std::string imageFormat = "png";  ///< "png" (lossless) or "jpg" (smaller files).
+  int jpegQuality = 90;        ///< JPEG quality (50 .. 100). Default 90.
   std::string description;     ///< Manifest description (empty: a generated one).
 
   /// \throws vsr::InvalidArgument naming the field and its range.
@@ -58,8 +59,8 @@ struct CaptureTarget {
 
 /// Renders the capture set into \p dir (created) and writes dir/manifest.yaml. Rover, head,
 /// cameras (including misalignment and noise), lighting and renderer come from \p options (a
-/// scenario's), the world is a flat calibration range with real-texture boards (skimage's
-/// gravel, brick, moon, grass; files found through \p path).
+/// scenario's), the world is a flat calibration range with textured boards (skimage's gravel,
+/// moon and grass, files found through \p path, and procedural cobbles).
 /// \throws vsr::InvalidArgument for invalid options; vsr::IoError when files cannot be written
 /// or textures found.
 std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, const CaptureOptions& capture,

@@ -141,6 +141,9 @@ struct Truth {
   double tilt = 0.0;
   double panRate = 0.0;        ///< Head rates over the last step (rad/s).
   double tiltRate = 0.0;
+  double rollRate = 0.0;       ///< Chassis attitude rates over the last step (rad/s): what an
+  double pitchRate = 0.0;      ///< attitude sensor (inclinometers, gyros) would measure.
+  double yawRate = 0.0;
   DriveStatus drive;           ///< Base command and motion.
   PanTiltStatus head;          ///< Head command status.
   double odometer = 0.0;       ///< Distance driven (m).
