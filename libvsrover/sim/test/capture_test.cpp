@@ -54,17 +54,19 @@ TEST(Capture, WritesPairsAndAManifestWithTrueDistancesAndPixels) {
     const GrayImage right = loadGrayImage(dir / t["right"].as<std::string>());
     ASSERT_EQ(left.width(), 640);
     ASSERT_EQ(right.height(), 480);
-    // The target point shows the textured board: contrast in a 21x21 window.
-    int lo = 255;
-    int hi = 0;
-    for (int y = -10; y <= 10; ++y) {
-      for (int x = -10; x <= 10; ++x) {
-        const int p = left(static_cast<int>(u) + x, static_cast<int>(v) + y);
-        lo = std::min(lo, p);
-        hi = std::max(hi, p);
+    // The target point shows the textured board, not sky (whose only texture is sensor noise,
+    // sigma 1): grey-level spread in a 41x41 window.
+    double s = 0.0;
+    double s2 = 0.0;
+    for (int y = -20; y <= 20; ++y) {
+      for (int x = -20; x <= 20; ++x) {
+        const double p = left(static_cast<int>(u) + x, static_cast<int>(v) + y);
+        s += p;
+        s2 += p * p;
       }
     }
-    EXPECT_GT(hi - lo, 20) << out[i].name;
+    const double n = 41.0 * 41.0;
+    EXPECT_GT(std::sqrt(s2 / n - (s / n) * (s / n)), 4.0) << out[i].name;
   }
   std::filesystem::remove_all(dir);
   c.targets = 1;
