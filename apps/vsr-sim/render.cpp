@@ -4,9 +4,9 @@
 // Drives the scenario's traverse with the truth-guided driver (TruthDriver: ground truth, not
 // vision) and writes to DIR: N stereo frames spread over the traverse (P000_left.png,
 // P000_right.png, ...), truth.csv (every control cycle), truth.json (summary and the truth of
-// the written frames), with --map map.png (top-down view with the path) and with --sheet H
-// sheet.png (the first and last left frames and the map, H pixels high: the pictures in
-// docs/simulator.md).
+// the written frames), with --map map.png (top-down view with the path), with --plot
+// attitude.png (roll and pitch over time) and with --sheet H sheet.png (the first and last left
+// frames and the map, H pixels high: the pictures in docs/simulator.md).
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +20,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/overlay.h"
+#include "vsrover/report/plot.h"
 #include "vsrover/report/png.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/sim/map.h"
@@ -39,6 +40,7 @@ struct RenderArgs {
   std::string prefix = "frame";
   int sheet = 0;
   int sheetLevels = 64;
+  bool plot = false;
 };
 
 // Area-averaged to height h, grey levels quantised to `levels` (smaller PNG files), as colour.
@@ -163,6 +165,7 @@ int runRender(const RenderArgs& a) {
                         report::CsvOptions{.decimals = 5, .flushEachRow = false});
   nlohmann::json frames = nlohmann::json::array();
   std::vector<Eigen::Vector2d> path;
+  std::vector<double> ts, roll, pitch, front, rear;
   const sim::ChassisState start = sim.truth().chassis;
   report::Progress progress("rendering " + scenario.name, static_cast<std::uint64_t>(cycles + 1));
   sim::StereoFrame frame;
@@ -172,6 +175,11 @@ int runRender(const RenderArgs& a) {
     const sim::Truth t = sim.truth();
     const sim::ChassisState& c = t.chassis;
     path.emplace_back(c.x, c.y);
+    ts.push_back(t.time);
+    roll.push_back(c.roll * kRad);
+    pitch.push_back(c.pitch * kRad);
+    front.push_back(c.frontPitch * kRad);
+    rear.push_back(c.rearPitch * kRad);
     csv.row(t.time, c.x, c.y, c.z, c.yaw * kRad, c.pitch * kRad, c.roll * kRad, c.frontPitch * kRad,
             c.rearPitch * kRad, t.pan * kRad, t.tilt * kRad, t.drive.v, t.drive.w, t.left.pixel.x, t.left.pixel.y,
             t.right.pixel.x, t.right.pixel.y, t.disparity, t.range, t.groundDistance, t.left.inImage,
@@ -203,6 +211,15 @@ int runRender(const RenderArgs& a) {
   progress.finish();
   csv.close();
   const sim::Truth last = sim.truth();
+  if (a.plot) {
+    report::Plot p("Chassis attitude: " + scenario.name);
+    p.xlabel("time [s]").ylabel("angle [deg]");
+    report::SeriesOptions thin;
+    thin.lineWidth = 1;
+    p.line("roll (mast)", ts, roll).line("pitch (mast)", ts, pitch);
+    p.line("front segment pitch", ts, front, thin).line("rear segment pitch", ts, rear, thin);
+    p.save(out / "attitude.png", Size{560, 260});
+  }
   if (a.map || a.sheet > 0) {
     const report::RgbImage map = sim::renderMap(sim.world(), path, start, last.chassis, scenario.sim.drive,
                                                 sim.target(), sim.targetFeature());
@@ -250,6 +267,7 @@ void addRenderCommand(CLI::App& app, Action& action) {
   sub->add_option("--prefix", args->prefix, "file name prefix of the frames")->capture_default_str();
   sub->add_option("--sheet", args->sheet, "also write sheet.png: first and last left frame and the map, this many pixels high (0: none)")
       ->capture_default_str();
+  sub->add_flag("--plot", args->plot, "also write attitude.png (roll, pitch and segment pitches vs time)");
   sub->add_option("--sheet-levels", args->sheetLevels, "grey levels of the sheet's frames (2 .. 256; fewer: smaller file)")
       ->capture_default_str();
   sub->callback([&action, args] { action = [args] { return runRender(*args); }; });

@@ -30,4 +30,4 @@ features:
 target: {feature: ledge, point: [0.3, 0.45]}
 rover:
   start: {x: 0, y: 0, yaw_deg: 0}
-route: {speed: 0.06, stop_distance: 2.7}
+route: {speed: 0.06, stop_distance: 2.0}

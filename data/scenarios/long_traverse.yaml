@@ -1,7 +1,7 @@
 # A long traverse for the time-delayed mode (the paper's run with a 6 min delay lost the target
 # after about 40 m): 60 m over rolling, rocky ground to a rock outcrop, with slow lighting drift.
 name: long-traverse
-description: "60 m over rolling rocky ground to an outcrop, boulders on the way, lighting drifting -6 %/min."
+description: "60 m over rolling rocky ground to an outcrop, boulders on the way, light fading 1.5 %/min."
 paper: "time-delayed run (6 min delay) lost the target after ~40 m"
 seed: 5
 terrain:
@@ -39,5 +39,5 @@ features:
 target: {feature: outcrop, point: [0.4, 1.0]}
 rover:
   start: {x: 0, y: 0, yaw_deg: 0}
-lighting: {gain_drift_per_min: -0.06, gain_jitter: 0.01}
+lighting: {gain_drift_per_min: -0.015, gain_jitter: 0.01}
 route: {speed: 0.07, stop_distance: 2.5, max_time_s: 1500}

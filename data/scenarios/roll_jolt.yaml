@@ -1,14 +1,14 @@
 # The paper's failure mode: a wheel over a rock rolls the chassis by ~2 degrees and breaks the
 # correlation. One rock lies on the path of the left wheels.
 name: roll-jolt
-description: "A 6 cm rock under the left wheels 3 m out jolts the mast by about 2 deg of roll on the way to an outcrop."
+description: "A 5.6 cm rock under the left wheels 3 m out rolls the mast by up to 2 deg (front, middle, rear wheel in turn) on the way to an outcrop."
 paper: "2 deg of roll from one wheel on a rock broke correlation"
 seed: 4
 terrain:
   origin: [-5, -10]
   size: [22, 20]
   spacing: 0.2
-  rocks: [{x: 3.0, y: 0.4, height: 0.06, radius: 0.18}]
+  rocks: [{x: 3.0, y: 0.49, height: 0.056, radius: 0.18}]
 ground: {texture: {file: gravel.png}, texel_m: 0.005}
 features:
   - name: outcrop

@@ -32,4 +32,4 @@ features:
 target: {feature: bush, point: [0.0, 0.3]}
 rover:
   start: {x: 0, y: 0, yaw_deg: 0}
-route: {speed: 0.07, stop_distance: 2.3}
+route: {speed: 0.07, stop_distance: 1.9}

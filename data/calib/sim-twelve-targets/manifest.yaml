@@ -66,5 +66,5 @@ targets:
   - name: far1
     left: far1_left.jpg
     right: far1_right.jpg
-    pixel: [351.154, 275.538]
-    distance_m: 150.0031    # true disparity 1.902 px
+    pixel: [351.136, 275.353]
+    distance_m: 150.0031    # true disparity 1.903 px

@@ -122,7 +122,7 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
     f.name = distant ? "far" + std::to_string(i - static_cast<std::size_t>(capture.targets) + 1)
                      : (i + 1 < 10 ? "t0" : "t") + std::to_string(i + 1);
     f.shape = FeatureSpec::Shape::kPatch;
-    f.width = std::max(0.8, 0.12 * d);
+    f.width = std::max(0.9, 0.16 * d);  // >= 160 + 35 px at 128x120 correlation (docs/calibration.md)
     f.height = 0.75 * f.width;
     f.z = std::max(0.0, 1.0 - f.height / 2);
     f.texture.file = files[i % 4];
