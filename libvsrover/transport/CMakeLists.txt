@@ -22,6 +22,7 @@ target_include_directories(vsrover_transport_msgs SYSTEM PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(vsrover_transport_msgs PUBLIC CycloneDDS::ddsc)
+# Compiled with the C compiler, not under the project's warning flags (generated code).
 set_target_properties(vsrover_transport_msgs PROPERTIES POSITION_INDEPENDENT_CODE ON
                       EXPORT_NAME transport_msgs)
 install(TARGETS vsrover_transport_msgs EXPORT vsroverTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
@@ -38,7 +39,12 @@ vsr_add_layer(transport
           src/drive_server.cpp src/drive_client.cpp src/head_server.cpp src/head_client.cpp
           src/camera.cpp src/devices.cpp src/kinematic.cpp src/process.cpp
           src/servo_messages.cpp
-  DEPENDS vsrover::robot vsrover::config vsrover_transport_msgs CycloneDDS::ddsc)
+  DEPENDS vsrover::robot vsrover::config CycloneDDS::ddsc
+  PRIVATE_DEPENDS "$<LINK_LIBRARY:WHOLE_ARCHIVE,vsrover_transport_msgs>")
+# The generated types live inside vsrover::transport (whole archive: every descriptor, once);
+# its users see their headers. Linking vsrover::transport_msgs as well would duplicate them.
+target_include_directories(vsrover_transport SYSTEM PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}>)
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(transport_test

@@ -14,10 +14,11 @@ vsr_add_test(dds_failsafe_test
 target_compile_definitions(dds_failsafe_test PRIVATE ${_dds_programs})
 add_dependencies(dds_failsafe_test vsr-drive vsr-pantilt vsr-camera vsr-dds)
 
-# The ROS 2 side of this test uses only Cyclone's C API and the generated types.
+# The ROS 2 side of this test uses only Cyclone's C API and the generated types (which live in
+# vsrover::transport; its process helper starts the programs).
 vsr_add_test(dds_ros2_compat_test
   SOURCES ros2_compat_test.cpp
-  LIBS vsrover::transport_msgs vsrover::transport LABELS multiprocess TIMEOUT 120)
+  LIBS vsrover::transport LABELS multiprocess TIMEOUT 120)
 target_compile_definitions(dds_ros2_compat_test PRIVATE ${_dds_programs})
 add_dependencies(dds_ros2_compat_test vsr-drive vsr-pantilt)
 

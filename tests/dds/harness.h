@@ -91,7 +91,10 @@ class Process {
     proc_ = transport::Subprocess::spawn(program, o);
   }
   ~Process() {
-    if (proc_.running()) proc_.terminate(3.0);
+    // A program ended by SIGTERM exits 0 (a sanitizer report or a crash at shutdown does not).
+    if (proc_.running()) {
+      EXPECT_EQ(proc_.terminate(5.0), 0) << name_ << " did not exit cleanly on SIGTERM";
+    }
     if (::testing::Test::HasFailure()) {
       std::cerr << "---- " << name_ << " (pid " << proc_.pid() << ") stderr:\n" << slurp(log_)
                 << "---- stdout:\n" << slurp(out_) << "----\n";

@@ -207,8 +207,8 @@ TEST_F(Ros2Side, TwistDrivesVsrDriveAndJointStatesComeFromVsrPantilt) {
   }
   EXPECT_TRUE(stopped);
   dds_delete(writer);
-  drive.terminate();
-  head.terminate();
+  EXPECT_EQ(drive.terminate(), 0);
+  EXPECT_EQ(head.terminate(), 0);
 }
 
 TEST_F(Ros2Side, ADefaultQosPublisherNeedsAcceptAnyWriter) {
@@ -232,7 +232,7 @@ TEST_F(Ros2Side, ADefaultQosPublisherNeedsAcceptAnyWriter) {
     EXPECT_GT(inc.total_count, 0U);
     EXPECT_EQ(inc.last_policy_id, DDS_DEADLINE_QOS_POLICY_ID);
     EXPECT_FALSE(waitMatched(writer, 0.5));
-    strict.terminate();
+    EXPECT_EQ(strict.terminate(), 0);
   }
   auto lenient = start(VSR_DRIVE_EXE, {"--accept-any-writer"});
   ASSERT_TRUE(waitMatched(writer, 10.0));
@@ -242,7 +242,7 @@ TEST_F(Ros2Side, ADefaultQosPublisherNeedsAcceptAnyWriter) {
   const dds_entity_t stateReader = dds_create_reader(participant_, stateTopic, rq, nullptr);
   dds_delete_qos(rq);
   EXPECT_DOUBLE_EQ(driveFor(writer, stateReader, 0.04, 1.0, nullptr), 0.04);
-  lenient.terminate();
+  EXPECT_EQ(lenient.terminate(), 0);
 }
 
 }  // namespace

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -49,54 +48,88 @@ struct Msg {
   std::map<std::string, std::string> constants;  // name -> "type value"
 };
 
+std::string trim(const std::string& t) {
+  const auto b = t.find_first_not_of(" \t\r\n");
+  if (b == std::string::npos) return {};
+  const auto e = t.find_last_not_of(" \t\r\n");
+  return t.substr(b, e - b + 1);
+}
+
+// Splits "a b" at the first run of blanks (std::regex trips GCC 12's -Wmaybe-uninitialized
+// under the sanitizers, so this is done by hand).
+std::pair<std::string, std::string> splitFirst(const std::string& t) {
+  const auto sp = t.find_first_of(" \t");
+  if (sp == std::string::npos) return {t, {}};
+  return {t.substr(0, sp), trim(t.substr(sp))};
+}
+
 Msg parseMsg(const std::string& text) {
   Msg m;
   std::istringstream in(text);
   std::string line;
-  const std::regex constant(R"(^\s*(\w+)\s+(\w+)\s*=\s*(\S+)\s*$)");
-  const std::regex field(R"(^\s*([\w/]+)(\[(\d*)\])?\s+(\w+)\s*$)");
   while (std::getline(in, line)) {
-    line = line.substr(0, line.find('#'));
-    if (line.find_first_not_of(" \t") == std::string::npos) continue;
-    std::smatch s;
-    if (std::regex_match(line, s, constant)) {
-      m.constants[s[2]] = idlType(s[1]) + " " + s[3].str();
-    } else if (std::regex_match(line, s, field)) {
-      const std::string t = idlType(s[1]);
-      if (s[2].matched && s[3].str().empty()) {
-        m.fields.push_back("sequence<" + t + "> " + s[4].str());
-      } else if (s[2].matched) {
-        m.fields.push_back(t + " " + s[4].str() + "[" + s[3].str() + "]");
-      } else {
-        m.fields.push_back(t + " " + s[4].str());
-      }
+    line = trim(line.substr(0, line.find('#')));
+    if (line.empty()) continue;
+    const auto [type, rest] = splitFirst(line);
+    if (rest.find('=') != std::string::npos) {
+      const std::string name = trim(rest.substr(0, rest.find('=')));
+      const std::string value = trim(rest.substr(rest.find('=') + 1));
+      m.constants[name] = idlType(type) + " " + value;
+      continue;
+    }
+    EXPECT_FALSE(rest.empty() || rest.find_first_of(" \t") != std::string::npos)
+        << "cannot parse .msg line '" << line << "'";
+    const auto bracket = type.find('[');
+    if (bracket == std::string::npos) {
+      m.fields.push_back(idlType(type) + " " + rest);
     } else {
-      ADD_FAILURE() << "cannot parse .msg line '" << line << "'";
+      const std::string base = idlType(type.substr(0, bracket));
+      const std::string n = type.substr(bracket + 1, type.size() - bracket - 2);
+      m.fields.push_back(n.empty() ? "sequence<" + base + "> " + rest : base + " " + rest + "[" + n + "]");
     }
   }
   return m;
 }
 
+// The text between the '{' at or after \p from and the next '}'.
+std::string braceBody(const std::string& text, std::size_t from) {
+  const auto open = text.find('{', from);
+  const auto close = text.find('}', open);
+  return text.substr(open + 1, close - open - 1);
+}
+
 std::map<std::string, Msg> parseIdl(const std::string& text) {
   std::map<std::string, Msg> out;
-  const std::regex structRe(R"(@final\s+struct\s+(\w+)_\s*\{([^}]*)\})");
-  const std::regex member(R"(^\s*(.+?)\s+(\w+(\[\d+\])?)\s*;\s*$)");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), structRe); it != std::sregex_iterator(); ++it) {
+  const std::string structKey = "@final struct ";
+  for (auto at = text.find(structKey); at != std::string::npos; at = text.find(structKey, at + 1)) {
+    std::string name = trim(text.substr(at + structKey.size(), text.find('{', at) - at - structKey.size()));
+    if (!name.empty() && name.back() == '_') name.pop_back();
     Msg m;
-    std::istringstream body((*it)[2].str());
+    std::istringstream body(braceBody(text, at));
     std::string line;
     while (std::getline(body, line)) {
-      std::smatch s;
-      if (std::regex_match(line, s, member)) m.fields.push_back(s[1].str() + " " + s[2].str());
+      line = trim(line);
+      if (line.empty()) continue;
+      EXPECT_EQ(line.back(), ';') << line;
+      line = trim(line.substr(0, line.size() - 1));
+      const auto sp = line.find_last_of(" \t");
+      m.fields.push_back(trim(line.substr(0, sp)) + " " + line.substr(sp + 1));
     }
-    out[(*it)[1].str()] = m;
+    out[name] = m;
   }
-  const std::regex constModule(R"(module\s+(\w+)_Constants\s*\{([^}]*)\})");
-  const std::regex constant(R"(const\s+(\w+)\s+(\w+)\s*=\s*([^;\s]+)\s*;)");
-  for (auto it = std::sregex_iterator(text.begin(), text.end(), constModule); it != std::sregex_iterator(); ++it) {
-    const std::string body = (*it)[2].str();
-    for (auto c = std::sregex_iterator(body.begin(), body.end(), constant); c != std::sregex_iterator(); ++c) {
-      out[(*it)[1].str()].constants[(*c)[2].str()] = (*c)[1].str() + " " + (*c)[3].str();
+  const std::string moduleKey = "module ";
+  for (auto at = text.find("_Constants"); at != std::string::npos; at = text.find("_Constants", at + 1)) {
+    const auto mod = text.rfind(moduleKey, at);
+    const std::string name = text.substr(mod + moduleKey.size(), at - mod - moduleKey.size());
+    std::istringstream body(braceBody(text, at));
+    std::string line;
+    while (std::getline(body, line)) {
+      line = trim(line);
+      if (line.rfind("const ", 0) != 0) continue;
+      line = trim(line.substr(6, line.find(';') - 6));          // "octet NAME = 0"
+      const auto [type, rest] = splitFirst(line);
+      const std::string cname = trim(rest.substr(0, rest.find('=')));
+      out[name].constants[cname] = type + " " + trim(rest.substr(rest.find('=') + 1));
     }
   }
   return out;

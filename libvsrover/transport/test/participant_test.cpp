@@ -3,7 +3,6 @@
 #include <gtest/gtest.h>
 
 #include <cstdlib>
-#include <regex>
 #include <string>
 
 #include "test_domain.h"
@@ -45,15 +44,16 @@ TEST(LoopbackConfig, IsLoopbackOnly) {
   EXPECT_NE(xml.find("<AllowMulticast>false</AllowMulticast>"), std::string::npos);
   EXPECT_NE(xml.find("<Peer address=\"127.0.0.1\"/>"), std::string::npos);
   EXPECT_NE(xml.find("<ParticipantIndex>auto</ParticipantIndex>"), std::string::npos);
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(xml, m, std::regex("<MaxAutoParticipantIndex>(\\d+)<")));
-  EXPECT_GE(std::stoi(m[1].str()), 20);
+  const std::string tag = "<MaxAutoParticipantIndex>";
+  const auto at = xml.find(tag);
+  ASSERT_NE(at, std::string::npos);
+  EXPECT_GE(std::stoi(xml.substr(at + tag.size())), 20);
   // Exactly one peer, and it is the loopback address.
-  const std::regex peer("<Peer address=\"([^\"]+)\"");
   int peers = 0;
-  for (auto it = std::sregex_iterator(xml.begin(), xml.end(), peer); it != std::sregex_iterator(); ++it) {
+  for (auto p = xml.find("<Peer "); p != std::string::npos; p = xml.find("<Peer ", p + 1)) {
     ++peers;
-    EXPECT_EQ((*it)[1].str(), "127.0.0.1");
+    const std::string expected = "<Peer address=\"127.0.0.1\"/>";
+    EXPECT_EQ(xml.substr(p, expected.size()), expected);
   }
   EXPECT_EQ(peers, 1);
 }
