@@ -97,7 +97,15 @@ report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d
                               static_cast<std::uint8_t>(std::clamp(v * (120 + 60 * h), 0.0, 255.0))};
     }
   }
+  // The target last, so it shows on top of what stands around it (a bumper before its truck).
+  std::vector<std::size_t> order;
   for (std::size_t i = 0; i < world.features().size(); ++i) {
+    if (static_cast<int>(i) != targetFeature) order.push_back(i);
+  }
+  if (targetFeature >= 0 && targetFeature < static_cast<int>(world.features().size())) {
+    order.push_back(static_cast<std::size_t>(targetFeature));
+  }
+  for (const std::size_t i : order) {
     const Feature& f = world.features()[i];
     const report::Rgb col = static_cast<int>(i) == targetFeature ? report::colors::kRed
                             : f.spec().distractor                 ? report::colors::kYellow
