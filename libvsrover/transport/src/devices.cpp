@@ -80,8 +80,12 @@ std::optional<robot::Attitude> DdsAttitudeSensor::attitude() const {
   return latest_;
 }
 
+void DdsDevicesOptions::validate() const {
+  DdsDriveBaseOptions{ns, commandDeadline}.validate();
+}
+
 DdsDevices::DdsDevices(const Participant& participant, const DdsDevicesOptions& options)
-    : options_(options),
+    : options_((options.validate(), options)),
       drive_(participant, DdsDriveBaseOptions{options.ns, options.commandDeadline}),
       head_(participant, DdsPanTiltOptions{options.ns, options.commandDeadline}),
       camera_(participant, DdsStereoCameraOptions{options.ns}) {
