@@ -39,7 +39,8 @@ nlohmann::json summaryJson(const Summary& s) {
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"sequences", s.sequences},          {"success", s.success},
           {"success_rate", s.successRate},     {"strict", s.strict},
-          {"strict_rate", s.strictRate},       {"mean_error_tracked_px", num(s.meanErrorTracked)},
+          {"strict_rate", s.strictRate},       {"loose", s.loose},
+          {"loose_rate", s.looseRate},         {"mean_error_tracked_px", num(s.meanErrorTracked)},
           {"median_error_px", num(s.medianError)}, {"ms_per_frame", num(s.msPerFrame)}};
 }
 
@@ -58,6 +59,7 @@ Summary Evaluation::summary(std::size_t t, const std::vector<std::string>& sets)
     ++s.sequences;
     s.success += r.success ? 1 : 0;
     s.strict += r.strict ? 1 : 0;
+    s.loose += r.loose ? 1 : 0;
     seconds += r.seconds;
     updates += r.updates;
     for (std::size_t k = 1; k < r.error.size(); ++k) {
@@ -71,6 +73,7 @@ Summary Evaluation::summary(std::size_t t, const std::vector<std::string>& sets)
   if (s.sequences > 0) {
     s.successRate = static_cast<double>(s.success) / s.sequences;
     s.strictRate = static_cast<double>(s.strict) / s.sequences;
+    s.looseRate = static_cast<double>(s.loose) / s.sequences;
   }
   s.meanErrorTracked = trackedFrames > 0 ? trackedSum / static_cast<double>(trackedFrames)
                                          : std::numeric_limits<double>::quiet_NaN();
@@ -85,6 +88,7 @@ Evaluation evaluate(const std::vector<SequenceSpec>& specs, const std::vector<st
   cv::setNumThreads(1);  // one core for every tracker, as the paper's and the bench's figures
   Evaluation e;
   e.tolerance = tolerance;
+  e.looseTolerance = std::max(5.0, 2.5 * tolerance);
   e.trackers = trackers;
   e.sequences = specs;
   for (const auto& id : trackers) e.labels.push_back(makeTracker(id)->label());
@@ -123,6 +127,7 @@ Evaluation evaluate(const std::vector<SequenceSpec>& specs, const std::vector<st
         r.finalError = r.error[n - 1];
         r.success = r.held[n - 1] && r.finalError <= tolerance;
         r.strict = allWithin;
+        r.loose = r.held[n - 1] && r.finalError <= e.looseTolerance;
       }
       row.push_back(std::move(r));
       ++done;
@@ -136,6 +141,7 @@ Evaluation evaluate(const std::vector<SequenceSpec>& specs, const std::vector<st
 nlohmann::json toJson(const Evaluation& e, bool perSequence) {
   nlohmann::json j;
   j["tolerance_px"] = e.tolerance;
+  j["loose_tolerance_px"] = e.looseTolerance;
   j["sets"] = standardSetNames();
   j["goal_sets"] = goalSetNames();
   j["sequences"] = e.sequences.size();
@@ -143,6 +149,7 @@ nlohmann::json toJson(const Evaluation& e, bool perSequence) {
   j["definitions"] = {
       {"success", "tracker holds the target on the last frame and is within tolerance of the truth"},
       {"strict", "held and within tolerance on every frame"},
+      {"loose", "held on the last frame and within the loose tolerance"},
       {"mean_error_tracked_px", "mean per-frame error over the sequences tracked to the end"},
       {"median_error_px", "median per-frame error over all frames where the tracker held the target"},
       {"ms_per_frame", "mean wall time of one update() on one core (OpenCV single-threaded)"}};
@@ -169,6 +176,7 @@ nlohmann::json toJson(const Evaluation& e, bool perSequence) {
         sj["runs"][e.trackers[t]] = {
             {"success", r.success},
             {"strict", r.strict},
+            {"loose", r.loose},
             {"lost_frame", r.lostFrame},
             {"final_error_px", std::isfinite(r.finalError) ? nlohmann::json(r.finalError) : nlohmann::json(nullptr)},
             {"max_error_px", std::isfinite(r.maxError) ? nlohmann::json(r.maxError) : nlohmann::json(nullptr)}};
@@ -185,10 +193,11 @@ std::string markdownTable(const Evaluation& e) {
   const auto sets = standardSetNames();
   os << "| tracker |";
   for (const auto& s : sets) os << ' ' << s << " |";
-  os << " goal (roll <= 5 deg, 4x) | strict goal | mean err tracked [px] | median err [px] | ms/frame |\n";
+  os << " goal (roll <= 5 deg, 4x) | strict goal | goal within " << fixed(e.looseTolerance, 0)
+     << " px | mean err tracked [px] | median err [px] | ms/frame |\n";
   os << "|---|";
   for (std::size_t i = 0; i < sets.size(); ++i) os << "---:|";
-  os << "---:|---:|---:|---:|---:|\n";
+  os << "---:|---:|---:|---:|---:|---:|\n";
   auto pct = [](const Summary& s) { return fixed(100.0 * s.successRate, 0) + "%"; };
   for (std::size_t t = 0; t < e.trackers.size(); ++t) {
     os << "| " << e.labels[t] << " |";
@@ -196,7 +205,8 @@ std::string markdownTable(const Evaluation& e) {
     const Summary g = e.summary(t, goalSetNames());
     const Summary all = e.summary(t);
     os << ' ' << pct(g) << " (" << g.success << "/" << g.sequences << ") | "
-       << fixed(100.0 * g.strictRate, 0) << "% | " << fixed(all.meanErrorTracked, 2) << " | "
+       << fixed(100.0 * g.strictRate, 0) << "% | " << fixed(100.0 * g.looseRate, 0) << "% | "
+       << fixed(all.meanErrorTracked, 2) << " | "
        << fixed(all.medianError, 2) << " | " << fixed(all.msPerFrame, 3) << " |\n";
   }
   return os.str();

@@ -23,6 +23,9 @@ struct TrackRun {
   bool success = false;
   /// Strict: held and within tolerance on every frame.
   bool strict = false;
+  /// Loose: held on the last frame and within the loose tolerance (5 px): the target is still
+  /// followed, if not to the pixel.
+  bool loose = false;
   int lostFrame = -1;         ///< First frame the tracker reported loss (-1: never).
   double finalError = 0.0;    ///< Pixels, last frame.
   double maxError = 0.0;      ///< Pixels, over the held frames.
@@ -37,8 +40,10 @@ struct Summary {
   int sequences = 0;
   int success = 0;
   int strict = 0;
+  int loose = 0;
   double successRate = 0.0;  ///< success / sequences.
   double strictRate = 0.0;
+  double looseRate = 0.0;
   /// Mean per-frame error over the sequences tracked to the end (pixels): accuracy while tracking.
   double meanErrorTracked = 0.0;
   /// Median per-frame error over all held frames (pixels).
@@ -49,6 +54,7 @@ struct Summary {
 /// Everything an evaluation produced.
 struct Evaluation {
   double tolerance = 2.0;               ///< Pixels.
+  double looseTolerance = 5.0;          ///< Pixels (max(5, 2.5 tolerance)).
   std::vector<std::string> trackers;     ///< Ids.
   std::vector<std::string> labels;       ///< Names.
   std::vector<SequenceSpec> sequences;

@@ -15,4 +15,6 @@ if(VSR_BUILD_TESTS)
             test/search_pattern_test.cpp
     LIBS vsrover::track opencv_core opencv_imgproc LABELS unit)
   target_include_directories(track_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+  add_test(NAME track.example COMMAND vsr_track_example)
+  set_tests_properties(track.example PROPERTIES LABELS unit TIMEOUT 60)
 endif()

@@ -627,7 +627,7 @@ struct vsrSignCorrelationTracker::Impl {
   // Refines (s, r) against the designation around camera point `c` of the coarse level: a
   // parabola through the anchor scores at s / step, s, s * step (and r -+ step / 2). Returns the
   // anchor sighting at the refined pose.
-  Sighting refineAnchorPose(Point2d c, int rad, double& s, double& r) {
+  Sighting refineAnchorPose(Point2d c, int rad, double& s, double& r, bool thoroughRoll) {
     Sighting a0 = searchCoarse(anchorTemplate(coarse, s, r), c, rad);
     if (!a0.searched) return a0;
     bool moved = false;
@@ -642,14 +642,27 @@ struct vsrSignCorrelationTracker::Impl {
     }
     // Roll is found by the bank search (when the score decays); here it is only refined, and
     // only when there is some (saves two template builds per refresh on level ground).
+    // A roll the tracker only just noticed (the bank ran, or the roll moved since the last
+    // template) is refined in up to three quarter-step moves against the designation.
     if (options.roll.enabled && !rollHint && std::abs(r) > 0.5) {
       const double h = 0.25 * options.roll.stepDeg;
-      const Sighting lo = searchCoarse(buildAnchor(coarse, s, r - h), c, rad);
-      const Sighting hi = searchCoarse(buildAnchor(coarse, s, r + h), c, rad);
-      const Sighting mid = moved ? searchCoarse(anchorTemplate(coarse, s, r), c, rad) : a0;
-      const double v = std::clamp(parabolaVertex(lo.score, mid.score, hi.score), -1.0, 1.0);
-      r += v * h;
-      moved = moved || std::abs(v) > 0.02;
+      const int passes = thoroughRoll ? 3 : 1;
+      for (int pass = 0; pass < passes; ++pass) {
+        const Sighting lo = searchCoarse(buildAnchor(coarse, s, r - h), c, rad);
+        const Sighting hi = searchCoarse(buildAnchor(coarse, s, r + h), c, rad);
+        const Sighting mid = moved ? searchCoarse(anchorTemplate(coarse, s, r), c, rad) : a0;
+        double v = 0.0;
+        if (lo.score > mid.score && lo.score >= hi.score) {
+          v = -1.0;
+        } else if (hi.score > mid.score) {
+          v = 1.0;
+        } else {
+          v = parabolaVertex(lo.score, mid.score, hi.score);
+        }
+        r += v * h;
+        moved = moved || std::abs(v) > 0.02;
+        if (std::abs(v) < 0.5) break;
+      }
     }
     return moved ? searchCoarse(anchorTemplate(coarse, s, r), c, rad) : a0;
   }
@@ -660,7 +673,7 @@ struct vsrSignCorrelationTracker::Impl {
   // confirms the position (returns std::nullopt).
   std::optional<Point2d> refresh(const vsr::GrayView& img, Point2d pos, Point2d coarsePos,
                                  double& s, double& r, long cycleNumber, bool requireAnchor,
-                                 bool& anchoredOut) {
+                                 bool& anchoredOut, bool thoroughRoll = false) {
     anchoredOut = false;
     Point2d at = pos;
     if (options.refresh.anchored) {
@@ -668,7 +681,7 @@ struct vsrSignCorrelationTracker::Impl {
       const int rad = static_cast<int>(std::ceil(maxShift)) + 1;
       double as = s;
       double ar = r;
-      const Sighting a = refineAnchorPose(coarsePos, rad, as, ar);
+      const Sighting a = refineAnchorPose(coarsePos, rad, as, ar, thoroughRoll);
       const double px = std::max(coarse.geom.pixelX, coarse.geom.pixelY);
       Point2d coarseAnchor = coarsePos;
       bool coarseOk = false;
@@ -781,7 +794,7 @@ struct vsrSignCorrelationTracker::Impl {
     Sighting c = searchCoarse(coarse.templ, pred, radius);
     bool cOk = acceptNormal(c);
     const double decayRef = std::isfinite(coarse.refScore) ? coarse.refScore : 1.0;
-    const bool decayed = !cOk || c.score < options.refresh.scoreDecay * decayRef;
+    const bool decayed = !cOk || c.score < options.search.bankDecay * decayRef;
     if (decayed && (options.roll.enabled || options.scale.enabled)) {
       const int brad = cOk ? 2 : (radius == kWhole ? kWhole : radius);
       double bs = s;
@@ -804,10 +817,14 @@ struct vsrSignCorrelationTracker::Impl {
     // s / sqrt(step) and s * sqrt(step), and at r -+ step / 2, around the peak; a parabola on
     // each axis.
     if (cOk && !out.bankSearched && c.score < 0.96 * decayRef) {
+      // Small moves only (half a probe step at most): the bank handles large changes.
+      // A probe must beat the current pose by 4 bits in 1000 (more than the scores' noise).
       auto vertex = [&](double lo, double mid, double hi) {
-        if (lo > mid && lo >= hi) return -1.0;
-        if (hi > mid) return 1.0;
-        return parabolaVertex(lo, mid, hi);
+        constexpr double kNoise = 0.004;
+        if (lo > mid + kNoise && lo >= hi) return -0.5;
+        if (hi > mid + kNoise) return 0.5;
+        if (lo - 2.0 * mid + hi > -kNoise) return 0.0;  // flat: no evidence
+        return std::clamp(parabolaVertex(lo, mid, hi), -0.5, 0.5);
       };
       double ns = s;
       double nr = r;
@@ -833,6 +850,7 @@ struct vsrSignCorrelationTracker::Impl {
           s = coarse.builtScale;
           r = coarse.builtRoll;
           if (ns != prev.scale) noteScale(s, out.cycle);
+
         } else {
           ensureTemplate(coarse, s, r);
         }
@@ -924,8 +942,10 @@ struct vsrSignCorrelationTracker::Impl {
             options.refresh.policy == vsr::RefreshPolicy::kAdaptive && !confident;
         double rs = s;
         double rr = r;
+        const bool newRoll =
+            out.bankSearched || std::abs(r - coarse.sourceRoll) > 0.5 * options.refresh.rollChangeDeg;
         if (const auto at = refresh(img, out.position, cOk ? c.pos : out.position, rs, rr,
-                                    out.cycle, requireAnchor, anchored)) {
+                                    out.cycle, requireAnchor, anchored, newRoll)) {
           out.position = *at;
           out.refreshed = true;
           out.anchored = anchored;

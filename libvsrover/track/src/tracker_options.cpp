@@ -101,6 +101,7 @@ void TrackerOptions::Search::validate() const {
   inRange("search.velocitySmoothing", velocitySmoothing, 0.0, 1.0);
   atLeast("search.radius", radius, 0);
   atLeast("search.growPerMiss", growPerMiss, 0);
+  inRange("search.bankDecay", bankDecay, 0.0, 1.0);
 }
 
 void TrackerOptions::Refresh::validate() const {

@@ -72,12 +72,14 @@ void read(const Node& n, TrackerOptions& o) {
   }
   if (n.has("search")) {
     const Node s = n.child("search");
-    s.allowOnly({"predict", "velocity_smoothing", "radius", "grow_per_miss", "whole_image_fallback"});
+    s.allowOnly({"predict", "velocity_smoothing", "radius", "grow_per_miss", "whole_image_fallback",
+                 "bank_decay"});
     s.read("predict", o.search.predict);
     s.read("velocity_smoothing", o.search.velocitySmoothing);
     s.read("radius", o.search.radius);
     s.read("grow_per_miss", o.search.growPerMiss);
     s.read("whole_image_fallback", o.search.wholeImageFallback);
+    s.read("bank_decay", o.search.bankDecay);
     validated(s, [&] { o.search.validate(); });
   }
   if (n.has("refresh")) {
@@ -183,6 +185,7 @@ void write(YAML::Emitter& out, const TrackerOptions& o) {
   out << YAML::Key << "radius" << YAML::Value << o.search.radius;
   out << YAML::Key << "grow_per_miss" << YAML::Value << o.search.growPerMiss;
   out << YAML::Key << "whole_image_fallback" << YAML::Value << o.search.wholeImageFallback;
+  out << YAML::Key << "bank_decay" << YAML::Value << o.search.bankDecay;
   out << YAML::EndMap;
   out << YAML::Key << "refresh" << YAML::Value << YAML::BeginMap;
   out << YAML::Key << "policy" << YAML::Value << refreshPolicyName(o.refresh.policy);

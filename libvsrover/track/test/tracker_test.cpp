@@ -338,6 +338,30 @@ TEST(Tracker, AmbiguousWholeImagePeaksAreRejectedNotJumpedTo) {
   EXPECT_NE(rp.level, TrackLevel::kNone);
 }
 
+TEST(Tracker, FovealResolutionIsTheFinestWithTexture) {
+  // Gravel has texture at full resolution; the smooth moon does not, and gets a coarser foveal
+  // level (still finer than the 5x4 coarse pixels) instead of none.
+  vsrSignCorrelationTracker g;
+  g.initTracking(view(test::sceneFrame("gravel.png")), kCentre);
+  EXPECT_TRUE(g.getDesignation().fovealActive);
+  EXPECT_DOUBLE_EQ(g.getDesignation().fovealPixel, 1.0);
+  vsrSignCorrelationTracker m;
+  m.initTracking(view(test::sceneFrame("moon.png")), kCentre);
+  const DesignationReport& d = m.getDesignation();
+  EXPECT_GT(d.fovealPixel, 1.0) << d.fovealReason;
+  EXPECT_LT(d.fovealPixel, 4.0);
+  TrackerOptions fixed;
+  fixed.foveal.followScale = false;
+  vsrSignCorrelationTracker f(fixed);
+  f.initTracking(view(test::sceneFrame("moon.png")), kCentre);
+  EXPECT_DOUBLE_EQ(f.getDesignation().fovealPixel, 1.0);
+  if (d.fovealActive) {
+    const std::vector<Point2d> box = m.getTemplateOutline(TrackLevel::kFoveal);
+    ASSERT_EQ(box.size(), 4U);
+    EXPECT_NEAR(box[1].x - box[0].x, 32.0 * d.fovealPixel, 1.0);  // the foveal footprint
+  }
+}
+
 TEST(Tracker, DisplayWithoutAWindowIsANoOpAndDrawBurnsTheOverlay) {
   const cv::Mat frame = test::sceneFrame("gravel.png");
   vpImage<unsigned char> I = toVisp(frame);

@@ -28,8 +28,10 @@
 /// - Coarse level: the paper's correlator (camera image area-averaged to 128x120, DoG 10/14,
 ///   sign bits, 32x32 template, XOR/popcount). Searched in a window around the predicted
 ///   position, then the whole image when that fails.
-/// - Foveal level: a full-resolution 32x32 template searched around the coarse result, for
-///   sub-pixel position while the feature is small; the coarse result stands in when it fails.
+/// - Foveal level: a 32x32 template searched around the coarse result at a finer resolution
+///   (full resolution, or the finest at which the patch has texture), for sub-pixel position
+///   while the feature is small; its resolution follows the feature's scale as it nears, and the
+///   coarse result stands in when it fails.
 /// - Templates are resampled from stored grey patches for any roll and scale (area-averaged
 ///   sampling), so a roll estimate from the chassis (setRollHint()), a range ratio from stereo
 ///   (setDepth() / setScaleHint()) or a bank search when the score decays keeps them aligned

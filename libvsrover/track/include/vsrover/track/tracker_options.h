@@ -113,6 +113,10 @@ struct TrackerOptions {
     int growPerMiss = 4;
     /// After a miss in the window, search the whole image in the same cycle. Default true.
     bool wholeImageFallback = true;
+    /// The roll/scale bank is searched when the coarse score falls below this fraction of its
+    /// value one cycle after the last refresh (or on a miss). Default 0.9: an 8 deg roll jolt
+    /// costs a 32x32 template about 0.1.
+    double bankDecay = 0.9;
     void validate() const;
   } search;
 

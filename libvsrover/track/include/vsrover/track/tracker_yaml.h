@@ -13,7 +13,7 @@
 ///   accept: {min_score: 0.65, weak_score: 0.72, max_ratio: 0.93, reacquire_score: 0.76,
 ///            max_jump: 0, prefer_near_margin: 0.03}
 ///   search: {predict: true, velocity_smoothing: 0.7, radius: 6, grow_per_miss: 4,
-///            whole_image_fallback: true}
+///            whole_image_fallback: true, bank_decay: 0.9}
 ///   refresh: {policy: adaptive, every_n: 5, score_decay: 0.85, scale_change: 0.10,
 ///             roll_change_deg: 4, anchored: true, anchor_min_score: 0.70, anchor_max_shift: 2,
 ///             anchor_weight: 1, anchor_min_strong_fraction: 0.3}
