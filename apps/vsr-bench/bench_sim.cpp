@@ -3,18 +3,20 @@
 // 7 cm/s and a 10 Hz control rate, rendering both 640x480 cameras every cycle, simulates at
 // least 20x faster than real time on one core. Baseline in the same run: ViSP's
 // vpImageSimulator rendering the same five textured planes as our renderer.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
 #include <ctime>
 #include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
+
 #include <visp3/core/vpImage.h>
 #include <visp3/robot/vpImageSimulator.h>
 
+#include <benchmark/benchmark.h>
+
 #include "bench.h"
+
 #include "vsrover/core/data_path.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover/sim/truth_driver.h"
@@ -31,7 +33,9 @@ double threadCpuSeconds() {
   return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
-sim::Scenario traverseScenario() { return sim::loadScenario(DataPath::standard().find(kTraverse)); }
+sim::Scenario traverseScenario() {
+  return sim::loadScenario(DataPath::standard().find(kTraverse));
+}
 
 // The whole 12.3 m traverse: truth-guided driver, stereo frame every 0.1 s.
 void traverse(benchmark::State& state, sim::RasterKernel kernel) {
@@ -96,13 +100,14 @@ struct FivePlanes {
     world.terrain.spacing = 1.0;
     const char* tex[5] = {"gravel.png", "brick.png", "moon.png", "grass.png", "gravel.png"};
     // Ground plane 12 x 12 m from x = 1 m, and four 1.5 m boards.
-    corners.push_back({Eigen::Vector3d(13, 6, 0), Eigen::Vector3d(13, -6, 0), Eigen::Vector3d(1, -6, 0),
-                       Eigen::Vector3d(1, 6, 0)});
+    corners.push_back({Eigen::Vector3d(13, 6, 0), Eigen::Vector3d(13, -6, 0),
+                       Eigen::Vector3d(1, -6, 0), Eigen::Vector3d(1, 6, 0)});
     const double xs[4] = {3.0, 5.0, 7.0, 9.0};
     const double ys[4] = {0.6, -0.7, 0.9, -0.4};
     for (int i = 0; i < 4; ++i) {
-      corners.push_back({Eigen::Vector3d(xs[i], ys[i] + 0.75, 1.5), Eigen::Vector3d(xs[i], ys[i] - 0.75, 1.5),
-                         Eigen::Vector3d(xs[i], ys[i] - 0.75, 0.0), Eigen::Vector3d(xs[i], ys[i] + 0.75, 0.0)});
+      corners.push_back(
+          {Eigen::Vector3d(xs[i], ys[i] + 0.75, 1.5), Eigen::Vector3d(xs[i], ys[i] - 0.75, 1.5),
+           Eigen::Vector3d(xs[i], ys[i] - 0.75, 0.0), Eigen::Vector3d(xs[i], ys[i] + 0.75, 0.0)});
     }
     for (int i = 0; i < 5; ++i) {
       files.emplace_back(tex[i]);
@@ -130,7 +135,8 @@ struct FivePlanes {
     // Camera 1.5 m up at the origin looking along +x, 10 degrees down.
     vpHomogeneousMatrix wMc;
     const double t = 10.0 * std::numbers::pi / 180.0;
-    const double R[3][3] = {{0, -std::sin(t), std::cos(t)}, {-1, 0, 0}, {0, -std::cos(t), -std::sin(t)}};
+    const double R[3][3] = {
+        {0, -std::sin(t), std::cos(t)}, {-1, 0, 0}, {0, -std::cos(t), -std::sin(t)}};
     for (unsigned r = 0; r < 3; ++r) {
       for (unsigned c = 0; c < 3; ++c) wMc[r][c] = R[r][c];
     }
@@ -156,12 +162,14 @@ void fivePlanesVisp(benchmark::State& state) {
   std::vector<vpImageSimulator> planes(5);
   for (std::size_t i = 0; i < 5; ++i) {
     const GrayImage tex = sim::makeTextureImage(scene.world.features[i].texture, path);
-    vpImage<unsigned char> I(static_cast<unsigned>(tex.height()), static_cast<unsigned>(tex.width()));
+    vpImage<unsigned char> I(static_cast<unsigned>(tex.height()),
+                             static_cast<unsigned>(tex.width()));
     std::copy(tex.data(), tex.data() + tex.size().area(), I.bitmap);
     vpColVector X[4];
     for (int k = 0; k < 4; ++k) {
       X[k].resize(3);
-      for (unsigned d = 0; d < 3; ++d) X[k][d] = scene.corners[i][static_cast<std::size_t>(k)][static_cast<long>(d)];
+      for (unsigned d = 0; d < 3; ++d)
+        X[k][d] = scene.corners[i][static_cast<std::size_t>(k)][static_cast<long>(d)];
     }
     planes[i].setInterpolationType(vpImageSimulator::BILINEAR_INTERPOLATION);
     planes[i].init(I, X);
@@ -185,14 +193,18 @@ void registerAll() {
                                [](benchmark::State& s) { traverse(s, sim::RasterKernel::kAuto); })
       ->Unit(benchmark::kMillisecond)
       ->Iterations(1);
-  for (const sim::RasterKernel k : {sim::RasterKernel::kScalar, sim::RasterKernel::kAvx2, sim::RasterKernel::kAvx512}) {
+  for (const sim::RasterKernel k :
+       {sim::RasterKernel::kScalar, sim::RasterKernel::kAvx2, sim::RasterKernel::kAvx512}) {
     if (!sim::rasterKernelAvailable(k)) continue;
-    benchmark::RegisterBenchmark(("sim/stereo_frame_640x480/" + std::string(sim::rasterKernelName(k))).c_str(),
-                                 [k](benchmark::State& s) { stereoFrame(s, k); })
+    benchmark::RegisterBenchmark(
+        ("sim/stereo_frame_640x480/" + std::string(sim::rasterKernelName(k))).c_str(),
+        [k](benchmark::State& s) { stereoFrame(s, k); })
         ->Unit(benchmark::kMicrosecond);
   }
-  benchmark::RegisterBenchmark("sim/physics_step_0.1s", &physicsStep)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("sim/five_planes_640x480/ours", &fivePlanesOurs)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("sim/physics_step_0.1s", &physicsStep)
+      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("sim/five_planes_640x480/ours", &fivePlanesOurs)
+      ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("sim/five_planes_640x480/vpImageSimulator", &fivePlanesVisp)
       ->Unit(benchmark::kMicrosecond);
 }
@@ -219,19 +231,21 @@ const bool registered = addSubcommand(Subcommand{
         Ratio{"simulated s per CPU s, 12 m traverse, stereo @ 10 Hz", &cpuRatio, 20.0, false, "x"},
         Ratio{"simulated s per wall s, same run", &wallRatio, 20.0, false, "x"},
         Ratio{"CPU ms per control cycle (stereo pair + step)", &msPerCycle, 1e9, true, " ms"},
-        speedup("five planes: ours vs vpImageSimulator (bilinear)", "sim/five_planes_640x480/vpImageSimulator",
-                "sim/five_planes_640x480/ours", 5.0),
+        speedup("five planes: ours vs vpImageSimulator (bilinear)",
+                "sim/five_planes_640x480/vpImageSimulator", "sim/five_planes_640x480/ours", 5.0),
         speedup("stereo frame: AVX2 vs scalar kernel", "sim/stereo_frame_640x480/scalar",
                 "sim/stereo_frame_640x480/avx2", 1.0),
         speedup("stereo frame: AVX-512 vs AVX2 kernel", "sim/stereo_frame_640x480/avx2",
                 "sim/stereo_frame_640x480/avx512", 1.0),
     },
     [] {
-      const sim::RasterKernel best = sim::rasterKernelAvailable(sim::RasterKernel::kAvx512) ? sim::RasterKernel::kAvx512
-                                     : sim::rasterKernelAvailable(sim::RasterKernel::kAvx2) ? sim::RasterKernel::kAvx2
-                                                                                            : sim::RasterKernel::kScalar;
-      return std::vector<std::string>{std::string("span kernel in use: ") + sim::rasterKernelName(best) +
-                                      "; traverse scenario data/" + kTraverse + " (truth-guided driver)"};
+      const sim::RasterKernel best =
+          sim::rasterKernelAvailable(sim::RasterKernel::kAvx512) ? sim::RasterKernel::kAvx512
+          : sim::rasterKernelAvailable(sim::RasterKernel::kAvx2) ? sim::RasterKernel::kAvx2
+                                                                 : sim::RasterKernel::kScalar;
+      return std::vector<std::string>{std::string("span kernel in use: ") +
+                                      sim::rasterKernelName(best) + "; traverse scenario data/" +
+                                      kTraverse + " (truth-guided driver)"};
     }});
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "commands.h"
+
 #include "vsrover/core/data_path.h"
 #include "vsrover/sim/capture.h"
 #include "vsrover/sim/scenario.h"
@@ -33,10 +34,11 @@ int runCapture(CaptureArgs a) {
     if (a.seed < 0) a.capture.seed = s.seed;
   }
   if (a.seed >= 0) a.capture.seed = static_cast<std::uint64_t>(a.seed);
-  const std::vector<sim::CaptureTarget> targets = sim::writeCaptureSet(a.out, a.capture, options, path);
+  const std::vector<sim::CaptureTarget> targets =
+      sim::writeCaptureSet(a.out, a.capture, options, path);
   for (const sim::CaptureTarget& t : targets) {
-    std::cout << t.name << "  distance " << t.distance << " m  pixel (" << t.pixel.x << ", " << t.pixel.y
-              << ")  true disparity " << t.disparity << " px\n";
+    std::cout << t.name << "  distance " << t.distance << " m  pixel (" << t.pixel.x << ", "
+              << t.pixel.y << ")  true disparity " << t.disparity << " px\n";
   }
   std::cout << targets.size() << " stereo pairs and manifest.yaml in " << a.out << "\n";
   return 0;
@@ -46,21 +48,30 @@ int runCapture(CaptureArgs a) {
 
 void addCaptureCalibrationCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<CaptureArgs>();
-  CLI::App* sub = app.add_subcommand("capture-calibration",
-                                     "render a twelve-target stereo calibration capture set (vsrover-capture-1)");
-  sub->add_option("--scenario", args->scenario, "take cameras, head, lighting from this scenario file");
+  CLI::App* sub = app.add_subcommand(
+      "capture-calibration",
+      "render a twelve-target stereo calibration capture set (vsrover-capture-1)");
+  sub->add_option("--scenario", args->scenario,
+                  "take cameras, head, lighting from this scenario file");
   sub->add_option("-o,--out", args->out, "output folder")->required();
-  sub->add_option("--targets", args->capture.targets, "near targets, spread from --nearest to --farthest")
+  sub->add_option("--targets", args->capture.targets,
+                  "near targets, spread from --nearest to --farthest")
       ->capture_default_str();
   sub->add_option("--nearest", args->capture.nearest, "nearest target (m)")->capture_default_str();
-  sub->add_option("--farthest", args->capture.farthest, "farthest near target (m)")->capture_default_str();
-  sub->add_option("--distant", args->capture.distantTargets, "distant targets (>= 50 m)")->capture_default_str();
-  sub->add_option("--distant-distance", args->capture.distantDistance, "distance of the distant target (m)")
+  sub->add_option("--farthest", args->capture.farthest, "farthest near target (m)")
+      ->capture_default_str();
+  sub->add_option("--distant", args->capture.distantTargets, "distant targets (>= 50 m)")
+      ->capture_default_str();
+  sub->add_option("--distant-distance", args->capture.distantDistance,
+                  "distance of the distant target (m)")
       ->capture_default_str();
   sub->add_option("--seed", args->seed, "seed (default: the scenario's, else 1)");
-  sub->add_option("--format", args->capture.imageFormat, "image format: png or jpg")->capture_default_str();
-  sub->add_option("--jpeg-quality", args->capture.jpegQuality, "JPEG quality (50 .. 100)")->capture_default_str();
-  sub->add_option("--max-offset", args->capture.maxOffsetPixels, "largest offset of the target from the image centre (px)")
+  sub->add_option("--format", args->capture.imageFormat, "image format: png or jpg")
+      ->capture_default_str();
+  sub->add_option("--jpeg-quality", args->capture.jpegQuality, "JPEG quality (50 .. 100)")
+      ->capture_default_str();
+  sub->add_option("--max-offset", args->capture.maxOffsetPixels,
+                  "largest offset of the target from the image centre (px)")
       ->capture_default_str();
   sub->callback([&action, args] { action = [args] { return runCapture(*args); }; });
 }

@@ -11,12 +11,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "commands.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/overlay.h"
@@ -45,7 +47,8 @@ struct RenderArgs {
 
 // Area-averaged to height h, grey levels quantised to `levels` (smaller PNG files), as colour.
 report::RgbImage thumbnail(const GrayImage& g, int h, int levels) {
-  const int w = std::max(1, static_cast<int>(std::lround(static_cast<double>(g.width()) * h / g.height())));
+  const int w =
+      std::max(1, static_cast<int>(std::lround(static_cast<double>(g.width()) * h / g.height())));
   const GrayImage small = sim::resampleImage(g, w, h);
   const int step = std::max(1, 256 / std::max(2, levels));
   report::RgbImage out(w, h);
@@ -60,12 +63,14 @@ report::RgbImage thumbnail(const GrayImage& g, int h, int levels) {
 }
 
 report::RgbImage thumbnail(const report::RgbImage& c, int h) {
-  const int w = std::max(1, static_cast<int>(std::lround(static_cast<double>(c.width()) * h / c.height())));
+  const int w =
+      std::max(1, static_cast<int>(std::lround(static_cast<double>(c.width()) * h / c.height())));
   GrayImage ch[3];
   for (int k = 0; k < 3; ++k) {
     GrayImage g(c.width(), c.height());
     for (int y = 0; y < c.height(); ++y) {
-      for (int x = 0; x < c.width(); ++x) g(x, y) = k == 0 ? c(x, y).r : k == 1 ? c(x, y).g : c(x, y).b;
+      for (int x = 0; x < c.width(); ++x)
+        g(x, y) = k == 0 ? c(x, y).r : k == 1 ? c(x, y).g : c(x, y).b;
     }
     ch[k] = sim::resampleImage(g, w, h);
   }
@@ -102,7 +107,9 @@ report::RgbImage sheetOf(const std::vector<std::pair<report::RgbImage, std::stri
 }
 
 nlohmann::json cameraJson(const sim::CameraTruth& c) {
-  nlohmann::json j{{"pixel", {c.pixel.x, c.pixel.y}}, {"depth_m", c.depth}, {"in_front", c.inFront},
+  nlohmann::json j{{"pixel", {c.pixel.x, c.pixel.y}},
+                   {"depth_m", c.depth},
+                   {"in_front", c.inFront},
                    {"in_image", c.inImage}};
   if (c.visible) j["visible"] = *c.visible;
   return j;
@@ -111,9 +118,15 @@ nlohmann::json cameraJson(const sim::CameraTruth& c) {
 nlohmann::json truthJson(const sim::Truth& t) {
   const sim::ChassisState& c = t.chassis;
   return {{"time_s", t.time},
-          {"body", {{"x", c.x}, {"y", c.y}, {"z", c.z}, {"yaw_deg", c.yaw * kRad}, {"pitch_deg", c.pitch * kRad},
-                    {"roll_deg", c.roll * kRad}, {"front_pitch_deg", c.frontPitch * kRad},
-                    {"rear_pitch_deg", c.rearPitch * kRad}}},
+          {"body",
+           {{"x", c.x},
+            {"y", c.y},
+            {"z", c.z},
+            {"yaw_deg", c.yaw * kRad},
+            {"pitch_deg", c.pitch * kRad},
+            {"roll_deg", c.roll * kRad},
+            {"front_pitch_deg", c.frontPitch * kRad},
+            {"rear_pitch_deg", c.rearPitch * kRad}}},
           {"pan_deg", t.pan * kRad},
           {"tilt_deg", t.tilt * kRad},
           {"target", {t.target.x(), t.target.y(), t.target.z()}},
@@ -129,9 +142,11 @@ nlohmann::json truthJson(const sim::Truth& t) {
 
 int runRender(const RenderArgs& a) {
   if (a.frames < 0) throw InvalidArgument("--frames " + std::to_string(a.frames) + " must be >= 0");
-  if (a.sheet < 0 || a.sheet > 2000) throw InvalidArgument("--sheet " + std::to_string(a.sheet) + " must be in [0, 2000]");
+  if (a.sheet < 0 || a.sheet > 2000)
+    throw InvalidArgument("--sheet " + std::to_string(a.sheet) + " must be in [0, 2000]");
   if (a.sheetLevels < 2 || a.sheetLevels > 256) {
-    throw InvalidArgument("--sheet-levels " + std::to_string(a.sheetLevels) + " must be in [2, 256]");
+    throw InvalidArgument("--sheet-levels " + std::to_string(a.sheetLevels) +
+                          " must be in [2, 256]");
   }
   const sim::Scenario scenario = sim::loadScenario(a.scenario);
   const std::filesystem::path out(a.out);
@@ -151,17 +166,38 @@ int runRender(const RenderArgs& a) {
   }
   std::vector<long> at;
   for (int k = 0; k < a.frames; ++k) {
-    at.push_back(a.frames == 1 ? 0 : static_cast<long>(std::lround(static_cast<double>(cycles) * k / (a.frames - 1))));
+    at.push_back(a.frames == 1 ? 0
+                               : static_cast<long>(std::lround(static_cast<double>(cycles) * k /
+                                                               (a.frames - 1))));
   }
 
   // Pass 2: the same traverse (deterministic), logging every cycle and rendering the chosen ones.
   sim::Simulator sim(scenario);
   sim::TruthDriver driver(scenario.route);
   report::CsvWriter csv(out / "truth.csv",
-                        {"t_s", "x_m", "y_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg", "front_pitch_deg",
-                         "rear_pitch_deg", "pan_deg", "tilt_deg", "v_mps", "w_radps", "left_u", "left_v",
-                         "right_u", "right_v", "disparity_px", "range_m", "ground_distance_m", "left_in_image",
-                         "right_in_image", "odometer_m"},
+                        {"t_s",
+                         "x_m",
+                         "y_m",
+                         "z_m",
+                         "yaw_deg",
+                         "pitch_deg",
+                         "roll_deg",
+                         "front_pitch_deg",
+                         "rear_pitch_deg",
+                         "pan_deg",
+                         "tilt_deg",
+                         "v_mps",
+                         "w_radps",
+                         "left_u",
+                         "left_v",
+                         "right_u",
+                         "right_v",
+                         "disparity_px",
+                         "range_m",
+                         "ground_distance_m",
+                         "left_in_image",
+                         "right_in_image",
+                         "odometer_m"},
                         report::CsvOptions{.decimals = 5, .flushEachRow = false});
   nlohmann::json frames = nlohmann::json::array();
   std::vector<Eigen::Vector2d> path;
@@ -181,9 +217,9 @@ int runRender(const RenderArgs& a) {
     front.push_back(c.frontPitch * kRad);
     rear.push_back(c.rearPitch * kRad);
     csv.row(t.time, c.x, c.y, c.z, c.yaw * kRad, c.pitch * kRad, c.roll * kRad, c.frontPitch * kRad,
-            c.rearPitch * kRad, t.pan * kRad, t.tilt * kRad, t.drive.v, t.drive.w, t.left.pixel.x, t.left.pixel.y,
-            t.right.pixel.x, t.right.pixel.y, t.disparity, t.range, t.groundDistance, t.left.inImage,
-            t.right.inImage, t.odometer);
+            c.rearPitch * kRad, t.pan * kRad, t.tilt * kRad, t.drive.v, t.drive.w, t.left.pixel.x,
+            t.left.pixel.y, t.right.pixel.x, t.right.pixel.y, t.disparity, t.range,
+            t.groundDistance, t.left.inImage, t.right.inImage, t.odometer);
     while (next < at.size() && at[next] == cycle) {
       sim.renderStereo(frame);
       char name[64];
@@ -199,7 +235,8 @@ int runRender(const RenderArgs& a) {
       frames.push_back(j);
       if (a.sheet > 0) {
         char caption[96];
-        std::snprintf(caption, sizeof caption, "t %.0f s, range %.1f m", frame.truth.time, frame.truth.range);
+        std::snprintf(caption, sizeof caption, "t %.0f s, range %.1f m", frame.truth.time,
+                      frame.truth.range);
         shots.emplace_back(frame.left, caption);
       }
       ++next;
@@ -221,13 +258,18 @@ int runRender(const RenderArgs& a) {
     p.save(out / "attitude.png", Size{560, 260});
   }
   if (a.map || a.sheet > 0) {
-    const report::RgbImage map = sim::renderMap(sim.world(), path, start, last.chassis, scenario.sim.drive,
-                                                sim.target(), sim.targetFeature());
+    const report::RgbImage map =
+        sim::renderMap(sim.world(), path, start, last.chassis, scenario.sim.drive, sim.target(),
+                       sim.targetFeature());
     if (a.map) report::saveRgb(out / "map.png", map);
     if (a.sheet > 0) {
       std::vector<std::pair<report::RgbImage, std::string>> panels;
-      if (!shots.empty()) panels.emplace_back(thumbnail(shots.front().first, a.sheet, a.sheetLevels), shots.front().second);
-      if (shots.size() > 1) panels.emplace_back(thumbnail(shots.back().first, a.sheet, a.sheetLevels), shots.back().second);
+      if (!shots.empty())
+        panels.emplace_back(thumbnail(shots.front().first, a.sheet, a.sheetLevels),
+                            shots.front().second);
+      if (shots.size() > 1)
+        panels.emplace_back(thumbnail(shots.back().first, a.sheet, a.sheetLevels),
+                            shots.back().second);
       panels.emplace_back(thumbnail(map, a.sheet), "map");
       report::saveRgb(out / "sheet.png", sheetOf(panels));
     }
@@ -250,8 +292,8 @@ int runRender(const RenderArgs& a) {
   js << summary.dump(2) << "\n";
   if (!js) throw IoError("cannot write '" + (out / "truth.json").string() + "'");
   std::cout << scenario.name << ": " << (driver.arrived() ? "arrived" : "not arrived") << " after "
-            << last.time << " s, " << last.odometer << " m driven, " << a.frames << " frames in " << out.string()
-            << "\n";
+            << last.time << " s, " << last.odometer << " m driven, " << a.frames << " frames in "
+            << out.string() << "\n";
   return 0;
 }
 
@@ -259,16 +301,23 @@ int runRender(const RenderArgs& a) {
 
 void addRenderCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<RenderArgs>();
-  CLI::App* sub = app.add_subcommand("render", "render a scenario's traverse (truth-guided driver): frames, map, truth log");
+  CLI::App* sub = app.add_subcommand(
+      "render", "render a scenario's traverse (truth-guided driver): frames, map, truth log");
   sub->add_option("scenario", args->scenario, "scenario file (data/scenarios/*.yaml)")->required();
   sub->add_option("-o,--out", args->out, "output folder")->required();
-  sub->add_option("--frames", args->frames, "stereo frames spread over the traverse (0: none)")->capture_default_str();
-  sub->add_flag("--map", args->map, "also write map.png (top-down view with the path)");
-  sub->add_option("--prefix", args->prefix, "file name prefix of the frames")->capture_default_str();
-  sub->add_option("--sheet", args->sheet, "also write sheet.png: first and last left frame and the map, this many pixels high (0: none)")
+  sub->add_option("--frames", args->frames, "stereo frames spread over the traverse (0: none)")
       ->capture_default_str();
-  sub->add_flag("--plot", args->plot, "also write attitude.png (roll, pitch and segment pitches vs time)");
-  sub->add_option("--sheet-levels", args->sheetLevels, "grey levels of the sheet's frames (2 .. 256; fewer: smaller file)")
+  sub->add_flag("--map", args->map, "also write map.png (top-down view with the path)");
+  sub->add_option("--prefix", args->prefix, "file name prefix of the frames")
+      ->capture_default_str();
+  sub->add_option("--sheet", args->sheet,
+                  "also write sheet.png: first and last left frame and the map, this many pixels "
+                  "high (0: none)")
+      ->capture_default_str();
+  sub->add_flag("--plot", args->plot,
+                "also write attitude.png (roll, pitch and segment pitches vs time)");
+  sub->add_option("--sheet-levels", args->sheetLevels,
+                  "grey levels of the sheet's frames (2 .. 256; fewer: smaller file)")
       ->capture_default_str();
   sub->callback([&action, args] { action = [args] { return runRender(*args); }; });
 }

@@ -3,17 +3,18 @@
 // capture-calibration write what they say; bad input gives exit 1 with a message naming it, a
 // bad command line exit 2.
 #include <fcntl.h>
-#include <gtest/gtest.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
 #include <fstream>
-#include <nlohmann/json.hpp>
+#include <spawn.h>
 #include <sstream>
 #include <string>
+#include <sys/wait.h>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
+
+#include <gtest/gtest.h>
 
 extern char** environ;
 
@@ -77,7 +78,8 @@ class SimCli : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::temp_directory_path() /
-           (std::string("vsr_sim_cli_") + ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
+           (std::string("vsr_sim_cli_") +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name() + "_" +
             std::to_string(::getpid()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
@@ -101,11 +103,12 @@ class SimCli : public ::testing::Test {
 
 TEST_F(SimCli, RenderWritesFramesMapPlotSheetAndTruth) {
   const fs::path out = dir_ / "out";
-  const ProcessResult r = run({"render", scenario_.string(), "-o", out.string(), "--frames", "2", "--map", "--plot",
-                               "--sheet", "100"});
+  const ProcessResult r = run({"render", scenario_.string(), "-o", out.string(), "--frames", "2",
+                               "--map", "--plot", "--sheet", "100"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("tiny: arrived"), std::string::npos) << r.out;
-  for (const char* f : {"frame000_left.png", "frame000_right.png", "frame001_left.png", "frame001_right.png"}) {
+  for (const char* f :
+       {"frame000_left.png", "frame000_right.png", "frame001_left.png", "frame001_right.png"}) {
     EXPECT_EQ(pngSize(out / f), (std::pair<int, int>{640, 480})) << f;
   }
   EXPECT_GT(pngSize(out / "map.png").first, 100);
@@ -127,19 +130,21 @@ TEST_F(SimCli, RenderWritesFramesMapPlotSheetAndTruth) {
 
 TEST_F(SimCli, CaptureCalibrationWritesAManifestInTheCalibrationFormat) {
   const fs::path out = dir_ / "capture";
-  const ProcessResult r = run({"capture-calibration", "--scenario", scenario_.string(), "-o", out.string(),
-                               "--targets", "3", "--distant", "1", "--seed", "5"});
+  const ProcessResult r = run({"capture-calibration", "--scenario", scenario_.string(), "-o",
+                               out.string(), "--targets", "3", "--distant", "1", "--seed", "5"});
   ASSERT_EQ(r.status, 0) << r.err;
   const YAML::Node m = YAML::LoadFile((out / "manifest.yaml").string());
   EXPECT_EQ(m["format"].as<std::string>(), "vsrover-capture-1");
   ASSERT_EQ(m["targets"].size(), 4U);
   EXPECT_EQ(m["targets"][3]["name"].as<std::string>(), "far1");
   EXPECT_GE(m["targets"][3]["distance_m"].as<double>(), 50.0);
-  EXPECT_EQ(pngSize(out / m["targets"][0]["left"].as<std::string>()), (std::pair<int, int>{640, 480}));
+  EXPECT_EQ(pngSize(out / m["targets"][0]["left"].as<std::string>()),
+            (std::pair<int, int>{640, 480}));
 }
 
 TEST_F(SimCli, BadInputIsRefusedWithAMessage) {
-  std::ofstream(dir_ / "bad.yaml") << "name: bad\ntarget: {feature: nothing}\nterrain: {spasing: 1}\n";
+  std::ofstream(dir_ / "bad.yaml")
+      << "name: bad\ntarget: {feature: nothing}\nterrain: {spasing: 1}\n";
   ProcessResult r = run({"render", (dir_ / "bad.yaml").string(), "-o", (dir_ / "o").string()});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("bad.yaml:3"), std::string::npos) << r.err;
@@ -150,8 +155,8 @@ TEST_F(SimCli, BadInputIsRefusedWithAMessage) {
   r = run({"render", scenario_.string(), "-o", (dir_ / "o").string(), "--frames", "-1"});
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--frames -1"), std::string::npos) << r.err;
-  EXPECT_EQ(run({}).status, 2);                      // no subcommand
-  EXPECT_EQ(run({"render"}).status, 2);              // missing arguments
+  EXPECT_EQ(run({}).status, 2);                       // no subcommand
+  EXPECT_EQ(run({"render"}).status, 2);               // missing arguments
   EXPECT_EQ(run({"fly", "--to", "mars"}).status, 2);  // unknown subcommand
 }
 

@@ -5,10 +5,12 @@
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+
 #include <visp3/core/vpImage.h>
 #include <visp3/io/vpImageIo.h>
 
 #include "random.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/report/png.h"
 
@@ -29,15 +31,19 @@ std::string fixed(double v, int decimals) {
   return buf;
 }
 
-Eigen::Vector3d origin(const vpHomogeneousMatrix& m) { return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]); }
+Eigen::Vector3d origin(const vpHomogeneousMatrix& m) {
+  return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]);
+}
 
 Eigen::Vector3d apply(const vpHomogeneousMatrix& m, const Eigen::Vector3d& p) {
   Eigen::Vector3d q;
-  for (unsigned r = 0; r < 3; ++r) q[r] = m[r][0] * p.x() + m[r][1] * p.y() + m[r][2] * p.z() + m[r][3];
+  for (unsigned r = 0; r < 3; ++r)
+    q[r] = m[r][0] * p.x() + m[r][1] * p.y() + m[r][2] * p.z() + m[r][3];
   return q;
 }
 
-void writeImage(const std::filesystem::path& file, const GrayImage& img, const std::string& format, int quality) {
+void writeImage(const std::filesystem::path& file, const GrayImage& img, const std::string& format,
+                int quality) {
   if (format == "png") {
     report::saveGray(file, img);
     return;
@@ -54,39 +60,46 @@ void writeImage(const std::filesystem::path& file, const GrayImage& img, const s
 }  // namespace
 
 void CaptureOptions::validate() const {
-  if (targets < 2 || targets > 100) throw InvalidArgument("capture targets " + std::to_string(targets) + " must be in [2, 100]");
-  if (!(nearest >= 0.5)) throw InvalidArgument("capture nearest distance " + num(nearest) + " m must be >= 0.5");
+  if (targets < 2 || targets > 100)
+    throw InvalidArgument("capture targets " + std::to_string(targets) + " must be in [2, 100]");
+  if (!(nearest >= 0.5))
+    throw InvalidArgument("capture nearest distance " + num(nearest) + " m must be >= 0.5");
   if (!(farthest > nearest && farthest < 50.0)) {
-    throw InvalidArgument("capture farthest distance " + num(farthest) + " m must be in (nearest=" + num(nearest) +
-                          ", 50)");
+    throw InvalidArgument("capture farthest distance " + num(farthest) +
+                          " m must be in (nearest=" + num(nearest) + ", 50)");
   }
   if (distantTargets < 0 || distantTargets > 10) {
-    throw InvalidArgument("capture distant targets " + std::to_string(distantTargets) + " must be in [0, 10]");
+    throw InvalidArgument("capture distant targets " + std::to_string(distantTargets) +
+                          " must be in [0, 10]");
   }
   if (!(distantDistance >= 50.0 && distantDistance <= 2000.0)) {
-    throw InvalidArgument("capture distant distance " + num(distantDistance) + " m must be in [50, 2000]");
+    throw InvalidArgument("capture distant distance " + num(distantDistance) +
+                          " m must be in [50, 2000]");
   }
   if (!(maxOffsetPixels >= 0.0 && maxOffsetPixels <= 200.0)) {
     throw InvalidArgument("capture max offset " + num(maxOffsetPixels) + " px must be in [0, 200]");
   }
   if (jpegQuality < 50 || jpegQuality > 100) {
-    throw InvalidArgument("capture JPEG quality " + std::to_string(jpegQuality) + " must be in [50, 100]");
+    throw InvalidArgument("capture JPEG quality " + std::to_string(jpegQuality) +
+                          " must be in [50, 100]");
   }
   if (imageFormat != "png" && imageFormat != "jpg") {
     throw InvalidArgument("capture image format '" + imageFormat + "' must be png or jpg");
   }
 }
 
-std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, const CaptureOptions& capture,
+std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
+                                           const CaptureOptions& capture,
                                            const SimulatorOptions& options, const DataPath& path) {
   capture.validate();
   options.validate();
   std::vector<double> distances;
   for (int i = 0; i < capture.targets; ++i) {
-    distances.push_back(capture.nearest *
-                        std::pow(capture.farthest / capture.nearest, static_cast<double>(i) / (capture.targets - 1)));
+    distances.push_back(capture.nearest * std::pow(capture.farthest / capture.nearest,
+                                                   static_cast<double>(i) / (capture.targets - 1)));
   }
-  for (int i = 0; i < capture.distantTargets; ++i) distances.push_back(capture.distantDistance * std::pow(1.5, i));
+  for (int i = 0; i < capture.distantTargets; ++i)
+    distances.push_back(capture.distantDistance * std::pow(1.5, i));
   const double dmax = distances.back();
 
   // Geometry of the rover at the origin of a flat range (for placing the boards).
@@ -122,7 +135,8 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
     f.name = distant ? "far" + std::to_string(i - static_cast<std::size_t>(capture.targets) + 1)
                      : (i + 1 < 10 ? "t0" : "t") + std::to_string(i + 1);
     f.shape = FeatureSpec::Shape::kPatch;
-    f.width = std::max(0.9, 0.16 * d);  // >= 160 + 35 px at 128x120 correlation (docs/calibration.md)
+    f.width =
+        std::max(0.9, 0.16 * d);  // >= 160 + 35 px at 128x120 correlation (docs/calibration.md)
     f.height = 0.75 * f.width;
     f.z = std::max(0.0, 1.0 - f.height / 2);
     f.texture.file = files[i % 4];
@@ -152,8 +166,8 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
     points.push_back(P);
   }
 
-  Simulator sim(world, o, TargetSpec{world.features[0].name, 0.0, world.features[0].height / 2}, path,
-                capture.seed);
+  Simulator sim(world, o, TargetSpec{world.features[0].name, 0.0, world.features[0].height / 2},
+                path, capture.seed);
   std::filesystem::create_directories(dir);
   detail::Rng rng(detail::hashSeed(capture.seed, 0xCA1));
   const CameraIntrinsics& cam = rig.intrinsics();
@@ -182,8 +196,8 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
     t.distance = (P - origin(frame.truth.wMcLeft)).norm();
     t.disparity = t.pixel.x - cam.project(pr)->x;
     if (!cam.inImage(t.pixel)) {
-      throw InvalidArgument("capture target " + t.name + " fell outside the image at pixel (" + num(t.pixel.x) +
-                            ", " + num(t.pixel.y) + ")");
+      throw InvalidArgument("capture target " + t.name + " fell outside the image at pixel (" +
+                            num(t.pixel.x) + ", " + num(t.pixel.y) + ")");
     }
     writeImage(dir / t.left, frame.left, capture.imageFormat, capture.jpegQuality);
     writeImage(dir / t.right, frame.right, capture.imageFormat, capture.jpegQuality);
@@ -197,10 +211,10 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
   std::string desc = capture.description;
   if (desc.empty()) {
     desc = "Simulated capture (vsr-sim capture-calibration): " + std::to_string(capture.targets) +
-           " textured boards from " + num(capture.nearest) + " to " + num(capture.farthest) + " m and " +
-           std::to_string(capture.distantTargets) + " distant, seed " + std::to_string(capture.seed) +
-           "; right camera roll " + num(c.rightRollDeg) + " deg, vertical " + num(c.rightVerticalDeg) +
-           " deg, noise sigma " + num(c.noiseSigma);
+           " textured boards from " + num(capture.nearest) + " to " + num(capture.farthest) +
+           " m and " + std::to_string(capture.distantTargets) + " distant, seed " +
+           std::to_string(capture.seed) + "; right camera roll " + num(c.rightRollDeg) +
+           " deg, vertical " + num(c.rightVerticalDeg) + " deg, noise sigma " + num(c.noiseSigma);
   }
   m << "format: vsrover-capture-1\n";
   for (char& ch : desc) {
@@ -216,8 +230,8 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, con
     m << "    left: " << t.left << "\n";
     m << "    right: " << t.right << "\n";
     m << "    pixel: [" << fixed(t.pixel.x, 3) << ", " << fixed(t.pixel.y, 3) << "]\n";
-    m << "    distance_m: " << fixed(t.distance, 4) << "    # true disparity " << fixed(t.disparity, 3)
-      << " px\n";
+    m << "    distance_m: " << fixed(t.distance, 4) << "    # true disparity "
+      << fixed(t.disparity, 3) << " px\n";
   }
   if (!m.flush()) throw IoError("cannot write '" + manifest.string() + "'");
   return out;

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "noise.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr::sim {
@@ -92,10 +93,13 @@ void FeatureSpec::validate() const {
                           ", depth " + num(depth) + ") must be positive");
   }
   if (!(relief >= 0.0)) throw InvalidArgument(who + "relief " + num(relief) + " must be >= 0");
-  if (!(reliefScale > 0.0)) throw InvalidArgument(who + "relief_scale " + num(reliefScale) + " must be > 0");
+  if (!(reliefScale > 0.0))
+    throw InvalidArgument(who + "relief_scale " + num(reliefScale) + " must be > 0");
   if (!(texelSize > 0.0)) throw InvalidArgument(who + "texel_m " + num(texelSize) + " must be > 0");
-  if (!(albedo >= 0.0 && albedo <= 3.0)) throw InvalidArgument(who + "albedo " + num(albedo) + " must be in [0, 3]");
-  if (!(std::abs(tiltDeg) <= 90.0)) throw InvalidArgument(who + "tilt_deg " + num(tiltDeg) + " must be in [-90, 90]");
+  if (!(albedo >= 0.0 && albedo <= 3.0))
+    throw InvalidArgument(who + "albedo " + num(albedo) + " must be in [0, 3]");
+  if (!(std::abs(tiltDeg) <= 90.0))
+    throw InvalidArgument(who + "tilt_deg " + num(tiltDeg) + " must be in [-90, 90]");
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(yawDeg)) {
     throw InvalidArgument(who + "position and yaw must be finite");
   }
@@ -106,7 +110,8 @@ void FeatureSpec::validate() const {
   }
 }
 
-Feature::Feature(const FeatureSpec& spec, double groundZ, int texture, std::uint64_t seed) : spec_(spec) {
+Feature::Feature(const FeatureSpec& spec, double groundZ, int texture, std::uint64_t seed)
+    : spec_(spec) {
   spec_.validate();
   wMf_ = Eigen::Translation3d(spec.x, spec.y, groundZ + spec.z) *
          Eigen::AngleAxisd(spec.yawDeg * kDeg, Eigen::Vector3d::UnitZ()) *
@@ -152,7 +157,8 @@ std::optional<Eigen::Vector3d> Feature::frontSurfacePoint(double localY, double 
   return Eigen::Vector3d(o + *t * dir);
 }
 
-std::optional<double> intersectRay(const Mesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& d) {
+std::optional<double> intersectRay(const Mesh& mesh, const Eigen::Vector3d& o,
+                                   const Eigen::Vector3d& d) {
   std::optional<double> best;
   const auto vert = [&](std::uint32_t i) {
     const MeshVertex& v = mesh.vertices[i];
@@ -193,7 +199,8 @@ void Mesh::computeBounds() {
   }
   centre = (lo + hi) / 2.0F;
   float r = 0.0F;
-  for (const MeshVertex& v : vertices) r = std::max(r, (Eigen::Vector3f(v.x, v.y, v.z) - centre).norm());
+  for (const MeshVertex& v : vertices)
+    r = std::max(r, (Eigen::Vector3f(v.x, v.y, v.z) - centre).norm());
   radius = r;
 }
 

@@ -12,7 +12,8 @@ namespace vsr::sim {
 namespace {
 
 // Fills triangle (a, b, c) (map pixels) with colour \p rgb.
-void fillTriangle(report::RgbImage& img, Eigen::Vector2d a, Eigen::Vector2d b, Eigen::Vector2d c, report::Rgb rgb) {
+void fillTriangle(report::RgbImage& img, Eigen::Vector2d a, Eigen::Vector2d b, Eigen::Vector2d c,
+                  report::Rgb rgb) {
   const double minY = std::max(0.0, std::floor(std::min({a.y(), b.y(), c.y()})));
   const double maxY = std::min(img.height() - 1.0, std::ceil(std::max({a.y(), b.y(), c.y()})));
   const double minX = std::max(0.0, std::floor(std::min({a.x(), b.x(), c.x()})));
@@ -38,11 +39,13 @@ void MapOptions::validate() const {
   if (maxSide < 100 || maxSide > 4000) {
     throw InvalidArgument("map size " + std::to_string(maxSide) + " px must be in [100, 4000]");
   }
-  if (!(margin >= 0.0)) throw InvalidArgument("map margin " + std::to_string(margin) + " m must be >= 0");
+  if (!(margin >= 0.0))
+    throw InvalidArgument("map margin " + std::to_string(margin) + " m must be >= 0");
 }
 
-report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d>& path, const ChassisState& start,
-                           const ChassisState& end, const DriveOptions& drive, const Eigen::Vector3d& target,
+report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d>& path,
+                           const ChassisState& start, const ChassisState& end,
+                           const DriveOptions& drive, const Eigen::Vector3d& target,
                            int targetFeature, const MapOptions& options) {
   options.validate();
   const Terrain& ter = world.terrain();
@@ -78,7 +81,9 @@ report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d
   const int W = std::max(50, static_cast<int>(std::lround((x1 - x0) * scale)));
   const int H = std::max(50, static_cast<int>(std::lround((y1 - y0) * scale)));
   // North (+y) up: row 0 is y1.
-  const auto toPx = [&](double x, double y) { return Eigen::Vector2d((x - x0) * scale, (y1 - y) * scale); };
+  const auto toPx = [&](double x, double y) {
+    return Eigen::Vector2d((x - x0) * scale, (y1 - y) * scale);
+  };
 
   report::RgbImage img(W, H);
   const Eigen::Vector3d sun = world.spec().light.sunDirection();
@@ -92,9 +97,10 @@ report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d
       const double h = (ter.baseHeight(x, y) - zmin) / zspan;  // tint: low brown, high light
       const double rock = ter.rockHeight(x, y) > 0.0 ? 0.7 : 1.0;
       const double v = shade * rock;
-      img(c, r) = report::Rgb{static_cast<std::uint8_t>(std::clamp(v * (170 + 60 * h), 0.0, 255.0)),
-                              static_cast<std::uint8_t>(std::clamp(v * (150 + 60 * h), 0.0, 255.0)),
-                              static_cast<std::uint8_t>(std::clamp(v * (120 + 60 * h), 0.0, 255.0))};
+      img(c, r) =
+          report::Rgb{static_cast<std::uint8_t>(std::clamp(v * (170 + 60 * h), 0.0, 255.0)),
+                      static_cast<std::uint8_t>(std::clamp(v * (150 + 60 * h), 0.0, 255.0)),
+                      static_cast<std::uint8_t>(std::clamp(v * (120 + 60 * h), 0.0, 255.0))};
     }
   }
   // The target last, so it shows on top of what stands around it (a bumper before its truck).
@@ -108,8 +114,8 @@ report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d
   for (const std::size_t i : order) {
     const Feature& f = world.features()[i];
     const report::Rgb col = static_cast<int>(i) == targetFeature ? report::colors::kRed
-                            : f.spec().distractor                 ? report::colors::kYellow
-                                                                  : report::Rgb{90, 90, 110};
+                            : f.spec().distractor                ? report::colors::kYellow
+                                                                 : report::Rgb{90, 90, 110};
     const Mesh& m = f.mesh();
     for (std::size_t k = 0; k + 2 < m.indices.size(); k += 3) {
       const MeshVertex& a = m.vertices[m.indices[k]];
@@ -127,11 +133,15 @@ report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d
     const double hl = drive.axleSpacing + drive.wheelRadius;
     const double hw = drive.track / 2 + 0.1;
     std::vector<Point2d> corners;
-    for (const auto& [a, b] : {std::pair{hl, hw}, std::pair{hl, -hw}, std::pair{-hl, -hw}, std::pair{-hl, hw}}) {
-      corners.push_back(pt(s.x + a * std::cos(s.yaw) - b * std::sin(s.yaw), s.y + a * std::sin(s.yaw) + b * std::cos(s.yaw)));
+    for (const auto& [a, b] :
+         {std::pair{hl, hw}, std::pair{hl, -hw}, std::pair{-hl, -hw}, std::pair{-hl, hw}}) {
+      corners.push_back(pt(s.x + a * std::cos(s.yaw) - b * std::sin(s.yaw),
+                           s.y + a * std::sin(s.yaw) + b * std::cos(s.yaw)));
     }
     ov.polyline(corners, col, true, 2);
-    ov.polyline({pt(s.x, s.y), pt(s.x + hl * 1.3 * std::cos(s.yaw), s.y + hl * 1.3 * std::sin(s.yaw))}, col, false, 2);
+    ov.polyline(
+        {pt(s.x, s.y), pt(s.x + hl * 1.3 * std::cos(s.yaw), s.y + hl * 1.3 * std::sin(s.yaw))}, col,
+        false, 2);
   };
   std::vector<Point2d> line;
   for (const Eigen::Vector2d& p : path) line.push_back(pt(p.x(), p.y()));

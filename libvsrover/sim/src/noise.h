@@ -17,7 +17,9 @@ inline double latticeValue(std::uint64_t seed, long i, long j, long k) {
   return static_cast<double>(h >> 11) * 0x1.0p-52 - 1.0;
 }
 
-inline double fade(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+inline double fade(double t) {
+  return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
+}
 
 inline double valueNoise3(std::uint64_t seed, double x, double y, double z) {
   const double fx = std::floor(x);

@@ -16,7 +16,7 @@ struct TexInfo {
   std::uint32_t offsets[16] = {};  ///< Start of each level in texels.
   int log2w = 0;                   ///< log2 of the level-0 width and height.
   int log2h = 0;
-  int maxLevel = 0;                ///< Last level.
+  int maxLevel = 0;  ///< Last level.
 };
 
 /// An attribute that is linear over the screen: value(c, r) = c0 + dx * c + dy * r.
@@ -45,7 +45,7 @@ struct Triangle {
   /// vertices, where it is computed from the exact screen derivatives of s and t.
   Plane lod;
   const TexInfo* tex = nullptr;
-  float bandC0 = 0.0F;      ///< Trilinear band: blend = clamp((frac - bandC0) * bandK, 0, 1).
+  float bandC0 = 0.0F;  ///< Trilinear band: blend = clamp((frac - bandC0) * bandK, 0, 1).
   float bandK = 1.0F;
   Mode mode = Mode::kTrilinear;
 };
@@ -79,9 +79,10 @@ void exposeRowAvx2(const std::uint8_t* in, const std::int16_t* noise, int count,
                    float offset, std::uint8_t* out);  // x86-64 builds only
 /// Fills one row with sky: color[c] = horizon + (zenith - horizon) * clamp(e0 + de * c, 0, 1)
 /// (rounded), depth[c] = 0.
-using SkyRowFn = void (*)(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon,
-                          float zenith);
-void skyRowScalar(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon, float zenith);
+using SkyRowFn = void (*)(std::uint8_t* color, float* depth, int count, float e0, float de,
+                          float horizon, float zenith);
+void skyRowScalar(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon,
+                  float zenith);
 void skyRowAvx2(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon,
                 float zenith);  // x86-64 builds only
 /// The sky row function for a kernel (1 = scalar, 2 = AVX2); nullptr when not built in.

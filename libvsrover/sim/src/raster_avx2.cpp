@@ -86,7 +86,8 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
     const __m256 zb = _mm256_loadu_ps(depth + i);
     __m256 pass = _mm256_cmp_ps(w, zb, _CMP_GT_OQ);
     if (count - i < 8) {
-      pass = _mm256_and_ps(pass, _mm256_cmp_ps(lane, _mm256_set1_ps(static_cast<float>(count - i)), _CMP_LT_OQ));
+      pass = _mm256_and_ps(
+          pass, _mm256_cmp_ps(lane, _mm256_set1_ps(static_cast<float>(count - i)), _CMP_LT_OQ));
     }
     if (i % kLevelRun == 0) lv = chunkLevels(tri, st, i, count);
     const int bits = _mm256_movemask_ps(pass);
@@ -108,8 +109,9 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
       const __m256 vb = bilinear8(B, s, t);
       v = _mm256_add_ps(v, _mm256_mul_ps(_mm256_set1_ps(lv.f), _mm256_sub_ps(vb, v)));
     }
-    const __m256 o = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(_mm256_mul_ps(v, h), _mm256_set1_ps(0.5F)), zero),
-                                   _mm256_set1_ps(255.0F));
+    const __m256 o =
+        _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(_mm256_mul_ps(v, h), _mm256_set1_ps(0.5F)), zero),
+                      _mm256_set1_ps(255.0F));
     const __m128i bytes = packBytes(_mm256_cvttps_epi32(o));
     __m128i* out = reinterpret_cast<__m128i*>(color + i);
     if (bits == 0xFF) {
@@ -127,13 +129,15 @@ void span8(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* co
 
 long rasterAvx2(const Triangle& tri, const Frame& frame) {
   if (tri.mode != Mode::kNearest) {
-    return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-      span8(tri, st, count, color, depth);
-    });
+    return walkTriangle(tri, frame,
+                        [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+                          span8(tri, st, count, color, depth);
+                        });
   }
-  return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-    shadeScalar(tri, st, 0, count, color, depth);
-  });
+  return walkTriangle(tri, frame,
+                      [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+                        shadeScalar(tri, st, 0, count, color, depth);
+                      });
 }
 
 void exposeRowAvx2(const std::uint8_t* in, const std::int16_t* noise, int count, float gain,
@@ -146,16 +150,20 @@ void exposeRowAvx2(const std::uint8_t* in, const std::int16_t* noise, int count,
   const __m256 hi = _mm256_set1_ps(255.0F);
   int i = 0;
   for (; i + 8 <= count; i += 8) {
-    const __m256 x = _mm256_cvtepi32_ps(_mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + i))));
-    const __m256 n = _mm256_cvtepi32_ps(_mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(noise + i))));
-    const __m256 v = _mm256_add_ps(_mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(x, g), off), _mm256_mul_ps(n, k)), half);
+    const __m256 x = _mm256_cvtepi32_ps(
+        _mm256_cvtepu8_epi32(_mm_loadl_epi64(reinterpret_cast<const __m128i*>(in + i))));
+    const __m256 n = _mm256_cvtepi32_ps(
+        _mm256_cvtepi16_epi32(_mm_loadu_si128(reinterpret_cast<const __m128i*>(noise + i))));
+    const __m256 v = _mm256_add_ps(
+        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(x, g), off), _mm256_mul_ps(n, k)), half);
     const __m256 c = _mm256_min_ps(_mm256_max_ps(v, lo), hi);
     _mm_storel_epi64(reinterpret_cast<__m128i*>(out + i), packBytes(_mm256_cvttps_epi32(c)));
   }
   exposeRowScalar(in + i, noise + i, count - i, gain, offset, out + i);
 }
 
-void skyRowAvx2(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon, float zenith) {
+void skyRowAvx2(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon,
+                float zenith) {
   const __m256 lane = _mm256_setr_ps(0.0F, 1.0F, 2.0F, 3.0F, 4.0F, 5.0F, 6.0F, 7.0F);
   const __m256 vh = _mm256_set1_ps(horizon);
   const __m256 vs = _mm256_set1_ps(zenith - horizon);
@@ -164,8 +172,9 @@ void skyRowAvx2(std::uint8_t* color, float* depth, int count, float e0, float de
   int c = 0;
   for (; c + 8 <= count; c += 8) {
     const __m256 fc = _mm256_add_ps(_mm256_set1_ps(static_cast<float>(c)), lane);
-    const __m256 e = _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(ve, _mm256_mul_ps(vd, fc)), _mm256_setzero_ps()),
-                                   _mm256_set1_ps(1.0F));
+    const __m256 e =
+        _mm256_min_ps(_mm256_max_ps(_mm256_add_ps(ve, _mm256_mul_ps(vd, fc)), _mm256_setzero_ps()),
+                      _mm256_set1_ps(1.0F));
     const __m256 v = _mm256_add_ps(_mm256_add_ps(vh, _mm256_mul_ps(vs, e)), _mm256_set1_ps(0.5F));
     _mm_storel_epi64(reinterpret_cast<__m128i*>(color + c), packBytes(_mm256_cvttps_epi32(v)));
     _mm256_storeu_ps(depth + c, _mm256_setzero_ps());

@@ -25,7 +25,9 @@ inline LevelZ levelZ(const TexInfo& T, int L) {
                 reinterpret_cast<const int*>(T.texels + T.offsets[L])};
 }
 
-inline __m512 floor16(__m512 x) { return _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC); }
+inline __m512 floor16(__m512 x) {
+  return _mm512_roundscale_ps(x, _MM_FROUND_TO_NEG_INF | _MM_FROUND_NO_EXC);
+}
 
 // Bilinear lookup of sixteen pixels in one level (bilinearLevel()).
 inline __m512 bilinear16(const LevelZ& L, __m512 s, __m512 t) {
@@ -50,10 +52,11 @@ inline __m512 bilinear16(const LevelZ& L, __m512 s, __m512 t) {
   return _mm512_add_ps(top, _mm512_mul_ps(ay, _mm512_sub_ps(bot, top)));
 }
 
-void span16(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+void span16(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* color,
+            float* depth) {
   const TexInfo& T = *tri.tex;
-  const __m512 lane = _mm512_set_ps(15.0F, 14.0F, 13.0F, 12.0F, 11.0F, 10.0F, 9.0F, 8.0F, 7.0F, 6.0F, 5.0F, 4.0F,
-                                    3.0F, 2.0F, 1.0F, 0.0F);
+  const __m512 lane = _mm512_set_ps(15.0F, 14.0F, 13.0F, 12.0F, 11.0F, 10.0F, 9.0F, 8.0F, 7.0F,
+                                    6.0F, 5.0F, 4.0F, 3.0F, 2.0F, 1.0F, 0.0F);
   const __m512 one = _mm512_set1_ps(1.0F);
   const __m512 zero = _mm512_setzero_ps();
   const __m512 w0 = _mm512_set1_ps(st.w);
@@ -94,8 +97,9 @@ void span16(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* c
       const __m512 vb = bilinear16(B, s, t);
       v = _mm512_add_ps(v, _mm512_mul_ps(_mm512_set1_ps(lv.f), _mm512_sub_ps(vb, v)));
     }
-    const __m512 o = _mm512_min_ps(_mm512_max_ps(_mm512_add_ps(_mm512_mul_ps(v, h), _mm512_set1_ps(0.5F)), zero),
-                                   _mm512_set1_ps(255.0F));
+    const __m512 o =
+        _mm512_min_ps(_mm512_max_ps(_mm512_add_ps(_mm512_mul_ps(v, h), _mm512_set1_ps(0.5F)), zero),
+                      _mm512_set1_ps(255.0F));
     _mm_mask_storeu_epi8(color + i, pass, _mm512_cvtusepi32_epi8(_mm512_cvttps_epi32(o)));
     _mm512_mask_storeu_ps(depth + i, pass, w);
   }
@@ -105,13 +109,15 @@ void span16(const Triangle& tri, const SpanStart& st, int count, std::uint8_t* c
 
 long rasterAvx512(const Triangle& tri, const Frame& frame) {
   if (tri.mode != Mode::kNearest) {
-    return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-      span16(tri, st, count, color, depth);
-    });
+    return walkTriangle(tri, frame,
+                        [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+                          span16(tri, st, count, color, depth);
+                        });
   }
-  return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-    shadeScalar(tri, st, 0, count, color, depth);
-  });
+  return walkTriangle(tri, frame,
+                      [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+                        shadeScalar(tri, st, 0, count, color, depth);
+                      });
 }
 
 }  // namespace vsr::sim::detail

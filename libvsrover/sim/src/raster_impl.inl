@@ -19,7 +19,9 @@ struct SpanStart {
   float w, s, t, h, lod;
 };
 
-inline float planeAt(const Plane& p, float c, float r) { return p.c0 + p.dx * c + p.dy * r; }
+inline float planeAt(const Plane& p, float c, float r) {
+  return p.c0 + p.dx * c + p.dy * r;
+}
 
 /// Walks the rows of \p tri and calls span(start, count, color, depth) for each covered run.
 /// Coverage rule: pixel centre (c, r) is covered when y_top <= r < y_bottom and
@@ -94,8 +96,10 @@ inline float bilinearLevel(const TexInfo& T, int L, float s, float t) {
   const float v = t * scale - 0.5F;
   const float fu = std::floor(u);
   const float fv = std::floor(v);
-  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(fu)) & ((1U << ws) - 1U);
-  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(fv)) & ((1U << hs) - 1U);
+  const std::uint32_t iu =
+      static_cast<std::uint32_t>(static_cast<std::int32_t>(fu)) & ((1U << ws) - 1U);
+  const std::uint32_t iv =
+      static_cast<std::uint32_t>(static_cast<std::int32_t>(fv)) & ((1U << hs) - 1U);
   const std::uint32_t p = T.texels[T.offsets[L] + (iv << ws) + iu];
   const float ax = u - fu;
   const float ay = v - fv;
@@ -111,8 +115,10 @@ inline float bilinearLevel(const TexInfo& T, int L, float s, float t) {
 inline float nearestLevel0(const TexInfo& T, float s, float t) {
   const float u = std::floor(s);
   const float v = std::floor(t);
-  const std::uint32_t iu = static_cast<std::uint32_t>(static_cast<std::int32_t>(u)) & ((1U << T.log2w) - 1U);
-  const std::uint32_t iv = static_cast<std::uint32_t>(static_cast<std::int32_t>(v)) & ((1U << T.log2h) - 1U);
+  const std::uint32_t iu =
+      static_cast<std::uint32_t>(static_cast<std::int32_t>(u)) & ((1U << T.log2w) - 1U);
+  const std::uint32_t iv =
+      static_cast<std::uint32_t>(static_cast<std::int32_t>(v)) & ((1U << T.log2h) - 1U);
   return static_cast<float>(T.texels[(iv << T.log2w) + iu] & 255U);
 }
 
@@ -134,7 +140,8 @@ inline ChunkLevels chunkLevels(const Triangle& tri, const SpanStart& st, int i, 
   const TexInfo& T = *tri.tex;
   const int n = std::min(kLevelRun, count - i);
   const float ic = static_cast<float>(i) + static_cast<float>(n - 1) * 0.5F;
-  const float lod = std::min(std::max(st.lod + tri.lod.dx * ic, 0.0F), static_cast<float>(T.maxLevel));
+  const float lod =
+      std::min(std::max(st.lod + tri.lod.dx * ic, 0.0F), static_cast<float>(T.maxLevel));
   if (tri.mode == Mode::kBilinear) {
     c.L0 = static_cast<int>(lod + 0.5F);
     c.L1 = c.L0;

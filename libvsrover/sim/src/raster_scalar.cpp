@@ -8,9 +8,10 @@
 namespace vsr::sim::detail {
 
 long rasterScalar(const Triangle& tri, const Frame& frame) {
-  return walkTriangle(tri, frame, [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
-    shadeScalar(tri, st, 0, count, color, depth);
-  });
+  return walkTriangle(tri, frame,
+                      [&](const SpanStart& st, int count, std::uint8_t* color, float* depth) {
+                        shadeScalar(tri, st, 0, count, color, depth);
+                      });
 }
 
 void exposeRowScalar(const std::uint8_t* in, const std::int16_t* noise, int count, float gain,
@@ -22,7 +23,8 @@ void exposeRowScalar(const std::uint8_t* in, const std::int16_t* noise, int coun
   }
 }
 
-void skyRowScalar(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon, float zenith) {
+void skyRowScalar(std::uint8_t* color, float* depth, int count, float e0, float de, float horizon,
+                  float zenith) {
   const float span = zenith - horizon;
   for (int c = 0; c < count; ++c) {
     const float e = std::min(std::max(e0 + de * static_cast<float>(c), 0.0F), 1.0F);

@@ -4,12 +4,20 @@
 
 namespace vsr::sim::detail {
 
-RasterFn rasterFunction(int kernel) { return kernel == 1 ? &rasterScalar : nullptr; }
+RasterFn rasterFunction(int kernel) {
+  return kernel == 1 ? &rasterScalar : nullptr;
+}
 
-ExposeFn exposeFunction(int kernel) { return kernel == 1 ? &exposeRowScalar : nullptr; }
+ExposeFn exposeFunction(int kernel) {
+  return kernel == 1 ? &exposeRowScalar : nullptr;
+}
 
-SkyRowFn skyRowFunction(int kernel) { return kernel == 1 ? &skyRowScalar : nullptr; }
+SkyRowFn skyRowFunction(int kernel) {
+  return kernel == 1 ? &skyRowScalar : nullptr;
+}
 
-bool rasterCpuSupports(int kernel) { return kernel == 1; }
+bool rasterCpuSupports(int kernel) {
+  return kernel == 1;
+}
 
 }  // namespace vsr::sim::detail

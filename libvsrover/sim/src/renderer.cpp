@@ -1,15 +1,17 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/sim/renderer.h"
 
-#include <Eigen/Dense>
 #include <algorithm>
 #include <bit>
 #include <cmath>
 #include <limits>
 #include <string>
 
-#include "raster.h"
+#include <Eigen/Dense>
+
 #include "random.h"
+#include "raster.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr::sim {
@@ -71,10 +73,12 @@ void RenderOptions::validate() const {
     throw InvalidArgument("render near_clip " + num(nearClip) + " m must be in [0.001, 1]");
   }
   if (!(terrainCellRatio >= 0.01 && terrainCellRatio <= 1.0)) {
-    throw InvalidArgument("render terrain_cell_ratio " + num(terrainCellRatio) + " must be in [0.01, 1]");
+    throw InvalidArgument("render terrain_cell_ratio " + num(terrainCellRatio) +
+                          " must be in [0.01, 1]");
   }
   if (!(terrainErrorPixels >= 0.1 && terrainErrorPixels <= 20.0)) {
-    throw InvalidArgument("render terrain_error_px " + num(terrainErrorPixels) + " must be in [0.1, 20]");
+    throw InvalidArgument("render terrain_error_px " + num(terrainErrorPixels) +
+                          " must be in [0.1, 20]");
   }
   if (!(rockMinPixels >= 0.0 && rockMinPixels <= 10.0)) {
     throw InvalidArgument("render rock_min_px " + num(rockMinPixels) + " must be in [0, 10]");
@@ -88,7 +92,8 @@ void RenderOptions::validate() const {
 void RenderTarget::resize(int width, int height) {
   if (width == width_ && height == height_) return;
   if (width <= 0 || height <= 0) {
-    throw InvalidArgument("render target size " + toString(Size{width, height}) + " must be positive");
+    throw InvalidArgument("render target size " + toString(Size{width, height}) +
+                          " must be positive");
   }
   width_ = width;
   height_ = height;
@@ -186,8 +191,10 @@ void Renderer::Impl::buildChunks() {
             const int b0 = (b / step) * step;
             const int a1 = std::min(a0 + step, kChunkCells);
             const int b1 = std::min(b0 + step, kChunkCells);
-            const float fa = a1 > a0 ? static_cast<float>(a - a0) / static_cast<float>(a1 - a0) : 0.0F;
-            const float fb = b1 > b0 ? static_cast<float>(b - b0) / static_cast<float>(b1 - b0) : 0.0F;
+            const float fa =
+                a1 > a0 ? static_cast<float>(a - a0) / static_cast<float>(a1 - a0) : 0.0F;
+            const float fb =
+                b1 > b0 ? static_cast<float>(b - b0) / static_cast<float>(b1 - b0) : 0.0F;
             const auto g = [&](int aa, int bb) { return ter.gridHeight(ch.i0 + aa, ch.j0 + bb); };
             const float top = g(a0, b0) + fa * (g(a1, b0) - g(a0, b0));
             const float bot = g(a0, b1) + fa * (g(a1, b1) - g(a0, b1));
@@ -251,8 +258,8 @@ void Renderer::Impl::clearSky(const vpHomogeneousMatrix& cMw, const CameraIntrin
   const auto de = static_cast<float>(ec * kScale);
   for (int r = 0; r < cam.height; ++r) {
     const std::ptrdiff_t offset = static_cast<std::ptrdiff_t>(r) * cam.width;
-    sky(frame.color + offset, frame.depth + offset, cam.width, static_cast<float>((e00 + er * r) * kScale), de,
-        horizon, zenith);
+    sky(frame.color + offset, frame.depth + offset, cam.width,
+        static_cast<float>((e00 + er * r) * kScale), de, horizon, zenith);
   }
 }
 
@@ -313,8 +320,10 @@ void Renderer::Impl::setup(const ProjVertex& a, const ProjVertex& b, const ProjV
       double w = tri.w.c0 + static_cast<double>(tri.w.dx) * X + static_cast<double>(tri.w.dy) * Y;
       if (!(w > 0.0)) w = std::max({wa, wb, wc});
       const double z = 1.0 / w;
-      const double s = (tri.s.c0 + static_cast<double>(tri.s.dx) * X + static_cast<double>(tri.s.dy) * Y) * z;
-      const double t = (tri.t.c0 + static_cast<double>(tri.t.dx) * X + static_cast<double>(tri.t.dy) * Y) * z;
+      const double s =
+          (tri.s.c0 + static_cast<double>(tri.s.dx) * X + static_cast<double>(tri.s.dy) * Y) * z;
+      const double t =
+          (tri.t.c0 + static_cast<double>(tri.t.dx) * X + static_cast<double>(tri.t.dy) * Y) * z;
       const double dsx = (tri.s.dx - s * tri.w.dx) * z;
       const double dtx = (tri.t.dx - t * tri.w.dx) * z;
       const double dsy = (tri.s.dy - s * tri.w.dy) * z;
@@ -429,7 +438,8 @@ void Renderer::Impl::drawTerrain() {
       // Distance from the camera to the chunk's box.
       const double dx = std::max({static_cast<double>(x0) - centre.x(), 0.0, centre.x() - x1});
       const double dy = std::max({static_cast<double>(y0) - centre.y(), 0.0, centre.y() - y1});
-      const double dz = std::max({static_cast<double>(ch.zmin) - centre.z(), 0.0, centre.z() - ch.zmax});
+      const double dz =
+          std::max({static_cast<double>(ch.zmin) - centre.z(), 0.0, centre.z() - ch.zmax});
       const float d = static_cast<float>(std::max(0.1, std::sqrt(dx * dx + dy * dy + dz * dz)));
       int lvl = 0;
       for (int L = kChunkLevels - 1; L > 0; --L) {
@@ -440,7 +450,8 @@ void Renderer::Impl::drawTerrain() {
         }
       }
       levels[idx] = lvl;
-      if (boxVisible(x0, y0, ch.zmin, x1, y1, ch.zmax)) order.emplace_back(d, static_cast<int>(idx));
+      if (boxVisible(x0, y0, ch.zmin, x1, y1, ch.zmax))
+        order.emplace_back(d, static_cast<int>(idx));
     }
   }
   std::sort(order.begin(), order.end());
@@ -474,8 +485,10 @@ void Renderer::Impl::drawTerrain() {
           if (rem == 0) return;
           const int lo = (along - rem) * step;
           const int hi = lo + m * step;
-          const float za = alongX ? ter.gridHeight(ch.i0 + lo, fixed) : ter.gridHeight(fixed, ch.j0 + lo);
-          const float zb = alongX ? ter.gridHeight(ch.i0 + hi, fixed) : ter.gridHeight(fixed, ch.j0 + hi);
+          const float za =
+              alongX ? ter.gridHeight(ch.i0 + lo, fixed) : ter.gridHeight(fixed, ch.j0 + lo);
+          const float zb =
+              alongX ? ter.gridHeight(ch.i0 + hi, fixed) : ter.gridHeight(fixed, ch.j0 + hi);
           z = za + (zb - za) * (static_cast<float>(rem) / static_cast<float>(m));
         };
         if (a == 0 && nl[0] > L) stitch(b, nl[0], false, gi);
@@ -510,7 +523,8 @@ void Renderer::Impl::drawTerrain() {
   }
 }
 
-Renderer::Renderer(const World& world, const RenderOptions& options) : impl_(std::make_unique<Impl>()) {
+Renderer::Renderer(const World& world, const RenderOptions& options)
+    : impl_(std::make_unique<Impl>()) {
   options.validate();
   impl_->world = &world;
   impl_->options = options;
@@ -518,7 +532,7 @@ Renderer::Renderer(const World& world, const RenderOptions& options) : impl_(std
   if (k == RasterKernel::kAuto) {
     k = rasterKernelAvailable(RasterKernel::kAvx512) ? RasterKernel::kAvx512
         : rasterKernelAvailable(RasterKernel::kAvx2) ? RasterKernel::kAvx2
-                                                      : RasterKernel::kScalar;
+                                                     : RasterKernel::kScalar;
   }
   impl_->kernel = k;
   const int id = k == RasterKernel::kAvx512 ? 3 : k == RasterKernel::kAvx2 ? 2 : 1;
@@ -540,16 +554,24 @@ Renderer::~Renderer() = default;
 Renderer::Renderer(Renderer&&) noexcept = default;
 Renderer& Renderer::operator=(Renderer&&) noexcept = default;
 
-const RenderOptions& Renderer::options() const { return impl_->options; }
-RasterKernel Renderer::kernel() const { return impl_->kernel; }
-const RenderStats& Renderer::stats() const { return impl_->stats; }
+const RenderOptions& Renderer::options() const {
+  return impl_->options;
+}
+RasterKernel Renderer::kernel() const {
+  return impl_->kernel;
+}
+const RenderStats& Renderer::stats() const {
+  return impl_->stats;
+}
 
-void Renderer::render(const vpHomogeneousMatrix& cMw, const CameraIntrinsics& camera, RenderTarget& target) {
+void Renderer::render(const vpHomogeneousMatrix& cMw, const CameraIntrinsics& camera,
+                      RenderTarget& target) {
   Impl& m = *impl_;
   target.resize(camera.width, camera.height);
   m.stats = RenderStats{};
   for (int r = 0; r < 3; ++r) {
-    for (int c = 0; c < 3; ++c) m.R(r, c) = static_cast<float>(cMw[static_cast<unsigned>(r)][static_cast<unsigned>(c)]);
+    for (int c = 0; c < 3; ++c)
+      m.R(r, c) = static_cast<float>(cMw[static_cast<unsigned>(r)][static_cast<unsigned>(c)]);
     m.T(r) = static_cast<float>(cMw[static_cast<unsigned>(r)][3]);
   }
   const vpHomogeneousMatrix wMc = cMw.inverse();
@@ -584,8 +606,8 @@ void Renderer::render(const vpHomogeneousMatrix& cMw, const CameraIntrinsics& ca
   m.drawTerrain();
 }
 
-void exposeImage(GrayView radiance, double gain, double offset, double noiseSigma, std::uint64_t seed,
-                 GrayImage& out) {
+void exposeImage(GrayView radiance, double gain, double offset, double noiseSigma,
+                 std::uint64_t seed, GrayImage& out) {
   if (radiance.empty()) throw InvalidArgument("exposeImage: empty radiance image");
   if (!(gain >= 0.0) || !(noiseSigma >= 0.0) || !std::isfinite(offset)) {
     throw InvalidArgument("exposeImage: gain " + num(gain) + " and noise sigma " + num(noiseSigma) +

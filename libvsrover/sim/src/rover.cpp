@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/sim/rover.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
+
+#include <Eigen/Geometry>
 
 #include "vsrover/core/error.h"
 
@@ -69,7 +70,8 @@ void PanTiltOptions::validate() const {
   }
   positive(maxRateDegS, "pan-tilt max_rate_deg_s");
   if (!(resolutionArcmin >= 0.0 && resolutionArcmin <= 600.0)) {
-    throw InvalidArgument("pan-tilt resolution_arcmin " + num(resolutionArcmin) + " must be in [0, 600]");
+    throw InvalidArgument("pan-tilt resolution_arcmin " + num(resolutionArcmin) +
+                          " must be in [0, 600]");
   }
   if (!(latency >= 0.0 && latency <= 5.0)) {
     throw InvalidArgument("pan-tilt latency " + num(latency) + " s must be in [0, 5]");
@@ -77,13 +79,15 @@ void PanTiltOptions::validate() const {
 }
 
 vpHomogeneousMatrix ChassisState::wMb() const {
-  const Eigen::Isometry3d m = Eigen::Translation3d(x, y, z) * Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+  const Eigen::Isometry3d m = Eigen::Translation3d(x, y, z) *
+                              Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
                               Eigen::AngleAxisd(-pitch, Eigen::Vector3d::UnitY()) *
                               Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX());
   return toVisp(m);
 }
 
-ChassisState settleChassis(const Terrain& terrain, const DriveOptions& o, double x, double y, double yaw) {
+ChassisState settleChassis(const Terrain& terrain, const DriveOptions& o, double x, double y,
+                           double yaw) {
   ChassisState c;
   c.x = x;
   c.y = y;
@@ -122,7 +126,8 @@ ChassisState settleChassis(const Terrain& terrain, const DriveOptions& o, double
   return c;
 }
 
-SkidSteerBase::SkidSteerBase(const DriveOptions& options, const Terrain& terrain, double x, double y, double yaw)
+SkidSteerBase::SkidSteerBase(const DriveOptions& options, const Terrain& terrain, double x,
+                             double y, double yaw)
     : options_(options), terrain_(&terrain) {
   options_.validate();
   place(x, y, yaw);
@@ -191,7 +196,8 @@ void SkidSteerBase::substep(double now, double h) {
   chassis_ = settleChassis(*terrain_, o, x, y, yaw);
 }
 
-PanTiltUnit::PanTiltUnit(const PanTiltOptions& options, double pan, double tilt) : options_(options) {
+PanTiltUnit::PanTiltUnit(const PanTiltOptions& options, double pan, double tilt)
+    : options_(options) {
   options_.validate();
   place(pan, tilt);
 }
@@ -214,7 +220,8 @@ void PanTiltUnit::place(double pan, double tilt) {
 
 void PanTiltUnit::command(double now, const PanTiltCommand& cmd) {
   if (!std::isfinite(cmd.pan) || !std::isfinite(cmd.tilt)) {
-    throw InvalidArgument("pan-tilt command (" + num(cmd.pan) + ", " + num(cmd.tilt) + ") must be finite");
+    throw InvalidArgument("pan-tilt command (" + num(cmd.pan) + ", " + num(cmd.tilt) +
+                          ") must be finite");
   }
   pending_.emplace_back(now + options_.latency, cmd);
 }
@@ -267,7 +274,9 @@ void PanTiltUnit::step(double now, double dt) {
   tiltRate_ = dt > 0.0 ? (tilt_ - tilt0) / dt : 0.0;
 }
 
-vpHomogeneousMatrix PanTiltUnit::bMh() const { return bMh(pan(), tilt()); }
+vpHomogeneousMatrix PanTiltUnit::bMh() const {
+  return bMh(pan(), tilt());
+}
 
 vpHomogeneousMatrix PanTiltUnit::bMh(double pan, double tilt) const {
   const Eigen::Isometry3d m = Eigen::Translation3d(options_.mastX, options_.mastY, options_.mastZ) *

@@ -35,7 +35,8 @@ void validated(const Node& n, F&& validate) {
 std::vector<double> numbers(const Node& n, std::size_t count) {
   std::vector<double> v = n.as<std::vector<double>>();
   if (v.size() != count) {
-    n.fail("must be a list of " + std::to_string(count) + " numbers, got " + std::to_string(v.size()));
+    n.fail("must be a list of " + std::to_string(count) + " numbers, got " +
+           std::to_string(v.size()));
   }
   return v;
 }
@@ -56,7 +57,8 @@ void readSeed(const Node& n, std::string_view key, std::uint64_t& seed) {
 }
 
 void readTexture(const Node& n, TextureSpec& t, const DataPath& path) {
-  n.allowOnly({"file", "procedural", "size", "mean", "contrast", "scale", "octaves", "seed", "seamless", "highpass"});
+  n.allowOnly({"file", "procedural", "size", "mean", "contrast", "scale", "octaves", "seed",
+               "seamless", "highpass"});
   if (!n.isMap()) n.fail("must be a map (e.g. {file: gravel.png} or {procedural: fbm})");
   if (n.has("file") && n.has("procedural")) n.fail("has both 'file' and 'procedural'");
   n.read("file", t.file);
@@ -161,8 +163,8 @@ void readTerrain(const Node& n, TerrainOptions& t) {
 }
 
 void readFeature(const Node& n, FeatureSpec& f, const DataPath& path) {
-  n.allowOnly({"name", "shape", "position", "z", "yaw_deg", "tilt_deg", "size", "relief", "relief_scale",
-               "texture", "texel_m", "albedo", "distractor"});
+  n.allowOnly({"name", "shape", "position", "z", "yaw_deg", "tilt_deg", "size", "relief",
+               "relief_scale", "texture", "texel_m", "albedo", "distractor"});
   f.name = n.child("name").as<std::string>();
   const Node shape = n.child("shape");
   const std::string s = shape.as<std::string>();
@@ -201,8 +203,9 @@ void readFeature(const Node& n, FeatureSpec& f, const DataPath& path) {
 }
 
 void readRover(const Node& n, SimulatorOptions& o) {
-  n.allowOnly({"start", "max_speed", "max_turn_rate", "max_wheel_speed", "max_accel", "max_turn_accel",
-               "latency_s", "turn_slip", "track", "axle_spacing", "wheel_radius"});
+  n.allowOnly({"start", "max_speed", "max_turn_rate", "max_wheel_speed", "max_accel",
+               "max_turn_accel", "latency_s", "turn_slip", "track", "axle_spacing",
+               "wheel_radius"});
   if (n.has("start")) {
     const Node s = n.child("start");
     s.allowOnly({"x", "y", "yaw_deg"});
@@ -262,8 +265,8 @@ void readCameras(const Node& n, StereoOptions& c) {
 }
 
 void readLighting(const Node& n, LightingOptions& l) {
-  n.allowOnly({"gain", "offset", "gain_drift_per_min", "offset_drift_per_min", "gain_jitter", "right_gain",
-               "right_offset"});
+  n.allowOnly({"gain", "offset", "gain_drift_per_min", "offset_drift_per_min", "gain_jitter",
+               "right_gain", "right_offset"});
   n.read("gain", l.gain);
   n.read("offset", l.offset);
   n.read("gain_drift_per_min", l.gainDriftPerMin);
@@ -285,8 +288,8 @@ void readLight(const Node& n, SceneLight& l) {
 }
 
 void readRender(const Node& n, RenderOptions& r) {
-  n.allowOnly({"filter", "trilinear_band", "lod_bias", "max_anisotropy", "near_clip", "terrain_cell_ratio", "terrain_error_px",
-               "rock_min_px", "kernel"});
+  n.allowOnly({"filter", "trilinear_band", "lod_bias", "max_anisotropy", "near_clip",
+               "terrain_cell_ratio", "terrain_error_px", "rock_min_px", "kernel"});
   if (n.has("filter")) {
     const Node f = n.child("filter");
     const std::string s = f.as<std::string>();
@@ -336,8 +339,9 @@ void readRoute(const Node& n, RouteSpec& r) {
 }
 
 Scenario parseNode(const Node& root, const std::filesystem::path& baseDir) {
-  root.allowOnly({"name", "description", "paper", "seed", "terrain", "ground", "rock_material", "light",
-                  "features", "target", "rover", "head", "cameras", "lighting", "render", "route"});
+  root.allowOnly({"name", "description", "paper", "seed", "terrain", "ground", "rock_material",
+                  "light", "features", "target", "rover", "head", "cameras", "lighting", "render",
+                  "route"});
   if (!root.isMap()) root.fail("must be a map of scenario sections");
   Scenario s;
   s.dataPath = DataPath::standard(baseDir);
@@ -347,7 +351,8 @@ Scenario parseNode(const Node& root, const std::filesystem::path& baseDir) {
   root.read("paper", s.paper);
   readSeed(root, "seed", s.seed);
   if (root.has("terrain")) readTerrain(root.child("terrain"), s.world.terrain);
-  if (root.has("ground")) readMaterial(root.child("ground"), s.world.ground, s.dataPath, true, &s.world);
+  if (root.has("ground"))
+    readMaterial(root.child("ground"), s.world.ground, s.dataPath, true, &s.world);
   if (root.has("rock_material")) {
     readMaterial(root.child("rock_material"), s.world.rock, s.dataPath, false, nullptr);
   }
@@ -367,7 +372,8 @@ Scenario parseNode(const Node& root, const std::filesystem::path& baseDir) {
   s.target.feature = target.child("feature").as<std::string>();
   bool found = false;
   for (const FeatureSpec& f : s.world.features) found = found || f.name == s.target.feature;
-  if (!found) target.child("feature").fail("names no feature of this scenario: '" + s.target.feature + "'");
+  if (!found)
+    target.child("feature").fail("names no feature of this scenario: '" + s.target.feature + "'");
   if (target.has("point")) {
     const std::vector<double> p = numbers(target.child("point"), 2);
     s.target.y = p[0];
@@ -386,12 +392,15 @@ Scenario parseNode(const Node& root, const std::filesystem::path& baseDir) {
 }  // namespace
 
 void RouteSpec::validate() const {
-  if (!(speed > 0.0 && speed <= 10.0)) throw InvalidArgument("route speed " + num(speed) + " m/s must be in (0, 10]");
-  if (!(stopDistance >= 0.0)) throw InvalidArgument("route stop_distance " + num(stopDistance) + " m must be >= 0");
+  if (!(speed > 0.0 && speed <= 10.0))
+    throw InvalidArgument("route speed " + num(speed) + " m/s must be in (0, 10]");
+  if (!(stopDistance >= 0.0))
+    throw InvalidArgument("route stop_distance " + num(stopDistance) + " m must be >= 0");
   if (!(controlRate >= 0.1 && controlRate <= 100.0)) {
     throw InvalidArgument("route control_rate_hz " + num(controlRate) + " must be in [0.1, 100]");
   }
-  if (!(maxTime > 0.0 && maxTime <= 1e6)) throw InvalidArgument("route max_time_s " + num(maxTime) + " must be in (0, 1e6]");
+  if (!(maxTime > 0.0 && maxTime <= 1e6))
+    throw InvalidArgument("route max_time_s " + num(maxTime) + " must be in (0, 1e6]");
   if (!(std::abs(panOffsetDeg) <= 80.0)) {
     throw InvalidArgument("route pan_offset_deg " + num(panOffsetDeg) + " must be in [-80, 80]");
   }
@@ -404,7 +413,9 @@ void Scenario::validate() const {
   route.validate();
   bool found = false;
   for (const FeatureSpec& f : world.features) found = found || f.name == target.feature;
-  if (!found) throw InvalidArgument("target feature '" + target.feature + "' is not a feature of the scenario");
+  if (!found)
+    throw InvalidArgument("target feature '" + target.feature +
+                          "' is not a feature of the scenario");
 }
 
 Scenario loadScenario(const std::filesystem::path& file) {
@@ -414,7 +425,8 @@ Scenario loadScenario(const std::filesystem::path& file) {
   return s;
 }
 
-Scenario parseScenario(const std::string& text, const std::string& source, const std::filesystem::path& baseDir) {
+Scenario parseScenario(const std::string& text, const std::string& source,
+                       const std::filesystem::path& baseDir) {
   return parseNode(config::parse(text, source), baseDir);
 }
 

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/sim/simulator.h"
 
-#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "random.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/sim/scenario.h"
 
@@ -25,17 +27,21 @@ std::string num(double v) {
 
 void inRange(double v, double lo, double hi, const char* name) {
   if (!(v >= lo && v <= hi)) {
-    throw InvalidArgument(std::string(name) + " " + num(v) + " must be in [" + num(lo) + ", " + num(hi) + "]");
+    throw InvalidArgument(std::string(name) + " " + num(v) + " must be in [" + num(lo) + ", " +
+                          num(hi) + "]");
   }
 }
 
 Eigen::Vector3d apply(const vpHomogeneousMatrix& m, const Eigen::Vector3d& p) {
   Eigen::Vector3d q;
-  for (unsigned r = 0; r < 3; ++r) q[r] = m[r][0] * p.x() + m[r][1] * p.y() + m[r][2] * p.z() + m[r][3];
+  for (unsigned r = 0; r < 3; ++r)
+    q[r] = m[r][0] * p.x() + m[r][1] * p.y() + m[r][2] * p.z() + m[r][3];
   return q;
 }
 
-Eigen::Vector3d origin(const vpHomogeneousMatrix& m) { return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]); }
+Eigen::Vector3d origin(const vpHomogeneousMatrix& m) {
+  return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]);
+}
 
 vpHomogeneousMatrix fromEigen(const Eigen::Matrix3d& R, const Eigen::Vector3d& t) {
   vpHomogeneousMatrix out;
@@ -50,7 +56,8 @@ vpHomogeneousMatrix fromEigen(const Eigen::Matrix3d& R, const Eigen::Vector3d& t
 
 void StereoOptions::validate() const {
   (void)CameraIntrinsics::fromFov(width, height, hfovDeg, vfovDeg);  // size and fov checks
-  if (!(baseline > 0.0 && baseline <= 5.0)) throw InvalidArgument("camera baseline " + num(baseline) + " m must be in (0, 5]");
+  if (!(baseline > 0.0 && baseline <= 5.0))
+    throw InvalidArgument("camera baseline " + num(baseline) + " m must be in (0, 5]");
   inRange(forwardOffset, -1.0, 1.0, "camera forward_offset");
   inRange(upOffset, -1.0, 1.0, "camera up_offset");
   inRange(noiseSigma, 0.0, 50.0, "camera noise_sigma");
@@ -60,15 +67,17 @@ void StereoOptions::validate() const {
 
 StereoRig::StereoRig(const StereoOptions& options) : options_(options) {
   options_.validate();
-  intrinsics_ = CameraIntrinsics::fromFov(options_.width, options_.height, options_.hfovDeg, options_.vfovDeg);
+  intrinsics_ = CameraIntrinsics::fromFov(options_.width, options_.height, options_.hfovDeg,
+                                          options_.vfovDeg);
   // Camera axes in the head frame: x = -y_head (right), y = -z_head (down), z = x_head.
   Eigen::Matrix3d hRc;
   hRc << 0, 0, 1, -1, 0, 0, 0, -1, 0;
   const double b = options_.baseline / 2;
   hMcLeft_ = fromEigen(hRc, Eigen::Vector3d(options_.forwardOffset, b, options_.upOffset));
-  const Eigen::Matrix3d mis = (Eigen::AngleAxisd(options_.rightVerticalDeg * kDeg, Eigen::Vector3d::UnitX()) *
-                               Eigen::AngleAxisd(options_.rightRollDeg * kDeg, Eigen::Vector3d::UnitZ()))
-                                  .toRotationMatrix();
+  const Eigen::Matrix3d mis =
+      (Eigen::AngleAxisd(options_.rightVerticalDeg * kDeg, Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(options_.rightRollDeg * kDeg, Eigen::Vector3d::UnitZ()))
+          .toRotationMatrix();
   hMcRight_ = fromEigen(hRc * mis, Eigen::Vector3d(options_.forwardOffset, -b, options_.upOffset));
 }
 
@@ -112,7 +121,8 @@ struct Simulator::Impl {
   double yawRate = 0.0;
   RenderTarget views[2];
 
-  Impl(const WorldSpec& w, const SimulatorOptions& o, const TargetSpec& t, const DataPath& path, std::uint64_t s)
+  Impl(const WorldSpec& w, const SimulatorOptions& o, const TargetSpec& t, const DataPath& path,
+       std::uint64_t s)
       : options((o.validate(), o)),
         seed(s),
         world(w, path, s),
@@ -125,14 +135,15 @@ struct Simulator::Impl {
     if (targetFeature < 0) {
       std::string names;
       for (const Feature& f : world.features()) names += (names.empty() ? "" : ", ") + f.name();
-      throw InvalidArgument("target feature '" + t.feature + "' is not a feature of the world (features: " +
+      throw InvalidArgument("target feature '" + t.feature +
+                            "' is not a feature of the world (features: " +
                             (names.empty() ? std::string("none") : names) + ")");
     }
     const Feature& f = world.features()[static_cast<std::size_t>(targetFeature)];
     const std::optional<Eigen::Vector3d> p = f.frontSurfacePoint(t.y, t.z);
     if (!p) {
-      throw InvalidArgument("target point (y " + num(t.y) + ", z " + num(t.z) + ") is not on the front of feature '" +
-                            t.feature + "'");
+      throw InvalidArgument("target point (y " + num(t.y) + ", z " + num(t.z) +
+                            ") is not on the front of feature '" + t.feature + "'");
     }
     target = *p;
   }
@@ -140,11 +151,10 @@ struct Simulator::Impl {
   [[nodiscard]] vpHomogeneousMatrix wMh() const { return base.chassis().wMb() * head.bMh(); }
 };
 
-Simulator::Simulator(const Scenario& s)
-    : Simulator(s.world, s.sim, s.target, s.dataPath, s.seed) {}
+Simulator::Simulator(const Scenario& s) : Simulator(s.world, s.sim, s.target, s.dataPath, s.seed) {}
 
-Simulator::Simulator(const WorldSpec& world, const SimulatorOptions& options, const TargetSpec& target,
-                     const DataPath& path, std::uint64_t seed)
+Simulator::Simulator(const WorldSpec& world, const SimulatorOptions& options,
+                     const TargetSpec& target, const DataPath& path, std::uint64_t seed)
     : impl_(std::make_unique<Impl>(world, options, target, path, seed)) {
   if (options.start.fixateTarget) pointHeadAt(impl_->target);
 }
@@ -153,7 +163,9 @@ Simulator::~Simulator() = default;
 Simulator::Simulator(Simulator&&) noexcept = default;
 Simulator& Simulator::operator=(Simulator&&) noexcept = default;
 
-void Simulator::setDriveCommand(double v, double w) { impl_->base.command(impl_->time, v, w); }
+void Simulator::setDriveCommand(double v, double w) {
+  impl_->base.command(impl_->time, v, w);
+}
 
 void Simulator::setHeadAngles(double pan, double tilt) {
   impl_->head.command(impl_->time, PanTiltCommand{PanTiltCommand::Mode::kPosition, pan, tilt});
@@ -164,7 +176,8 @@ void Simulator::setHeadRates(double panRate, double tiltRate) {
 }
 
 void Simulator::step(double dt) {
-  if (!(dt > 0.0 && dt <= 60.0)) throw InvalidArgument("simulation step " + num(dt) + " s must be in (0, 60]");
+  if (!(dt > 0.0 && dt <= 60.0))
+    throw InvalidArgument("simulation step " + num(dt) + " s must be in (0, 60]");
   const ChassisState before = impl_->base.chassis();
   impl_->base.step(impl_->time, dt);
   impl_->head.step(impl_->time, dt);
@@ -175,7 +188,9 @@ void Simulator::step(double dt) {
   impl_->yawRate = std::remainder(after.yaw - before.yaw, 2.0 * std::numbers::pi) / dt;
 }
 
-double Simulator::time() const { return impl_->time; }
+double Simulator::time() const {
+  return impl_->time;
+}
 
 Truth Simulator::truth() const {
   const Impl& m = *impl_;
@@ -238,9 +253,10 @@ void Simulator::renderStereo(StereoFrame& frame) {
   CameraTruth* truths[2] = {&frame.truth.left, &frame.truth.right};
   for (int c = 0; c < 2; ++c) {
     m.renderer.render(poses[c]->inverse(), cam, m.views[c]);
-    exposeImage(m.views[c].radiance(), c == 0 ? frame.truth.gainLeft : frame.truth.gainRight,
-                c == 0 ? frame.truth.offsetLeft : frame.truth.offsetRight, m.options.cameras.noiseSigma,
-                detail::hashSeed(m.seed, 2 * frame.index + static_cast<std::uint64_t>(c) + 17), *images[c]);
+    exposeImage(
+        m.views[c].radiance(), c == 0 ? frame.truth.gainLeft : frame.truth.gainRight,
+        c == 0 ? frame.truth.offsetLeft : frame.truth.offsetRight, m.options.cameras.noiseSigma,
+        detail::hashSeed(m.seed, 2 * frame.index + static_cast<std::uint64_t>(c) + 17), *images[c]);
     CameraTruth& ct = *truths[c];
     if (ct.inFront && ct.inImage) {
       const int x = std::clamp(static_cast<int>(std::lround(ct.pixel.x)), 0, cam.width - 1);
@@ -293,20 +309,43 @@ void Simulator::placeRover(double x, double y, double yaw) {
   impl_->yawRate = 0.0;
 }
 
-World& Simulator::world() { return impl_->world; }
-const World& Simulator::world() const { return impl_->world; }
-const SkidSteerBase& Simulator::base() const { return impl_->base; }
-const PanTiltUnit& Simulator::head() const { return impl_->head; }
-const StereoRig& Simulator::rig() const { return impl_->rig; }
-const SimulatorOptions& Simulator::options() const { return impl_->options; }
-Renderer& Simulator::renderer() { return impl_->renderer; }
-const Eigen::Vector3d& Simulator::target() const { return impl_->target; }
-int Simulator::targetFeature() const { return impl_->targetFeature; }
-vpHomogeneousMatrix Simulator::wMcLeft() const { return impl_->wMh() * impl_->rig.hMcLeft(); }
-vpHomogeneousMatrix Simulator::wMcRight() const { return impl_->wMh() * impl_->rig.hMcRight(); }
+World& Simulator::world() {
+  return impl_->world;
+}
+const World& Simulator::world() const {
+  return impl_->world;
+}
+const SkidSteerBase& Simulator::base() const {
+  return impl_->base;
+}
+const PanTiltUnit& Simulator::head() const {
+  return impl_->head;
+}
+const StereoRig& Simulator::rig() const {
+  return impl_->rig;
+}
+const SimulatorOptions& Simulator::options() const {
+  return impl_->options;
+}
+Renderer& Simulator::renderer() {
+  return impl_->renderer;
+}
+const Eigen::Vector3d& Simulator::target() const {
+  return impl_->target;
+}
+int Simulator::targetFeature() const {
+  return impl_->targetFeature;
+}
+vpHomogeneousMatrix Simulator::wMcLeft() const {
+  return impl_->wMh() * impl_->rig.hMcLeft();
+}
+vpHomogeneousMatrix Simulator::wMcRight() const {
+  return impl_->wMh() * impl_->rig.hMcRight();
+}
 
 const RenderTarget& Simulator::lastRender(int camera) const {
-  if (camera != 0 && camera != 1) throw InvalidArgument("camera " + std::to_string(camera) + " must be 0 or 1");
+  if (camera != 0 && camera != 1)
+    throw InvalidArgument("camera " + std::to_string(camera) + " must be 0 or 1");
   return impl_->views[camera];
 }
 

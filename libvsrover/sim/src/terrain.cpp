@@ -7,6 +7,7 @@
 #include <string>
 
 #include "random.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr::sim {
@@ -42,20 +43,25 @@ void TerrainComponent::validate() const {
             "rolling amplitude " + num(amplitude) + " m must be in [0, 20]");
     require(wavelength > 0.0, "rolling wavelength " + num(wavelength) + " m must be > 0");
   } else {
-    require(std::abs(angleDeg) <= 45.0, "ramp angle_deg " + num(angleDeg) + " must be in [-45, 45]");
+    require(std::abs(angleDeg) <= 45.0,
+            "ramp angle_deg " + num(angleDeg) + " must be in [-45, 45]");
     require(length > 0.0, "ramp length " + num(length) + " m must be > 0");
     require(blend >= 0.0 && blend <= length,
             "ramp blend " + num(blend) + " m must be in [0, length=" + num(length) + "]");
-    require(std::isfinite(start) && std::isfinite(directionDeg), "ramp start/direction must be finite");
+    require(std::isfinite(start) && std::isfinite(directionDeg),
+            "ramp start/direction must be finite");
   }
 }
 
 void RandomRocks::validate() const {
-  require(density >= 0.0 && density <= 5.0, "rock density " + num(density) + " /m^2 must be in [0, 5]");
-  require(minHeight > 0.0 && minHeight <= maxHeight,
-          "rock heights [" + num(minHeight) + ", " + num(maxHeight) + "] must satisfy 0 < min <= max");
-  require(minRadius > 0.0 && minRadius <= maxRadius,
-          "rock radii [" + num(minRadius) + ", " + num(maxRadius) + "] must satisfy 0 < min <= max");
+  require(density >= 0.0 && density <= 5.0,
+          "rock density " + num(density) + " /m^2 must be in [0, 5]");
+  require(
+      minHeight > 0.0 && minHeight <= maxHeight,
+      "rock heights [" + num(minHeight) + ", " + num(maxHeight) + "] must satisfy 0 < min <= max");
+  require(
+      minRadius > 0.0 && minRadius <= maxRadius,
+      "rock radii [" + num(minRadius) + ", " + num(maxRadius) + "] must satisfy 0 < min <= max");
   for (const ClearDisc& d : keepClear) {
     require(d.radius >= 0.0, "keep_clear radius " + num(d.radius) + " must be >= 0");
   }
@@ -64,15 +70,16 @@ void RandomRocks::validate() const {
 void TerrainOptions::validate() const {
   require(sizeX > 0.0 && sizeY > 0.0,
           "terrain size [" + num(sizeX) + ", " + num(sizeY) + "] m must be positive");
-  require(spacing >= 0.05 && spacing <= 2.0, "terrain spacing " + num(spacing) + " m must be in [0.05, 2]");
+  require(spacing >= 0.05 && spacing <= 2.0,
+          "terrain spacing " + num(spacing) + " m must be in [0.05, 2]");
   const double vertices = (sizeX / spacing + 1) * (sizeY / spacing + 1);
   require(vertices <= 4.0e6, "terrain grid of " + num(sizeX) + " x " + num(sizeY) + " m at " +
                                  num(spacing) + " m spacing has " + num(vertices) +
                                  " vertices (at most 4 million)");
   for (const TerrainComponent& c : components) c.validate();
   for (const Rock& r : rocks) {
-    require(r.height > 0.0 && r.radius > 0.0, "rock at (" + num(r.x) + ", " + num(r.y) +
-                                                  ") must have height and radius > 0");
+    require(r.height > 0.0 && r.radius > 0.0,
+            "rock at (" + num(r.x) + ", " + num(r.y) + ") must have height and radius > 0");
   }
   randomRocks.validate();
 }
@@ -105,8 +112,8 @@ Terrain::Terrain(const TerrainOptions& options, std::uint64_t seed) : options_(o
   for (int j = 0; j < ny_; ++j) {
     for (int i = 0; i < nx_; ++i) {
       const double z = analyticHeight(gridX(i), gridY(j));
-      heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i)] =
-          static_cast<float>(z);
+      heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+               static_cast<std::size_t>(i)] = static_cast<float>(z);
       minZ_ = std::min(minZ_, z);
       maxZ_ = std::max(maxZ_, z);
     }
@@ -143,13 +150,18 @@ Terrain::Terrain(const TerrainOptions& options, std::uint64_t seed) : options_(o
   rockCells_.assign(static_cast<std::size_t>(rcx_) * static_cast<std::size_t>(rcy_), {});
   for (std::size_t k = 0; k < rocks_.size(); ++k) {
     const Rock& r = rocks_[k];
-    const int i0 = std::max(0, static_cast<int>(std::floor((r.x - r.radius - options_.originX) / rockCell_)));
-    const int i1 = std::min(rcx_ - 1, static_cast<int>(std::floor((r.x + r.radius - options_.originX) / rockCell_)));
-    const int j0 = std::max(0, static_cast<int>(std::floor((r.y - r.radius - options_.originY) / rockCell_)));
-    const int j1 = std::min(rcy_ - 1, static_cast<int>(std::floor((r.y + r.radius - options_.originY) / rockCell_)));
+    const int i0 =
+        std::max(0, static_cast<int>(std::floor((r.x - r.radius - options_.originX) / rockCell_)));
+    const int i1 = std::min(
+        rcx_ - 1, static_cast<int>(std::floor((r.x + r.radius - options_.originX) / rockCell_)));
+    const int j0 =
+        std::max(0, static_cast<int>(std::floor((r.y - r.radius - options_.originY) / rockCell_)));
+    const int j1 = std::min(
+        rcy_ - 1, static_cast<int>(std::floor((r.y + r.radius - options_.originY) / rockCell_)));
     for (int j = j0; j <= j1; ++j) {
       for (int i = i0; i <= i1; ++i) {
-        rockCells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(rcx_) + static_cast<std::size_t>(i)]
+        rockCells_[static_cast<std::size_t>(j) * static_cast<std::size_t>(rcx_) +
+                   static_cast<std::size_t>(i)]
             .push_back(static_cast<std::uint32_t>(k));
       }
     }
@@ -172,11 +184,13 @@ double Terrain::analyticHeight(double x, double y) const {
 float Terrain::gridHeight(int i, int j) const {
   i = std::clamp(i, 0, nx_ - 1);
   j = std::clamp(j, 0, ny_ - 1);
-  return heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) + static_cast<std::size_t>(i)];
+  return heights_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx_) +
+                  static_cast<std::size_t>(i)];
 }
 
 bool Terrain::contains(double x, double y) const {
-  return x >= options_.originX && y >= options_.originY && x <= gridX(nx_ - 1) && y <= gridY(ny_ - 1);
+  return x >= options_.originX && y >= options_.originY && x <= gridX(nx_ - 1) &&
+         y <= gridY(ny_ - 1);
 }
 
 double Terrain::baseHeight(double x, double y) const {

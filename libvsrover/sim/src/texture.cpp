@@ -5,16 +5,20 @@
 #include <bit>
 #include <cmath>
 #include <numbers>
+
 #include <visp3/core/vpImage.h>
 #include <visp3/io/vpImageIo.h>
 
 #include "random.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr::sim {
 namespace {
 
-bool isPow2(int v) { return v > 0 && std::has_single_bit(static_cast<unsigned>(v)); }
+bool isPow2(int v) {
+  return v > 0 && std::has_single_bit(static_cast<unsigned>(v));
+}
 
 std::uint8_t clampByte(double v) {
   return static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
@@ -22,14 +26,16 @@ std::uint8_t clampByte(double v) {
 
 // Tileable value noise lattice value in [-1, 1].
 double lattice(std::uint64_t seed, int octave, int i, int j) {
-  const std::uint64_t h = detail::hashSeed(
-      seed, (static_cast<std::uint64_t>(octave) << 48) ^
-                (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 24) ^
-                static_cast<std::uint64_t>(static_cast<std::uint32_t>(j)));
+  const std::uint64_t h =
+      detail::hashSeed(seed, (static_cast<std::uint64_t>(octave) << 48) ^
+                                 (static_cast<std::uint64_t>(static_cast<std::uint32_t>(i)) << 24) ^
+                                 static_cast<std::uint64_t>(static_cast<std::uint32_t>(j)));
   return static_cast<double>(h >> 11) * 0x1.0p-52 - 1.0;
 }
 
-double quintic(double t) { return t * t * t * (t * (t * 6.0 - 15.0) + 10.0); }
+double quintic(double t) {
+  return t * t * t * (t * (t * 6.0 - 15.0) + 10.0);
+}
 
 // Fractal value noise, tiling with period `size`; the coarsest octave has `scale` texels.
 std::vector<double> fbm(int size, double scale, int octaves, std::uint64_t seed) {
@@ -77,8 +83,8 @@ std::vector<double> cells(int size, double scale, int octaves, std::uint64_t see
     px[k] = rng.uniform();
     py[k] = rng.uniform();
   }
-  std::vector<double> detail = fbm(size, std::max(2.0, scale / 4.0), std::max(1, octaves - 2),
-                                   detail::hashSeed(seed, 78));
+  std::vector<double> detail =
+      fbm(size, std::max(2.0, scale / 4.0), std::max(1, octaves - 2), detail::hashSeed(seed, 78));
   std::vector<double> out(static_cast<std::size_t>(size) * static_cast<std::size_t>(size));
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
@@ -109,8 +115,8 @@ std::vector<double> cells(int size, double scale, int octaves, std::uint64_t see
         }
       }
       const double crack = std::min(1.0, (d2 - d1) * 4.0);
-      const std::size_t idx =
-          static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x);
+      const std::size_t idx = static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
+                              static_cast<std::size_t>(x);
       out[idx] = 1.2 * crack + 0.5 * shadeOf1 + 0.5 * detail[idx] - 0.6 * d1;
     }
   }
@@ -127,8 +133,8 @@ std::vector<double> stripes(int size, double scale, int octaves, std::uint64_t s
   const double boltR = boltStep * 0.12;
   for (int y = 0; y < size; ++y) {
     for (int x = 0; x < size; ++x) {
-      const std::size_t idx =
-          static_cast<std::size_t>(y) * static_cast<std::size_t>(size) + static_cast<std::size_t>(x);
+      const std::size_t idx = static_cast<std::size_t>(y) * static_cast<std::size_t>(size) +
+                              static_cast<std::size_t>(x);
       const double ribs = std::sin(2.0 * std::numbers::pi * y / rib);
       double v = 0.6 * (ribs > 0.6 ? 1.0 : ribs < -0.6 ? -1.0 : ribs) + 0.5 * dirt[idx];
       const double bx = std::fmod(x + 0.5, boltStep) - boltStep / 2;
@@ -166,10 +172,11 @@ void TextureSpec::validate() const {
     throw InvalidArgument("texture size " + std::to_string(size) +
                           " must be a power of two in [8, 2048]");
   }
-  if (mean > 255.0) throw InvalidArgument("texture mean " + std::to_string(mean) + " must be <= 255");
+  if (mean > 255.0)
+    throw InvalidArgument("texture mean " + std::to_string(mean) + " must be <= 255");
   if (highpass < 0 || highpass > size / 2) {
-    throw InvalidArgument("texture highpass " + std::to_string(highpass) + " texels must be in [0, size/2=" +
-                          std::to_string(size / 2) + "]");
+    throw InvalidArgument("texture highpass " + std::to_string(highpass) +
+                          " texels must be in [0, size/2=" + std::to_string(size / 2) + "]");
   }
   if (!(contrast >= 0.0) || !std::isfinite(contrast)) {
     throw InvalidArgument("texture contrast " + std::to_string(contrast) + " must be >= 0");
@@ -181,8 +188,8 @@ void TextureSpec::validate() const {
                             "' is not one of fbm, cells, flat, stripes");
     }
     if (!(scale >= 2.0) || scale > size) {
-      throw InvalidArgument("texture scale " + std::to_string(scale) + " must be in [2, size=" +
-                            std::to_string(size) + "]");
+      throw InvalidArgument("texture scale " + std::to_string(scale) +
+                            " must be in [2, size=" + std::to_string(size) + "]");
     }
     if (octaves < 1 || octaves > 10) {
       throw InvalidArgument("texture octaves " + std::to_string(octaves) + " must be in [1, 10]");
@@ -223,9 +230,11 @@ GrayImage resampleImage(const GrayImage& src, int width, int height) {
         const double y0 = y * sy;
         const double y1 = y0 + sy;
         double w = 0.0;
-        for (int j = static_cast<int>(y0); j < std::min(src.height(), static_cast<int>(std::ceil(y1))); ++j) {
+        for (int j = static_cast<int>(y0);
+             j < std::min(src.height(), static_cast<int>(std::ceil(y1))); ++j) {
           const double wy = std::min(y1, j + 1.0) - std::max(y0, static_cast<double>(j));
-          for (int i = static_cast<int>(x0); i < std::min(src.width(), static_cast<int>(std::ceil(x1))); ++i) {
+          for (int i = static_cast<int>(x0);
+               i < std::min(src.width(), static_cast<int>(std::ceil(x1))); ++i) {
             const double wx = std::min(x1, i + 1.0) - std::max(x0, static_cast<double>(i));
             v += wx * wy * src(i, j);
             w += wx * wy;
@@ -258,7 +267,8 @@ GrayImage highpassImage(const GrayImage& img, int radius) {
   std::vector<double> tmp(static_cast<std::size_t>(W) * static_cast<std::size_t>(H));
   std::vector<double> blur(tmp.size());
   const auto at = [&](std::vector<double>& v, int x, int y) -> double& {
-    return v[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x)];
+    return v[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) +
+             static_cast<std::size_t>(x)];
   };
   const auto wrap = [](int i, int m) { return ((i % m) + m) % m; };
   for (int y = 0; y < H; ++y) {  // horizontal running sums, wrapping
@@ -304,7 +314,8 @@ GrayImage makeSeamless(const GrayImage& img) {
   const int W = img.width();
   const int H = img.height();
   double sum = 0.0;
-  for (std::size_t i = 0; i < static_cast<std::size_t>(img.size().area()); ++i) sum += img.data()[i];
+  for (std::size_t i = 0; i < static_cast<std::size_t>(img.size().area()); ++i)
+    sum += img.data()[i];
   const double m = sum / static_cast<double>(img.size().area());
   GrayImage out(W, H);
   for (int y = 0; y < H; ++y) {
@@ -397,10 +408,10 @@ MipTexture::MipTexture(const GrayImage& image) {
       const int y1 = (y + 1) & (h - 1);
       for (int x = 0; x < w; ++x) {
         const int x1 = (x + 1) & (w - 1);
-        words[static_cast<std::size_t>(y * w + x)] =
-            static_cast<std::uint32_t>(l(x, y)) | (static_cast<std::uint32_t>(l(x1, y)) << 8) |
-            (static_cast<std::uint32_t>(l(x, y1)) << 16) |
-            (static_cast<std::uint32_t>(l(x1, y1)) << 24);
+        words[static_cast<std::size_t>(y * w + x)] = static_cast<std::uint32_t>(l(x, y)) |
+                                                     (static_cast<std::uint32_t>(l(x1, y)) << 8) |
+                                                     (static_cast<std::uint32_t>(l(x, y1)) << 16) |
+                                                     (static_cast<std::uint32_t>(l(x1, y1)) << 24);
       }
     }
     packed_.insert(packed_.end(), words.begin(), words.end());

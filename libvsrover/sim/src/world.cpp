@@ -9,6 +9,7 @@
 
 #include "noise.h"
 #include "random.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr::sim {
@@ -29,8 +30,8 @@ Mesh rockMesh(const Rock& r, const Terrain& terrain, int rings, int segments, do
   Mesh m;
   m.texture = texture;
   const auto add = [&](double x, double y, double z) {
-    m.vertices.push_back(MeshVertex{static_cast<float>(x), static_cast<float>(y), static_cast<float>(z),
-                                    static_cast<float>(x * texelsPerMetre),
+    m.vertices.push_back(MeshVertex{static_cast<float>(x), static_cast<float>(y),
+                                    static_cast<float>(z), static_cast<float>(x * texelsPerMetre),
                                     static_cast<float>(y * texelsPerMetre), 1.0F});
   };
   add(r.x, r.y, terrain.baseHeight(r.x, r.y) + r.height);
@@ -72,7 +73,8 @@ void SceneLight::validate() const {
     throw InvalidArgument("ambient " + num(ambient) + " must be in [0, 1]");
   }
   for (double v : {skyHorizon, skyZenith}) {
-    if (!(v >= 0.0 && v <= 255.0)) throw InvalidArgument("sky grey level " + num(v) + " must be in [0, 255]");
+    if (!(v >= 0.0 && v <= 255.0))
+      throw InvalidArgument("sky grey level " + num(v) + " must be in [0, 255]");
   }
   if (!std::isfinite(sunAzimuthDeg)) throw InvalidArgument("sun azimuth_deg must be finite");
 }
@@ -85,7 +87,8 @@ Eigen::Vector3d SceneLight::sunDirection() const {
 
 void Material::validate() const {
   if (!(texelSize > 0.0)) throw InvalidArgument("texel_m " + num(texelSize) + " must be > 0");
-  if (!(albedo >= 0.0 && albedo <= 3.0)) throw InvalidArgument("albedo " + num(albedo) + " must be in [0, 3]");
+  if (!(albedo >= 0.0 && albedo <= 3.0))
+    throw InvalidArgument("albedo " + num(albedo) + " must be in [0, 3]");
   texture.validate();
 }
 
@@ -122,7 +125,8 @@ void WorldSpec::validate() const {
   std::set<std::string> names;
   for (const FeatureSpec& f : features) {
     f.validate();
-    if (!names.insert(f.name).second) throw InvalidArgument("feature name '" + f.name + "' is used twice");
+    if (!names.insert(f.name).second)
+      throw InvalidArgument("feature name '" + f.name + "' is used twice");
   }
   light.validate();
 }
@@ -145,9 +149,11 @@ World::World(const WorldSpec& spec, const DataPath& path, std::uint64_t seed)
       const double y = terrain_.gridY(j);
       const Eigen::Vector3d n = terrain_.baseNormal(x, y);
       const double lambert = std::max(0.0, n.dot(sun));
-      const double var = 1.0 + spec_.albedoVariation *
-                                   detail::fractalNoise3(albedoSeed, x, y, 0.0, spec_.albedoWavelength);
-      groundShade_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) + static_cast<std::size_t>(i)] =
+      const double var =
+          1.0 + spec_.albedoVariation *
+                    detail::fractalNoise3(albedoSeed, x, y, 0.0, spec_.albedoWavelength);
+      groundShade_[static_cast<std::size_t>(j) * static_cast<std::size_t>(nx) +
+                   static_cast<std::size_t>(i)] =
           static_cast<float>(spec_.ground.albedo * var * (ambient + (1.0 - ambient) * lambert));
     }
   }

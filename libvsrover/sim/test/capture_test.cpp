@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The simulated calibration capture: files, manifest, and geometry (disparity = f B / Z).
-#include <gtest/gtest.h>
-#include <yaml-cpp/yaml.h>
+#include "vsrover/sim/capture.h"
 
 #include <cmath>
 #include <filesystem>
 
+#include <yaml-cpp/yaml.h>
+
+#include <gtest/gtest.h>
+
 #include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
-#include "vsrover/sim/capture.h"
 #include "vsrover/sim/texture.h"
 
 namespace vsr::sim {
@@ -39,7 +41,8 @@ TEST(Capture, WritesPairsAndAManifestWithTrueDistancesAndPixels) {
     EXPECT_EQ(t["name"].as<std::string>(), out[i].name);
     const double d = t["distance_m"].as<double>();
     if (i < 4) {
-      EXPECT_NEAR(d, expected[i], 0.02);  // boards placed for the centred head; offsets move the camera
+      EXPECT_NEAR(d, expected[i],
+                  0.02);  // boards placed for the centred head; offsets move the camera
     } else {
       EXPECT_EQ(out[i].name, "far1");
       EXPECT_GE(d, 50.0);

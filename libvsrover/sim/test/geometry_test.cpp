@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Geometry of the simulator against hand-computed cases: projection (against ViSP), stereo
 // disparity = f B / Z, mast offset and pan/tilt, chassis on rocks (roll jolt, bisecting mast).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
+
 #include <visp3/core/vpMeterPixelConversion.h>
 
+#include <gtest/gtest.h>
+
 #include "test_util.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/sim/camera.h"
 #include "vsrover/sim/rover.h"
@@ -49,7 +51,8 @@ TEST(Camera, IntrinsicsFromFieldOfView) {
 // The rover at the origin of flat ground, head level and straight ahead.
 class FlatRover : public ::testing::Test {
  protected:
-  FlatRover() : sim_(world(), testing::idealOptions(), TargetSpec{"board", 0.0, 0.5}, DataPath(), 1) {}
+  FlatRover()
+      : sim_(world(), testing::idealOptions(), TargetSpec{"board", 0.0, 0.5}, DataPath(), 1) {}
   static WorldSpec world() {
     WorldSpec w = testing::flatWorld();
     w.features.push_back(testing::board("board", 8.0, 0.0, 1.5, 1.0, 1.0, 200.0));
@@ -66,8 +69,10 @@ TEST_F(FlatRover, MastOffsetPutsTheCamerasWhereTheDesignSays) {
   // Pan axis 1.3 m above the centre axle, 0.3 m left; cameras ahead of the tilt axis, +-B/2.
   const Eigen::Vector3d left = origin(t.wMcLeft);
   const Eigen::Vector3d right = origin(t.wMcRight);
-  EXPECT_TRUE(left.isApprox(Eigen::Vector3d(c.forwardOffset, 0.3 + c.baseline / 2, d.wheelRadius + 1.3), 1e-12));
-  EXPECT_TRUE(right.isApprox(Eigen::Vector3d(c.forwardOffset, 0.3 - c.baseline / 2, d.wheelRadius + 1.3), 1e-12));
+  EXPECT_TRUE(left.isApprox(
+      Eigen::Vector3d(c.forwardOffset, 0.3 + c.baseline / 2, d.wheelRadius + 1.3), 1e-12));
+  EXPECT_TRUE(right.isApprox(
+      Eigen::Vector3d(c.forwardOffset, 0.3 - c.baseline / 2, d.wheelRadius + 1.3), 1e-12));
 }
 
 TEST_F(FlatRover, PointAheadProjectsWithDisparityFocalTimesBaselineOverDepth) {
@@ -82,10 +87,10 @@ TEST_F(FlatRover, PointAheadProjectsWithDisparityFocalTimesBaselineOverDepth) {
     EXPECT_NEAR(pl.z(), Z, 1e-12);
     const Point2d ul = *cam.project(pl);
     const Point2d ur = *cam.project(pr);
-    EXPECT_NEAR(ul.x, cam.u0, 1e-9);                  // straight ahead
+    EXPECT_NEAR(ul.x, cam.u0, 1e-9);                     // straight ahead
     EXPECT_NEAR(ul.y, cam.v0 + cam.py * 0.2 / Z, 1e-9);  // below: larger row
-    EXPECT_NEAR(ur.y, ul.y, 1e-9);                    // rectified pair: same row
-    EXPECT_NEAR(ul.x - ur.x, cam.px * B / Z, 1e-9);   // disparity = f B / Z
+    EXPECT_NEAR(ur.y, ul.y, 1e-9);                       // rectified pair: same row
+    EXPECT_NEAR(ul.x - ur.x, cam.px * B / Z, 1e-9);      // disparity = f B / Z
     // ViSP agrees.
     double u = 0.0;
     double v = 0.0;
@@ -192,7 +197,8 @@ TEST(Chassis, MastBisectsTheFrontAndRearSegmentPitch) {
   const Eigen::Vector3d top = apply(wMb, Eigen::Vector3d(0, 0, 1.3));
   EXPECT_NEAR(top.x(), -1.3 * std::sin(c.pitch), 1e-9);  // nose up: the mast leans back
   // Turned by 90 degrees the same rocks lie under the left wheels: roll instead of pitch.
-  const ChassisState turned = settleChassis(terrain, d, d.axleSpacing - d.track / 2, d.track / 2, -90.0 * kDeg);
+  const ChassisState turned =
+      settleChassis(terrain, d, d.axleSpacing - d.track / 2, d.track / 2, -90.0 * kDeg);
   EXPECT_GT(std::abs(turned.roll), 0.01);
 }
 

@@ -2,14 +2,16 @@
 // The renderer: coverage against ViSP's projection, z-buffer, identical pixels from every span
 // kernel, no cracks between terrain levels of detail, and texture filtering (aliasing measured
 // against a 4x supersampled rendering).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <vector>
 
-#include "test_util.h"
-#include "vsrover/sim/renderer.h"
 #include <visp3/core/vpMeterPixelConversion.h>
+
+#include <gtest/gtest.h>
+
+#include "test_util.h"
+
+#include "vsrover/sim/renderer.h"
 
 namespace vsr::sim {
 namespace {
@@ -158,7 +160,8 @@ TEST(Render, EveryKernelGivesTheSamePixels) {
   if (rasterKernelAvailable(RasterKernel::kAvx2)) kernels.push_back(RasterKernel::kAvx2);
   if (rasterKernelAvailable(RasterKernel::kAvx512)) kernels.push_back(RasterKernel::kAvx512);
   for (const RenderOptions::Filter filter :
-       {RenderOptions::Filter::kTrilinear, RenderOptions::Filter::kBilinear, RenderOptions::Filter::kNearest}) {
+       {RenderOptions::Filter::kTrilinear, RenderOptions::Filter::kBilinear,
+        RenderOptions::Filter::kNearest}) {
     std::vector<RenderTarget> out(kernels.size());
     for (std::size_t k = 0; k < kernels.size(); ++k) {
       RenderOptions o;
@@ -200,14 +203,16 @@ TEST(Render, TerrainLevelsOfDetailLeaveNoCracks) {
   RenderTarget target;
   int columnsChecked = 0;
   for (const double yaw : {0.0, 33.0, 71.0, 140.0}) {
-    renderer.render(tiltedCamera(world.terrain().baseHeight(0, 0) + 2.0, 6.0, yaw).inverse(), kCam, target);
+    renderer.render(tiltedCamera(world.terrain().baseHeight(0, 0) + 2.0, 6.0, yaw).inverse(), kCam,
+                    target);
     for (int c = 0; c < kCam.width; ++c) {
       int r = 0;
       while (r < kCam.height && target.inverseDepth(c, r) == 0.0F) ++r;
       if (r >= kCam.height) continue;
       ++columnsChecked;
       for (; r < kCam.height; ++r) {
-        ASSERT_GT(target.inverseDepth(c, r), 0.0F) << "hole at (" << c << ", " << r << ") yaw " << yaw;
+        ASSERT_GT(target.inverseDepth(c, r), 0.0F)
+            << "hole at (" << c << ", " << r << ") yaw " << yaw;
       }
     }
   }
@@ -279,8 +284,10 @@ TEST(Render, MipMappingKeepsAliasingFarBelowPointSampling) {
   RecordProperty("rms_trilinear", std::to_string(eTri));
   RecordProperty("rms_bilinear", std::to_string(eBil));
   RecordProperty("rms_nearest", std::to_string(ePt));
-  std::printf("low-pass RMS error vs 4x supersampled: trilinear %.2f, bilinear %.2f, point %.2f grey levels\n",
-              eTri, eBil, ePt);
+  std::printf(
+      "low-pass RMS error vs 4x supersampled: trilinear %.2f, bilinear %.2f, point %.2f grey "
+      "levels\n",
+      eTri, eBil, ePt);
   // Measured on the default settings: trilinear 3.1, bilinear 3.3, point sampling 8.5 (isotropic
   // filtering, max_anisotropy 1, blurs the oblique ground: 6.0; max_anisotropy 4 aliases: 4.9).
   EXPECT_LT(eTri, 0.5 * ePt);

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Skid-steer kinematics and limits, pan-tilt rate limit, resolution and latency.
-#include <gtest/gtest.h>
+#include "vsrover/sim/rover.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "test_util.h"
+
 #include "vsrover/core/error.h"
-#include "vsrover/sim/rover.h"
 
 namespace vsr::sim {
 namespace {
@@ -144,7 +146,8 @@ TEST(PanTilt, AnglesMoveInStepsOfTheResolution) {
   EXPECT_LE(std::abs(head.pan() - 10.01 * kDeg), step / 2 + 1e-12);
   // A command smaller than half a step does not move the head.
   const double before = head.pan();
-  head.command(0.0, PanTiltCommand{PanTiltCommand::Mode::kPosition, before + 0.4 * step, head.tilt()});
+  head.command(0.0,
+               PanTiltCommand{PanTiltCommand::Mode::kPosition, before + 0.4 * step, head.tilt()});
   head.step(0.0, 1.0);
   EXPECT_EQ(head.pan(), before);
 }

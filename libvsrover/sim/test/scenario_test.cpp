@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Scenario files: errors name file, line and field; every shipped scenario loads and renders.
-#include <gtest/gtest.h>
+#include "vsrover/sim/scenario.h"
 
 #include <filesystem>
 #include <functional>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/sim/scenario.h"
 #include "vsrover/sim/simulator.h"
 
 namespace vsr::sim {
@@ -88,7 +89,8 @@ TEST(Scenario, ErrorsNameFileLineAndField) {
   EXPECT_NE(range.find("baseline -0.25"), std::string::npos) << range;
 
   text = kMinimal;
-  text.replace(text.find("{procedural: cells, size: 64, scale: 16}"), 40, "{file: no_such_texture.png}");
+  text.replace(text.find("{procedural: cells, size: 64, scale: 16}"), 40,
+               "{file: no_such_texture.png}");
   const std::string file = errorOf([&] { (void)parseScenario(text, "f.yaml"); });
   EXPECT_NE(file.find("f.yaml:8"), std::string::npos) << file;
   EXPECT_NE(file.find("features[0].texture.file"), std::string::npos) << file;

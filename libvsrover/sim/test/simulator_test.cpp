@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The simulator as a whole: determinism, truth visibility, lighting, misalignment, textures.
-#include <gtest/gtest.h>
+#include "vsrover/sim/simulator.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "test_util.h"
+
 #include "vsrover/core/error.h"
-#include "vsrover/sim/simulator.h"
 #include "vsrover/sim/texture.h"
 
 namespace vsr::sim {
@@ -47,7 +49,8 @@ std::vector<StereoFrame> run(Simulator& sim) {
   for (int k = 0; k < 6; ++k) {
     frames.push_back(sim.renderStereo());
     sim.setDriveCommand(0.08, 0.05);
-    sim.setHeadAngles(sim.headAnglesFor(sim.target()).first, sim.headAnglesFor(sim.target()).second);
+    sim.setHeadAngles(sim.headAnglesFor(sim.target()).first,
+                      sim.headAnglesFor(sim.target()).second);
     sim.step(0.5);
   }
   return frames;
@@ -64,13 +67,16 @@ TEST(Simulator, SameSeedSameImagesOtherSeedOtherNoise) {
   ASSERT_EQ(fa.size(), fb.size());
   for (std::size_t k = 0; k < fa.size(); ++k) {
     EXPECT_EQ(fa[k].index, k);
-    EXPECT_TRUE(std::equal(fa[k].left.data(), fa[k].left.data() + fa[k].left.size().area(), fb[k].left.data()));
-    EXPECT_TRUE(std::equal(fa[k].right.data(), fa[k].right.data() + fa[k].right.size().area(), fb[k].right.data()));
+    EXPECT_TRUE(std::equal(fa[k].left.data(), fa[k].left.data() + fa[k].left.size().area(),
+                           fb[k].left.data()));
+    EXPECT_TRUE(std::equal(fa[k].right.data(), fa[k].right.data() + fa[k].right.size().area(),
+                           fb[k].right.data()));
     EXPECT_EQ(fa[k].truth.chassis.x, fb[k].truth.chassis.x);
     EXPECT_EQ(fa[k].truth.left.pixel, fb[k].truth.left.pixel);
     // Another seed: other rocks and other noise, so other pixels.
     long differ = 0;
-    for (long i = 0; i < fa[k].left.size().area(); ++i) differ += fa[k].left.data()[i] != fc[k].left.data()[i] ? 1 : 0;
+    for (long i = 0; i < fa[k].left.size().area(); ++i)
+      differ += fa[k].left.data()[i] != fc[k].left.data()[i] ? 1 : 0;
     EXPECT_GT(differ, fa[k].left.size().area() / 4);
   }
   // The rover moved and the noise is fresh from frame to frame.
@@ -102,7 +108,8 @@ TEST(Simulator, SensorNoiseHasTheConfiguredSigma) {
   }
   const double mean = s / static_cast<double>(n);
   EXPECT_NEAR(mean, 0.0, 0.05);
-  EXPECT_NEAR(std::sqrt(s2 / static_cast<double>(n) - mean * mean), 3.0, 0.1);  // rounding adds 1/12
+  EXPECT_NEAR(std::sqrt(s2 / static_cast<double>(n) - mean * mean), 3.0,
+              0.1);  // rounding adds 1/12
 }
 
 TEST(Simulator, TruthSaysWhenTheTargetIsHidden) {
@@ -119,7 +126,8 @@ TEST(Simulator, TruthSaysWhenTheTargetIsHidden) {
   Eigen::Vector3d dir = wall - t;
   dir.z() = 0.0;
   dir.normalize();
-  sim.placeRover(wall.x() + 2.5 * dir.x(), wall.y() + 2.5 * dir.y(), std::atan2(-dir.y(), -dir.x()));
+  sim.placeRover(wall.x() + 2.5 * dir.x(), wall.y() + 2.5 * dir.y(),
+                 std::atan2(-dir.y(), -dir.x()));
   sim.pointHeadAt(t);
   f = sim.renderStereo();
   EXPECT_TRUE(f.truth.left.inImage);
@@ -158,7 +166,8 @@ TEST(Simulator, RightCameraMisalignmentShowsInTheTruth) {
   EXPECT_NEAR(t.right.pixel.y - t.left.pixel.y, cam.py * std::tan(0.1 * kDeg), 0.3);
   SimulatorOptions bad = options();
   bad.cameras.rightRollDeg = 20.0;
-  EXPECT_THROW(Simulator(scene(), bad, TargetSpec{"target", 0.0, 0.4}, DataPath(), 1), InvalidArgument);
+  EXPECT_THROW(Simulator(scene(), bad, TargetSpec{"target", 0.0, 0.4}, DataPath(), 1),
+               InvalidArgument);
 }
 
 TEST(Simulator, UnknownTargetFeatureIsRefusedByName) {

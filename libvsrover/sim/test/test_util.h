@@ -2,9 +2,10 @@
 // Small worlds for the sim tests (procedural textures only, so no data files are needed).
 #pragma once
 
-#include <Eigen/Geometry>
 #include <cmath>
 #include <numbers>
+
+#include <Eigen/Geometry>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vsrover/core/data_path.h"
@@ -32,8 +33,8 @@ inline WorldSpec flatWorld(double size = 40.0) {
 
 /// A patch facing -x (toward a camera at the origin) with a uniform ("flat") texture of grey
 /// \p mean, centred at (x, y) with its centre at height zc.
-inline FeatureSpec board(const std::string& name, double x, double y, double zc, double width, double height,
-                         double mean) {
+inline FeatureSpec board(const std::string& name, double x, double y, double zc, double width,
+                         double height, double mean) {
   FeatureSpec f;
   f.name = name;
   f.shape = FeatureSpec::Shape::kPatch;
@@ -65,11 +66,14 @@ inline vpHomogeneousMatrix lookAlongX(const Eigen::Vector3d& centre) {
 
 inline Eigen::Vector3d apply(const vpHomogeneousMatrix& m, const Eigen::Vector3d& p) {
   Eigen::Vector3d q;
-  for (unsigned r = 0; r < 3; ++r) q[r] = m[r][0] * p.x() + m[r][1] * p.y() + m[r][2] * p.z() + m[r][3];
+  for (unsigned r = 0; r < 3; ++r)
+    q[r] = m[r][0] * p.x() + m[r][1] * p.y() + m[r][2] * p.z() + m[r][3];
   return q;
 }
 
-inline Eigen::Vector3d origin(const vpHomogeneousMatrix& m) { return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]); }
+inline Eigen::Vector3d origin(const vpHomogeneousMatrix& m) {
+  return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]);
+}
 
 /// Simulator options with noise-free, latency-free, continuous (unstepped) hardware.
 inline SimulatorOptions idealOptions() {

@@ -7,8 +7,9 @@
 /// (vpMeterPixelConversion without distortion); pixel centres are at integer coordinates.
 #pragma once
 
-#include <Eigen/Core>
 #include <optional>
+
+#include <Eigen/Core>
 #include <visp3/core/vpCameraParameters.h>
 
 #include "vsrover/core/geometry.h"

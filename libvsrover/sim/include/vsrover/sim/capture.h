@@ -31,17 +31,19 @@ namespace vsr::sim {
 
 /// What to capture.
 struct CaptureOptions {
-  int targets = 12;            ///< Near targets (2 .. 100). Default 12 (the paper's).
-  double nearest = 2.0;        ///< Distance of the nearest target (m, >= 0.5). Default 2.
-  double farthest = 12.0;      ///< Distance of the farthest near target (m, > nearest, < 50). Default 12.
-  int distantTargets = 1;      ///< Targets at >= 50 m (0 .. 10). Default 1.
-  double distantDistance = 150.0;  ///< Distance of the (first) distant target (m, >= 50). Default 150.
+  int targets = 12;      ///< Near targets (2 .. 100). Default 12 (the paper's).
+  double nearest = 2.0;  ///< Distance of the nearest target (m, >= 0.5). Default 2.
+  double farthest =
+      12.0;  ///< Distance of the farthest near target (m, > nearest, < 50). Default 12.
+  int distantTargets = 1;  ///< Targets at >= 50 m (0 .. 10). Default 1.
+  double distantDistance =
+      150.0;  ///< Distance of the (first) distant target (m, >= 50). Default 150.
   /// The target point lands up to this many pixels away from the image centre (seeded). Default 60.
   double maxOffsetPixels = 60.0;
-  std::uint64_t seed = 1;      ///< Seed of offsets, textures and sensor noise.
+  std::uint64_t seed = 1;           ///< Seed of offsets, textures and sensor noise.
   std::string imageFormat = "png";  ///< "png" (lossless) or "jpg" (smaller files).
-  int jpegQuality = 90;        ///< JPEG quality (50 .. 100). Default 90.
-  std::string description;     ///< Manifest description (empty: a generated one).
+  int jpegQuality = 90;             ///< JPEG quality (50 .. 100). Default 90.
+  std::string description;          ///< Manifest description (empty: a generated one).
 
   /// \throws vsr::InvalidArgument naming the field and its range.
   void validate() const;
@@ -49,12 +51,12 @@ struct CaptureOptions {
 
 /// One captured target.
 struct CaptureTarget {
-  std::string name;   ///< t01, t02, ... and far1, far2, ...
-  std::string left;   ///< Image file names, relative to the manifest.
+  std::string name;  ///< t01, t02, ... and far1, far2, ...
+  std::string left;  ///< Image file names, relative to the manifest.
   std::string right;
-  Point2d pixel;      ///< True pixel of the target point in the left image.
-  double distance = 0.0;  ///< True distance from the left camera's optical centre (m).
-  double disparity = 0.0; ///< True disparity left x - right x (px), for reference.
+  Point2d pixel;           ///< True pixel of the target point in the left image.
+  double distance = 0.0;   ///< True distance from the left camera's optical centre (m).
+  double disparity = 0.0;  ///< True disparity left x - right x (px), for reference.
 };
 
 /// Renders the capture set into \p dir (created) and writes dir/manifest.yaml. Rover, head,
@@ -63,7 +65,8 @@ struct CaptureTarget {
 /// moon and grass, files found through \p path, and procedural cobbles).
 /// \throws vsr::InvalidArgument for invalid options; vsr::IoError when files cannot be written
 /// or textures found.
-std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir, const CaptureOptions& capture,
+std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
+                                           const CaptureOptions& capture,
                                            const SimulatorOptions& options, const DataPath& path);
 
 }  // namespace vsr::sim

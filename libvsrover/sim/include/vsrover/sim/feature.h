@@ -4,10 +4,11 @@
 /// ledge, a bush, a truck bumper).
 #pragma once
 
-#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include <Eigen/Geometry>
 
 #include "vsrover/sim/mesh.h"
 #include "vsrover/sim/texture.h"
@@ -27,22 +28,23 @@ struct FeatureSpec {
     kBox,    ///< A box, bottom open (a ledge, a bumper, a truck body).
     kDome,   ///< Half an ellipsoid (a boulder, a bush).
   };
-  std::string name;                ///< Unique name (the target refers to it).
+  std::string name;  ///< Unique name (the target refers to it).
   Shape shape = Shape::kPatch;
-  double x = 0.0;                  ///< World x of the origin (m).
-  double y = 0.0;                  ///< World y of the origin (m).
-  double z = 0.0;                  ///< Height of the origin above the ground at (x, y) (m).
-  double yawDeg = 180.0;           ///< Azimuth the front faces, degrees (0 = +x). Default 180.
-  double tiltDeg = 0.0;            ///< Backward lean of the shape about local y, degrees (-90 .. 90; 90 lays a patch flat, facing up).
-  double width = 1.0;              ///< Along local y (m, > 0).
-  double height = 1.0;             ///< Along local z (m, > 0).
-  double depth = 0.5;              ///< Along local x (m, > 0; unused by patches).
-  double relief = 0.0;             ///< Amplitude of smooth bumps on the surface (m, >= 0).
-  double reliefScale = 0.3;        ///< Wavelength of the bumps (m, > 0).
-  TextureSpec texture;             ///< Surface texture.
-  double texelSize = 0.003;        ///< Metres per texel on the surface (> 0).
-  double albedo = 1.0;             ///< Brightness factor (0 .. 3).
-  bool distractor = false;         ///< Informative: a look-alike of the target.
+  double x = 0.0;         ///< World x of the origin (m).
+  double y = 0.0;         ///< World y of the origin (m).
+  double z = 0.0;         ///< Height of the origin above the ground at (x, y) (m).
+  double yawDeg = 180.0;  ///< Azimuth the front faces, degrees (0 = +x). Default 180.
+  double tiltDeg = 0.0;   ///< Backward lean of the shape about local y, degrees (-90 .. 90; 90 lays
+                          ///< a patch flat, facing up).
+  double width = 1.0;     ///< Along local y (m, > 0).
+  double height = 1.0;    ///< Along local z (m, > 0).
+  double depth = 0.5;     ///< Along local x (m, > 0; unused by patches).
+  double relief = 0.0;    ///< Amplitude of smooth bumps on the surface (m, >= 0).
+  double reliefScale = 0.3;  ///< Wavelength of the bumps (m, > 0).
+  TextureSpec texture;       ///< Surface texture.
+  double texelSize = 0.003;  ///< Metres per texel on the surface (> 0).
+  double albedo = 1.0;       ///< Brightness factor (0 .. 3).
+  bool distractor = false;   ///< Informative: a look-alike of the target.
 
   /// \throws vsr::InvalidArgument naming the field (and the feature).
   void validate() const;
@@ -68,7 +70,8 @@ class Feature {
   /// The point of the feature's surface seen from the front at local (y, z): where a ray along
   /// local -x, coming from in front of the feature, first meets the mesh. World coordinates;
   /// std::nullopt when the ray misses.
-  [[nodiscard]] std::optional<Eigen::Vector3d> frontSurfacePoint(double localY, double localZ) const;
+  [[nodiscard]] std::optional<Eigen::Vector3d> frontSurfacePoint(double localY,
+                                                                 double localZ) const;
 
  private:
   FeatureSpec spec_;
@@ -77,6 +80,7 @@ class Feature {
 };
 
 /// First intersection of the ray o + t d (t > 0) with \p mesh (both sides), or std::nullopt.
-std::optional<double> intersectRay(const Mesh& mesh, const Eigen::Vector3d& o, const Eigen::Vector3d& d);
+std::optional<double> intersectRay(const Mesh& mesh, const Eigen::Vector3d& o,
+                                   const Eigen::Vector3d& d);
 
 }  // namespace vsr::sim

@@ -4,9 +4,10 @@
 /// distractors in orange), the rover's path and its footprint at the start and the end.
 #pragma once
 
-#include <Eigen/Core>
 #include <filesystem>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "vsrover/report/rgb_image.h"
 #include "vsrover/sim/rover.h"
@@ -16,8 +17,8 @@ namespace vsr::sim {
 
 /// Map settings.
 struct MapOptions {
-  int maxSide = 900;     ///< Longer side of the picture in pixels (100 .. 4000). Default 900.
-  double margin = 3.0;   ///< Metres around the path and features (>= 0). Default 3.
+  int maxSide = 900;          ///< Longer side of the picture in pixels (100 .. 4000). Default 900.
+  double margin = 3.0;        ///< Metres around the path and features (>= 0). Default 3.
   bool wholeTerrain = false;  ///< Show the whole terrain instead of the region of interest.
 
   /// \throws vsr::InvalidArgument naming the field.
@@ -28,7 +29,8 @@ struct MapOptions {
 /// drawn as footprints (\p drive gives the rover's size); \p target: the designated point;
 /// \p targetFeature: its feature index (-1: none).
 report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d>& path,
-                           const ChassisState& start, const ChassisState& end, const DriveOptions& drive,
-                           const Eigen::Vector3d& target, int targetFeature, const MapOptions& options = {});
+                           const ChassisState& start, const ChassisState& end,
+                           const DriveOptions& drive, const Eigen::Vector3d& target,
+                           int targetFeature, const MapOptions& options = {});
 
 }  // namespace vsr::sim

@@ -3,31 +3,33 @@
 /// Textured triangle meshes in world coordinates, as the renderer draws them.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace vsr::sim {
 
 /// A mesh vertex: world position, texture coordinates (level-0 texels of the mesh's texture)
 /// and shade (the brightness factor from the sun, the surface's albedo and ambient light).
 struct MeshVertex {
-  float x = 0.0F;  ///< World x (m).
-  float y = 0.0F;  ///< World y (m).
-  float z = 0.0F;  ///< World z (m).
-  float s = 0.0F;  ///< Texture column coordinate (texels).
-  float t = 0.0F;  ///< Texture row coordinate (texels).
+  float x = 0.0F;      ///< World x (m).
+  float y = 0.0F;      ///< World y (m).
+  float z = 0.0F;      ///< World z (m).
+  float s = 0.0F;      ///< Texture column coordinate (texels).
+  float t = 0.0F;      ///< Texture row coordinate (texels).
   float shade = 1.0F;  ///< Multiplies the texture value (>= 0).
 };
 
 /// A textured triangle mesh.
 struct Mesh {
   std::vector<MeshVertex> vertices;
-  std::vector<std::uint32_t> indices;  ///< Three per triangle, counter-clockwise seen from the front.
-  int texture = 0;                     ///< Index into World::textures().
-  bool twoSided = false;               ///< Draw back faces too (thin surfaces).
+  std::vector<std::uint32_t>
+      indices;            ///< Three per triangle, counter-clockwise seen from the front.
+  int texture = 0;        ///< Index into World::textures().
+  bool twoSided = false;  ///< Draw back faces too (thin surfaces).
   Eigen::Vector3f centre = Eigen::Vector3f::Zero();  ///< Bounding sphere centre (world).
-  float radius = 0.0F;                                ///< Bounding sphere radius (m).
+  float radius = 0.0F;                               ///< Bounding sphere radius (m).
 
   [[nodiscard]] std::size_t triangleCount() const { return indices.size() / 3; }
   /// Recomputes the bounding sphere from the vertices.
@@ -55,7 +57,8 @@ struct Mesh {
     const auto row = static_cast<std::uint32_t>(nu + 1);
     for (int j = 0; j < nv; ++j) {
       for (int i = 0; i < nu; ++i) {
-        const std::uint32_t a = base + static_cast<std::uint32_t>(j) * row + static_cast<std::uint32_t>(i);
+        const std::uint32_t a =
+            base + static_cast<std::uint32_t>(j) * row + static_cast<std::uint32_t>(i);
         indices.insert(indices.end(), {a, a + 1, a + row + 1, a, a + row + 1, a + row});
       }
     }

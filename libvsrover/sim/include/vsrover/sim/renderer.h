@@ -16,6 +16,7 @@
 #include <memory>
 #include <string>
 #include <vector>
+
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vsrover/core/image.h"
@@ -88,7 +89,8 @@ class RenderTarget {
   [[nodiscard]] GrayView radiance() const { return GrayView(color_.data(), width_, height_); }
   /// 1 / Z (camera-frame depth) at pixel (x, y); 0 where only sky was drawn.
   [[nodiscard]] float inverseDepth(int x, int y) const {
-    return depth_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) + static_cast<std::size_t>(x)];
+    return depth_[static_cast<std::size_t>(y) * static_cast<std::size_t>(width_) +
+                  static_cast<std::size_t>(x)];
   }
   /// Z at pixel (x, y) in metres; +infinity for sky.
   [[nodiscard]] double depth(int x, int y) const;

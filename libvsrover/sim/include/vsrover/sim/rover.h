@@ -22,6 +22,7 @@
 #pragma once
 
 #include <deque>
+
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vsrover/sim/terrain.h"
@@ -30,15 +31,20 @@ namespace vsr::sim {
 
 /// Skid-steer base: geometry and limits.
 struct DriveOptions {
-  double maxSpeed = 0.09;      ///< Forward/backward speed limit (m/s, > 0). Default 0.09 (paper: 7-10 cm/s).
-  double maxTurnRate = 0.25;   ///< Turn rate limit (rad/s, > 0). Default 0.25.
-  double maxWheelSpeed = 0.12; ///< Wheel ground speed limit (m/s, > 0); (v, w) are scaled down together. Default 0.12.
-  double maxAccel = 0.2;       ///< Speed change limit (m/s^2, > 0). Default 0.2.
-  double maxTurnAccel = 0.5;   ///< Turn rate change limit (rad/s^2, > 0). Default 0.5.
-  double latency = 0.1;        ///< Time from a command to its effect (s, 0 .. 5). Default 0.1.
-  double turnSlip = 0.0;       ///< Share of the commanded turn rate lost by skidding (0 .. 0.9). Default 0.
-  double track = 0.8;          ///< Wheel centre to wheel centre across (m, > 0). Default 0.8 (1 m wide rover).
-  double axleSpacing = 0.6;    ///< Front-middle and middle-rear axle distance (m, > 0). Default 0.6 (1.5 m long).
+  double maxSpeed =
+      0.09;  ///< Forward/backward speed limit (m/s, > 0). Default 0.09 (paper: 7-10 cm/s).
+  double maxTurnRate = 0.25;    ///< Turn rate limit (rad/s, > 0). Default 0.25.
+  double maxWheelSpeed = 0.12;  ///< Wheel ground speed limit (m/s, > 0); (v, w) are scaled down
+                                ///< together. Default 0.12.
+  double maxAccel = 0.2;        ///< Speed change limit (m/s^2, > 0). Default 0.2.
+  double maxTurnAccel = 0.5;    ///< Turn rate change limit (rad/s^2, > 0). Default 0.5.
+  double latency = 0.1;         ///< Time from a command to its effect (s, 0 .. 5). Default 0.1.
+  double turnSlip =
+      0.0;  ///< Share of the commanded turn rate lost by skidding (0 .. 0.9). Default 0.
+  double track =
+      0.8;  ///< Wheel centre to wheel centre across (m, > 0). Default 0.8 (1 m wide rover).
+  double axleSpacing =
+      0.6;  ///< Front-middle and middle-rear axle distance (m, > 0). Default 0.6 (1.5 m long).
   double wheelRadius = 0.175;  ///< Wheel radius (m, > 0). Default 0.175.
 
   /// \throws vsr::InvalidArgument naming the field and its range.
@@ -47,16 +53,17 @@ struct DriveOptions {
 
 /// Mast and pan-tilt unit.
 struct PanTiltOptions {
-  double mastX = 0.0;  ///< Pan axis position in the body frame (m). Default (0, 0.3, 1.3): 1.3 m above
+  double mastX =
+      0.0;  ///< Pan axis position in the body frame (m). Default (0, 0.3, 1.3): 1.3 m above
   double mastY = 0.3;  ///< the centre axle, 0.3 m left of centre (the paper's mast).
   double mastZ = 1.3;
-  double panMinDeg = -180.0;   ///< Pan range (degrees). Default [-180, 180] (360 degrees).
+  double panMinDeg = -180.0;  ///< Pan range (degrees). Default [-180, 180] (360 degrees).
   double panMaxDeg = 180.0;
-  double tiltMinDeg = -90.0;   ///< Tilt range (degrees). Default [-90, 30] (120 degrees).
+  double tiltMinDeg = -90.0;  ///< Tilt range (degrees). Default [-90, 30] (120 degrees).
   double tiltMaxDeg = 30.0;
-  double maxRateDegS = 200.0;  ///< Rate limit of each axis (deg/s, > 0). Default 200.
-  double resolutionArcmin = 3.0; ///< Step of the axes (arcmin, >= 0; 0: continuous). Default 3.
-  double latency = 0.05;       ///< Time from a command to its effect (s, 0 .. 5). Default 0.05.
+  double maxRateDegS = 200.0;     ///< Rate limit of each axis (deg/s, > 0). Default 200.
+  double resolutionArcmin = 3.0;  ///< Step of the axes (arcmin, >= 0; 0: continuous). Default 3.
+  double latency = 0.05;          ///< Time from a command to its effect (s, 0 .. 5). Default 0.05.
 
   /// \throws vsr::InvalidArgument naming the field and its range.
   void validate() const;
@@ -64,14 +71,14 @@ struct PanTiltOptions {
 
 /// Pose and shape of the chassis on the ground (angles in radians).
 struct ChassisState {
-  double x = 0.0;      ///< Body origin (middle axle centre), world x (m).
-  double y = 0.0;      ///< World y (m).
-  double z = 0.0;      ///< World z (m).
-  double yaw = 0.0;    ///< Heading, counter-clockwise from +x.
-  double pitch = 0.0;  ///< Nose up positive (the bisector of the segments).
-  double roll = 0.0;   ///< Left side up positive.
-  double frontPitch = 0.0;  ///< Front segment pitch.
-  double rearPitch = 0.0;   ///< Rear segment pitch.
+  double x = 0.0;                        ///< Body origin (middle axle centre), world x (m).
+  double y = 0.0;                        ///< World y (m).
+  double z = 0.0;                        ///< World z (m).
+  double yaw = 0.0;                      ///< Heading, counter-clockwise from +x.
+  double pitch = 0.0;                    ///< Nose up positive (the bisector of the segments).
+  double roll = 0.0;                     ///< Left side up positive.
+  double frontPitch = 0.0;               ///< Front segment pitch.
+  double rearPitch = 0.0;                ///< Rear segment pitch.
   double axleRoll[3] = {0.0, 0.0, 0.0};  ///< Roll of the front, middle, rear axle.
   /// Height of the bottom of each wheel (FL, FR, ML, MR, RL, RR), metres.
   double wheelZ[6] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
@@ -84,8 +91,8 @@ struct ChassisState {
 struct DriveStatus {
   double commandedV = 0.0;  ///< Active command (m/s, rad/s), after latency.
   double commandedW = 0.0;
-  double v = 0.0;           ///< Actual forward speed (m/s).
-  double w = 0.0;           ///< Actual turn rate (rad/s).
+  double v = 0.0;             ///< Actual forward speed (m/s).
+  double w = 0.0;             ///< Actual turn rate (rad/s).
   bool speedLimited = false;  ///< The command exceeded maxSpeed.
   bool turnLimited = false;   ///< The command exceeded maxTurnRate.
   bool wheelLimited = false;  ///< A wheel would have exceeded maxWheelSpeed.
@@ -100,7 +107,8 @@ ChassisState settleChassis(const Terrain& terrain, const DriveOptions& options, 
 class SkidSteerBase {
  public:
   /// \throws vsr::InvalidArgument for invalid options.
-  SkidSteerBase(const DriveOptions& options, const Terrain& terrain, double x, double y, double yaw);
+  SkidSteerBase(const DriveOptions& options, const Terrain& terrain, double x, double y,
+                double yaw);
 
   [[nodiscard]] const DriveOptions& options() const { return options_; }
   /// Commands forward speed \p v (m/s) and turn rate \p w (rad/s) at time \p now; effective
@@ -136,9 +144,9 @@ struct PanTiltCommand {
 
 /// What the pan-tilt unit did with the last command.
 struct PanTiltStatus {
-  bool panAtLimit = false;    ///< The pan target or motion hit the pan range.
-  bool tiltAtLimit = false;   ///< Same for tilt.
-  bool rateLimited = false;   ///< An axis moved at the rate limit.
+  bool panAtLimit = false;   ///< The pan target or motion hit the pan range.
+  bool tiltAtLimit = false;  ///< Same for tilt.
+  bool rateLimited = false;  ///< An axis moved at the rate limit.
 };
 
 /// The pan-tilt unit: rate-limited, stepped (resolution), with command latency.

@@ -27,11 +27,13 @@ namespace vsr::sim {
 /// The nominal drive of a scenario, used by the truth-guided driver (vsr-sim render,
 /// vsr-bench sim): drive toward the target at `speed`, stop `stopDistance` short of it.
 struct RouteSpec {
-  double speed = 0.07;         ///< Forward speed (m/s, > 0). Default 0.07 (the paper's 7 cm/s).
-  double stopDistance = 2.0;   ///< Stop when the body origin is this close to the target (m, >= 0). Default 2.
-  double controlRate = 10.0;   ///< Commands and frames per second (0.1 .. 100). Default 10.
-  double maxTime = 900.0;      ///< Give up after this many simulated seconds (> 0). Default 900.
-  double panOffsetDeg = 0.0;   ///< Approach keeping the target this far off the nose (deg, -80 .. 80).
+  double speed = 0.07;  ///< Forward speed (m/s, > 0). Default 0.07 (the paper's 7 cm/s).
+  double stopDistance =
+      2.0;  ///< Stop when the body origin is this close to the target (m, >= 0). Default 2.
+  double controlRate = 10.0;  ///< Commands and frames per second (0.1 .. 100). Default 10.
+  double maxTime = 900.0;     ///< Give up after this many simulated seconds (> 0). Default 900.
+  double panOffsetDeg =
+      0.0;  ///< Approach keeping the target this far off the nose (deg, -80 .. 80).
 
   /// \throws vsr::InvalidArgument naming the field.
   void validate() const;
@@ -39,16 +41,16 @@ struct RouteSpec {
 
 /// A parsed scenario.
 struct Scenario {
-  std::string name;                ///< Short name (required).
-  std::string description;         ///< One line on what it tests.
-  std::string paper;               ///< The paper's corresponding result, if any (informative).
-  std::filesystem::path file;      ///< File it was read from (empty when parsed from text).
-  std::uint64_t seed = 1;          ///< Seed of everything random (rocks, relief, noise).
-  WorldSpec world;                 ///< Terrain, materials, features, sun.
-  TargetSpec target;               ///< Designated feature point (required).
-  SimulatorOptions sim;            ///< Rover, head, cameras, lighting, renderer, start pose.
-  RouteSpec route;                 ///< Nominal drive.
-  DataPath dataPath;               ///< Where its texture files were found.
+  std::string name;            ///< Short name (required).
+  std::string description;     ///< One line on what it tests.
+  std::string paper;           ///< The paper's corresponding result, if any (informative).
+  std::filesystem::path file;  ///< File it was read from (empty when parsed from text).
+  std::uint64_t seed = 1;      ///< Seed of everything random (rocks, relief, noise).
+  WorldSpec world;             ///< Terrain, materials, features, sun.
+  TargetSpec target;           ///< Designated feature point (required).
+  SimulatorOptions sim;        ///< Rover, head, cameras, lighting, renderer, start pose.
+  RouteSpec route;             ///< Nominal drive.
+  DataPath dataPath;           ///< Where its texture files were found.
 
   /// \throws vsr::InvalidArgument naming the field.
   void validate() const;

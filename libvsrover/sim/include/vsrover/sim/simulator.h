@@ -18,11 +18,12 @@
 /// bit for bit, whichever span kernel renders them.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
+
+#include <Eigen/Core>
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vsrover/core/image.h"
@@ -35,14 +36,14 @@ namespace vsr::sim {
 
 /// The stereo pair on the head.
 struct StereoOptions {
-  int width = 640;          ///< Image columns (8 .. 8192). Default 640.
-  int height = 480;         ///< Image rows. Default 480.
-  double hfovDeg = 28.0;    ///< Horizontal field of view (deg). Default 28 (the paper's cameras).
-  double vfovDeg = 26.0;    ///< Vertical field of view (deg). Default 26.
-  double baseline = 0.25;   ///< Distance between the optical centres (m, > 0). Default 0.25.
-  double forwardOffset = 0.05; ///< Optical centres ahead of the tilt axis (m). Default 0.05.
-  double upOffset = 0.0;    ///< Optical centres above the tilt axis (m). Default 0.
-  double noiseSigma = 1.5;  ///< Sensor noise, grey levels (0 .. 50). Default 1.5.
+  int width = 640;         ///< Image columns (8 .. 8192). Default 640.
+  int height = 480;        ///< Image rows. Default 480.
+  double hfovDeg = 28.0;   ///< Horizontal field of view (deg). Default 28 (the paper's cameras).
+  double vfovDeg = 26.0;   ///< Vertical field of view (deg). Default 26.
+  double baseline = 0.25;  ///< Distance between the optical centres (m, > 0). Default 0.25.
+  double forwardOffset = 0.05;  ///< Optical centres ahead of the tilt axis (m). Default 0.05.
+  double upOffset = 0.0;        ///< Optical centres above the tilt axis (m). Default 0.
+  double noiseSigma = 1.5;      ///< Sensor noise, grey levels (0 .. 50). Default 1.5.
   /// Right camera rotated about its optical axis relative to the left (deg, -10 .. 10). Default 0.
   double rightRollDeg = 0.0;
   /// Right camera rotated about its x axis (deg, -10 .. 10): a far point appears about
@@ -78,13 +79,14 @@ class StereoRig {
 /// j_n ~ N(0, gainJitter); offset = offset + offsetDriftPerMin * t / 60; the right camera has
 /// gain_left * rightGain and offset + rightOffset.
 struct LightingOptions {
-  double gain = 1.0;              ///< Base gain (0 .. 4). Default 1.
-  double offset = 0.0;            ///< Base offset, grey levels (-128 .. 128). Default 0.
-  double gainDriftPerMin = 0.0;   ///< Relative gain change per minute (-1 .. 1). Default 0.
-  double offsetDriftPerMin = 0.0; ///< Offset change per minute, grey levels (-100 .. 100). Default 0.
-  double gainJitter = 0.0;        ///< Standard deviation of the per-frame relative gain noise (0 .. 0.5).
-  double rightGain = 1.0;         ///< Right camera gain relative to the left (0.5 .. 2). Default 1.
-  double rightOffset = 0.0;       ///< Right camera offset relative to the left (-64 .. 64). Default 0.
+  double gain = 1.0;             ///< Base gain (0 .. 4). Default 1.
+  double offset = 0.0;           ///< Base offset, grey levels (-128 .. 128). Default 0.
+  double gainDriftPerMin = 0.0;  ///< Relative gain change per minute (-1 .. 1). Default 0.
+  double offsetDriftPerMin =
+      0.0;                  ///< Offset change per minute, grey levels (-100 .. 100). Default 0.
+  double gainJitter = 0.0;  ///< Standard deviation of the per-frame relative gain noise (0 .. 0.5).
+  double rightGain = 1.0;   ///< Right camera gain relative to the left (0.5 .. 2). Default 1.
+  double rightOffset = 0.0;  ///< Right camera offset relative to the left (-64 .. 64). Default 0.
 
   /// \throws vsr::InvalidArgument naming the field and its range.
   void validate() const;
@@ -92,10 +94,10 @@ struct LightingOptions {
 
 /// Where the rover and its head start.
 struct StartPose {
-  double x = 0.0;         ///< World x of the body origin (m).
-  double y = 0.0;         ///< World y (m).
-  double yawDeg = 0.0;    ///< Heading (deg).
-  double panDeg = 0.0;    ///< Head angles (deg) when not fixating the target.
+  double x = 0.0;       ///< World x of the body origin (m).
+  double y = 0.0;       ///< World y (m).
+  double yawDeg = 0.0;  ///< Heading (deg).
+  double panDeg = 0.0;  ///< Head angles (deg) when not fixating the target.
   double tiltDeg = -10.0;
   /// Start with the head pointed so the designated point is at the centre of the left image
   /// (what the operator's click does). Default true.
@@ -124,10 +126,10 @@ struct TargetSpec {
 
 /// Ground truth of the target in one camera.
 struct CameraTruth {
-  Point2d pixel;          ///< True pixel (full resolution) of the designated point.
-  double depth = 0.0;     ///< Z of the point in the camera frame (m).
-  bool inFront = false;   ///< depth > 0.
-  bool inImage = false;   ///< The pixel lies inside the image.
+  Point2d pixel;         ///< True pixel (full resolution) of the designated point.
+  double depth = 0.0;    ///< Z of the point in the camera frame (m).
+  bool inFront = false;  ///< depth > 0.
+  bool inImage = false;  ///< The pixel lies inside the image.
   /// Whether the rendered image shows the point (not hidden behind something); set by
   /// Simulator::renderStereo(), empty from Simulator::truth().
   std::optional<bool> visible;
@@ -135,29 +137,29 @@ struct CameraTruth {
 
 /// Ground truth of one instant.
 struct Truth {
-  double time = 0.0;           ///< Simulated time (s).
-  ChassisState chassis;        ///< Body pose and chassis angles.
-  double pan = 0.0;            ///< Actual head angles (rad, on the encoder steps).
+  double time = 0.0;     ///< Simulated time (s).
+  ChassisState chassis;  ///< Body pose and chassis angles.
+  double pan = 0.0;      ///< Actual head angles (rad, on the encoder steps).
   double tilt = 0.0;
-  double panRate = 0.0;        ///< Head rates over the last step (rad/s).
+  double panRate = 0.0;  ///< Head rates over the last step (rad/s).
   double tiltRate = 0.0;
-  double rollRate = 0.0;       ///< Chassis attitude rates over the last step (rad/s): what an
-  double pitchRate = 0.0;      ///< attitude sensor (inclinometers, gyros) would measure.
+  double rollRate = 0.0;   ///< Chassis attitude rates over the last step (rad/s): what an
+  double pitchRate = 0.0;  ///< attitude sensor (inclinometers, gyros) would measure.
   double yawRate = 0.0;
-  DriveStatus drive;           ///< Base command and motion.
-  PanTiltStatus head;          ///< Head command status.
-  double odometer = 0.0;       ///< Distance driven (m).
-  vpHomogeneousMatrix wMb;     ///< Body pose (world <- body).
-  vpHomogeneousMatrix wMh;     ///< Head pose.
-  vpHomogeneousMatrix wMcLeft; ///< Left camera pose.
-  vpHomogeneousMatrix wMcRight;///< Right camera pose.
+  DriveStatus drive;                                 ///< Base command and motion.
+  PanTiltStatus head;                                ///< Head command status.
+  double odometer = 0.0;                             ///< Distance driven (m).
+  vpHomogeneousMatrix wMb;                           ///< Body pose (world <- body).
+  vpHomogeneousMatrix wMh;                           ///< Head pose.
+  vpHomogeneousMatrix wMcLeft;                       ///< Left camera pose.
+  vpHomogeneousMatrix wMcRight;                      ///< Right camera pose.
   Eigen::Vector3d target = Eigen::Vector3d::Zero();  ///< Designated point, world (m).
-  CameraTruth left;            ///< Target in the left image.
-  CameraTruth right;           ///< Target in the right image.
-  double range = 0.0;          ///< Distance from the midpoint of the optical centres to the target (m).
-  double groundDistance = 0.0; ///< Horizontal distance from the body origin to the target (m).
-  double disparity = 0.0;      ///< left.pixel.x - right.pixel.x (px).
-  double gainLeft = 1.0;       ///< Sensor gain and offset of the frame (renderStereo only).
+  CameraTruth left;                                  ///< Target in the left image.
+  CameraTruth right;                                 ///< Target in the right image.
+  double range = 0.0;  ///< Distance from the midpoint of the optical centres to the target (m).
+  double groundDistance = 0.0;  ///< Horizontal distance from the body origin to the target (m).
+  double disparity = 0.0;       ///< left.pixel.x - right.pixel.x (px).
+  double gainLeft = 1.0;        ///< Sensor gain and offset of the frame (renderStereo only).
   double gainRight = 1.0;
   double offsetLeft = 0.0;
   double offsetRight = 0.0;

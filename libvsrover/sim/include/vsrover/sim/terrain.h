@@ -7,9 +7,10 @@
 /// on top of it, exact for the wheels and drawn as their own meshes.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <vector>
+
+#include <Eigen/Core>
 
 namespace vsr::sim {
 
@@ -41,10 +42,10 @@ struct TerrainComponent {
 
 /// A rock on the ground: a paraboloid cap z = height * (1 - (r / radius)^2) for r < radius.
 struct Rock {
-  double x = 0.0;       ///< Centre, world x (m).
-  double y = 0.0;       ///< Centre, world y (m).
-  double height = 0.08; ///< Height above the smooth ground (m, > 0).
-  double radius = 0.2;  ///< Radius of the base (m, > 0).
+  double x = 0.0;        ///< Centre, world x (m).
+  double y = 0.0;        ///< Centre, world y (m).
+  double height = 0.08;  ///< Height above the smooth ground (m, > 0).
+  double radius = 0.2;   ///< Radius of the base (m, > 0).
 };
 
 /// A disc kept free of random rocks.
@@ -112,7 +113,9 @@ class Terrain {
   /// where rocks overlap).
   [[nodiscard]] double rockHeight(double x, double y) const;
   /// Ground height: baseHeight + rockHeight.
-  [[nodiscard]] double height(double x, double y) const { return baseHeight(x, y) + rockHeight(x, y); }
+  [[nodiscard]] double height(double x, double y) const {
+    return baseHeight(x, y) + rockHeight(x, y);
+  }
   /// Unit upward normal of the smooth ground at (x, y).
   [[nodiscard]] Eigen::Vector3d baseNormal(double x, double y) const;
   /// The analytic smooth height (what the grid samples), for tests.

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "vsrover/core/image.h"
 #include "vsrover/core/data_path.h"
+#include "vsrover/core/image.h"
 
 namespace vsr::sim {
 
@@ -91,7 +91,9 @@ class MipTexture {
   }
   /// All levels' packed words, level after level; level l starts at levelOffset(l).
   [[nodiscard]] const std::uint32_t* packedAll() const { return packed_.data(); }
-  [[nodiscard]] std::uint32_t levelOffset(int l) const { return offsets_[static_cast<std::size_t>(l)]; }
+  [[nodiscard]] std::uint32_t levelOffset(int l) const {
+    return offsets_[static_cast<std::size_t>(l)];
+  }
   [[nodiscard]] int width(int l = 0) const { return level(l).width(); }
   [[nodiscard]] int height(int l = 0) const { return level(l).height(); }
   /// Mean grey of the texture.

@@ -5,10 +5,11 @@
 /// features are shown.
 #pragma once
 
-#include <Eigen/Core>
 #include <cstdint>
 #include <string_view>
 #include <vector>
+
+#include <Eigen/Core>
 
 #include "vsrover/core/data_path.h"
 #include "vsrover/sim/feature.h"
