@@ -3,7 +3,8 @@
 //
 //  - dds/command_latency: a Twist written here reaches vsr-drive (a separate process, kinematic
 //    backend) and is applied; the drive measures the time from the sample's source timestamp to
-//    its application and reports it in DriveState.command_latency (one way, same clock).
+//    its application and reports it in DriveState.command_latency (one way, same clock). The
+//    notes add the round trip (write here -> the drive's state about it back here) as a check.
 //  - dds/image_latency_640x480: vsr-camera (a separate process) replays 640x480 mono8 pairs at
 //    50 Hz; the time from the later image's source timestamp to the pair being ready here.
 //
@@ -133,9 +134,9 @@ void commandLatency(benchmark::State& state) {
   for (auto _ : state) {
     tr::TwistMsg t{};
     t.linear.x = 0.001 * (1 + (i++ % 80));  // distinct from the previous command
+    const auto start = Clock::now();
     writer.write(t);
     double latency = -1.0;
-    const auto start = Clock::now();
     while (latency < 0.0 && Clock::now() - start < std::chrono::seconds(2)) {
       ws.wait(0.1);
       reader.take([&](const tr::DriveStateMsg& m, const tr::SampleMeta&) {
@@ -149,6 +150,8 @@ void commandLatency(benchmark::State& state) {
       state.SkipWithError("a command was not applied within 2 s");
       break;
     }
+    // Round trip for comparison: the write here to the drive's state about it arriving here.
+    pool("dds/command_round_trip").push_back(std::chrono::duration<double>(Clock::now() - start).count());
     latencies.push_back(latency);
     state.SetIterationTime(latency);
   }
@@ -217,7 +220,7 @@ Ratio p99Ratio(std::string name, std::string bench, double period) {
 
 std::vector<std::string> notes() {
   std::vector<std::string> out;
-  for (const char* b : {"dds/command_latency", "dds/image_latency_640x480"}) {
+  for (const char* b : {"dds/command_latency", "dds/command_round_trip", "dds/image_latency_640x480"}) {
     const auto& v = pool(b);
     if (v.empty()) continue;
     char line[200];
