@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-bench tracker: cost of one vsrSignCorrelationTracker::track() on 640x480 frames (default
 // options and the paper preset), against OpenCV CSRT and KCF on the same frames, one core.
-#include <benchmark/benchmark.h>
-
 #include <cmath>
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
-#include <opencv2/tracking.hpp>
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/tracking.hpp>
+
+#include <benchmark/benchmark.h>
+
 #include "bench.h"
+
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
 #include "vsrover/track/sign_correlation_tracker.h"
@@ -45,7 +47,8 @@ struct Sequence {
       const cv::Point2d q(p.x + 3.0 * k, p.y + 1.0 * k);
       const cv::Matx23d M(s, 0, c.x - s * q.x, 0, s, c.y - s * q.y);
       cv::Mat f;
-      cv::warpAffine(scene, f, cv::Mat(M), cv::Size(640, 480), cv::INTER_LINEAR, cv::BORDER_REFLECT101);
+      cv::warpAffine(scene, f, cv::Mat(M), cv::Size(640, 480), cv::INTER_LINEAR,
+                     cv::BORDER_REFLECT101);
       forward.push_back(f);
     }
     frames = forward;
@@ -81,7 +84,8 @@ void signTracker(benchmark::State& state, const Sequence& seq, const TrackerOpti
     ++n;
     k = (k + 1) % seq.frames.size();
   }
-  state.counters["held_fraction"] = n > 0 ? static_cast<double>(held) / static_cast<double>(n) : 0.0;
+  state.counters["held_fraction"] =
+      n > 0 ? static_cast<double>(held) / static_cast<double>(n) : 0.0;
 }
 
 void frontEnd(benchmark::State& state) {
@@ -114,13 +118,14 @@ void openCvTracker(benchmark::State& state, const Sequence& seq, bool csrt) {
     ++n;
     k = (k + 1) % seq.bgr.size();
   }
-  state.counters["held_fraction"] = n > 0 ? static_cast<double>(held) / static_cast<double>(n) : 0.0;
+  state.counters["held_fraction"] =
+      n > 0 ? static_cast<double>(held) / static_cast<double>(n) : 0.0;
 }
 
 void registerAll() {
-  benchmark::RegisterBenchmark("tracker/sign_default_640x480_pan",
-                               [](benchmark::State& s) { signTracker(s, pan(), TrackerOptions{}); })
-      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("tracker/sign_default_640x480_pan", [](benchmark::State& s) {
+    signTracker(s, pan(), TrackerOptions{});
+  })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("tracker/sign_default_640x480_approach", [](benchmark::State& s) {
     signTracker(s, approach(), TrackerOptions{});
   })->Unit(benchmark::kMicrosecond);
@@ -129,15 +134,17 @@ void registerAll() {
   })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("tracker/front_end_640x480_to_128x120", &frontEnd)
       ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("tracker/opencv_csrt_640x480_approach",
-                               [](benchmark::State& s) { openCvTracker(s, approach(), true); })
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("tracker/opencv_kcf_640x480_approach",
-                               [](benchmark::State& s) { openCvTracker(s, approach(), false); })
-      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("tracker/opencv_csrt_640x480_approach", [](benchmark::State& s) {
+    openCvTracker(s, approach(), true);
+  })->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("tracker/opencv_kcf_640x480_approach", [](benchmark::State& s) {
+    openCvTracker(s, approach(), false);
+  })->Unit(benchmark::kMillisecond);
 }
 
-double msPerTrack(const Results& r) { return r.ns("tracker/sign_default_640x480_approach") / 1e6; }
+double msPerTrack(const Results& r) {
+  return r.ns("tracker/sign_default_640x480_approach") / 1e6;
+}
 
 const bool registered = addSubcommand(Subcommand{
     "tracker",
@@ -160,7 +167,8 @@ const bool registered = addSubcommand(Subcommand{
               4.0, true, "x"},
         Ratio{"default / paper preset track() (pan)",
               [](const Results& r) {
-                return r.ns("tracker/sign_default_640x480_pan") / r.ns("tracker/sign_paper_640x480_pan");
+                return r.ns("tracker/sign_default_640x480_pan") /
+                       r.ns("tracker/sign_paper_640x480_pan");
               },
               4.0, true, "x"},
     },

@@ -11,6 +11,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "peers.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/report/figure.h"
 
@@ -36,12 +37,19 @@ std::string fixed(double v, int digits) {
 }
 
 nlohmann::json summaryJson(const Summary& s) {
-  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
-  return {{"sequences", s.sequences},          {"success", s.success},
-          {"success_rate", s.successRate},     {"strict", s.strict},
-          {"strict_rate", s.strictRate},       {"loose", s.loose},
-          {"loose_rate", s.looseRate},         {"mean_error_tracked_px", num(s.meanErrorTracked)},
-          {"median_error_px", num(s.medianError)}, {"ms_per_frame", num(s.msPerFrame)}};
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr);
+  };
+  return {{"sequences", s.sequences},
+          {"success", s.success},
+          {"success_rate", s.successRate},
+          {"strict", s.strict},
+          {"strict_rate", s.strictRate},
+          {"loose", s.loose},
+          {"loose_rate", s.looseRate},
+          {"mean_error_tracked_px", num(s.meanErrorTracked)},
+          {"median_error_px", num(s.medianError)},
+          {"ms_per_frame", num(s.msPerFrame)}};
 }
 
 }  // namespace
@@ -83,8 +91,9 @@ Summary Evaluation::summary(std::size_t t, const std::vector<std::string>& sets)
   return s;
 }
 
-Evaluation evaluate(const std::vector<SequenceSpec>& specs, const std::vector<std::string>& trackers,
-                    const TextureLibrary& textures, double tolerance, const ProgressFn& progress) {
+Evaluation evaluate(const std::vector<SequenceSpec>& specs,
+                    const std::vector<std::string>& trackers, const TextureLibrary& textures,
+                    double tolerance, const ProgressFn& progress) {
   cv::setNumThreads(1);  // one core for every tracker, as the paper's and the bench's figures
   Evaluation e;
   e.tolerance = tolerance;
@@ -147,11 +156,13 @@ nlohmann::json toJson(const Evaluation& e, bool perSequence) {
   j["sequences"] = e.sequences.size();
   j["frames_per_sequence"] = e.sequences.empty() ? 0 : e.sequences.front().frames;
   j["definitions"] = {
-      {"success", "tracker holds the target on the last frame and is within tolerance of the truth"},
+      {"success",
+       "tracker holds the target on the last frame and is within tolerance of the truth"},
       {"strict", "held and within tolerance on every frame"},
       {"loose", "held on the last frame and within the loose tolerance"},
       {"mean_error_tracked_px", "mean per-frame error over the sequences tracked to the end"},
-      {"median_error_px", "median per-frame error over all frames where the tracker held the target"},
+      {"median_error_px",
+       "median per-frame error over all frames where the tracker held the target"},
       {"ms_per_frame", "mean wall time of one update() on one core (OpenCV single-threaded)"}};
   nlohmann::json trackers = nlohmann::json::array();
   for (std::size_t t = 0; t < e.trackers.size(); ++t) {
@@ -168,8 +179,10 @@ nlohmann::json toJson(const Evaluation& e, bool perSequence) {
     nlohmann::json seqs = nlohmann::json::array();
     for (std::size_t q = 0; q < e.sequences.size(); ++q) {
       const SequenceSpec& s = e.sequences[q];
-      nlohmann::json sj = {{"name", s.name},           {"set", s.set},
-                           {"background", s.background}, {"feature", s.feature},
+      nlohmann::json sj = {{"name", s.name},
+                           {"set", s.set},
+                           {"background", s.background},
+                           {"feature", s.feature},
                            {"seed", s.seed}};
       for (std::size_t t = 0; t < e.trackers.size(); ++t) {
         const TrackRun& r = e.runs[q][t];
@@ -178,8 +191,10 @@ nlohmann::json toJson(const Evaluation& e, bool perSequence) {
             {"strict", r.strict},
             {"loose", r.loose},
             {"lost_frame", r.lostFrame},
-            {"final_error_px", std::isfinite(r.finalError) ? nlohmann::json(r.finalError) : nlohmann::json(nullptr)},
-            {"max_error_px", std::isfinite(r.maxError) ? nlohmann::json(r.maxError) : nlohmann::json(nullptr)}};
+            {"final_error_px",
+             std::isfinite(r.finalError) ? nlohmann::json(r.finalError) : nlohmann::json(nullptr)},
+            {"max_error_px",
+             std::isfinite(r.maxError) ? nlohmann::json(r.maxError) : nlohmann::json(nullptr)}};
       }
       seqs.push_back(sj);
     }
@@ -206,8 +221,8 @@ std::string markdownTable(const Evaluation& e) {
     const Summary all = e.summary(t);
     os << ' ' << pct(g) << " (" << g.success << "/" << g.sequences << ") | "
        << fixed(100.0 * g.strictRate, 0) << "% | " << fixed(100.0 * g.looseRate, 0) << "% | "
-       << fixed(all.meanErrorTracked, 2) << " | "
-       << fixed(all.medianError, 2) << " | " << fixed(all.msPerFrame, 3) << " |\n";
+       << fixed(all.meanErrorTracked, 2) << " | " << fixed(all.medianError, 2) << " | "
+       << fixed(all.msPerFrame, 3) << " |\n";
   }
   return os.str();
 }
@@ -215,9 +230,10 @@ std::string markdownTable(const Evaluation& e) {
 void savePlot(const Evaluation& e, const std::filesystem::path& path) {
   const auto sets = standardSetNames();
   const auto goal = goalSetNames();
-  report::Figure fig(2, 2, "Tracker evaluation: " + std::to_string(e.sequences.size()) +
-                               " sequences, success = held and within " + fixed(e.tolerance, 0) +
-                               " px at the last frame");
+  report::Figure fig(2, 2,
+                     "Tracker evaluation: " + std::to_string(e.sequences.size()) +
+                         " sequences, success = held and within " + fixed(e.tolerance, 0) +
+                         " px at the last frame");
   report::Plot& bySet = fig.at(0, 0);
   bySet.title("success rate by set")
       .xlabel("1 pan/tilt  2 approach 4x  3 roll 2-5  4 roll 5-10  5 photometric  6 combined")

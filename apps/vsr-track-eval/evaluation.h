@@ -53,10 +53,10 @@ struct Summary {
 
 /// Everything an evaluation produced.
 struct Evaluation {
-  double tolerance = 2.0;               ///< Pixels.
-  double looseTolerance = 5.0;          ///< Pixels (max(5, 2.5 tolerance)).
-  std::vector<std::string> trackers;     ///< Ids.
-  std::vector<std::string> labels;       ///< Names.
+  double tolerance = 2.0;             ///< Pixels.
+  double looseTolerance = 5.0;        ///< Pixels (max(5, 2.5 tolerance)).
+  std::vector<std::string> trackers;  ///< Ids.
+  std::vector<std::string> labels;    ///< Names.
   std::vector<SequenceSpec> sequences;
   std::vector<std::vector<TrackRun>> runs;  ///< [sequence][tracker].
 
@@ -68,9 +68,9 @@ struct Evaluation {
 using ProgressFn = std::function<void(std::size_t, std::size_t)>;
 
 /// Renders each sequence once and runs every tracker on it. OpenCV runs single-threaded.
-Evaluation evaluate(const std::vector<SequenceSpec>& specs, const std::vector<std::string>& trackers,
-                    const TextureLibrary& textures, double tolerance = 2.0,
-                    const ProgressFn& progress = {});
+Evaluation evaluate(const std::vector<SequenceSpec>& specs,
+                    const std::vector<std::string>& trackers, const TextureLibrary& textures,
+                    double tolerance = 2.0, const ProgressFn& progress = {});
 
 /// JSON: per tracker, per set and goal summaries; with \p perSequence, every run too.
 nlohmann::json toJson(const Evaluation& e, bool perSequence = false);

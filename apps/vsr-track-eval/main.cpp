@@ -5,17 +5,18 @@
 //   vsr-track-eval [--json] [--plot out.png] [--per-set 20] [--frames 60] [--trackers a,b]
 //                  [--sets s1,s2] [--seed 1] [--table out.md] [--json-out out.json]
 //                  [--per-sequence] [--quick] [--data-dir DIR]
-#include <CLI/CLI.hpp>
-
 #include <fstream>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+
 #include "evaluation.h"
 #include "peers.h"
 #include "sequences.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/report/progress.h"
 #include "vsrover_app/cli.h"
@@ -42,9 +43,10 @@ void writeFile(const std::filesystem::path& path, const std::string& text) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Evaluates the sign-correlation tracker against OpenCV and ViSP trackers on "
-               "generated sequences with ground truth (real textures: approach, pan/tilt, roll "
-               "jolts, brightness, noise, blur)."};
+  CLI::App app{
+      "Evaluates the sign-correlation tracker against OpenCV and ViSP trackers on "
+      "generated sequences with ground truth (real textures: approach, pan/tilt, roll "
+      "jolts, brightness, noise, blur)."};
   bool json = false;
   bool perSequence = false;
   bool quick = false;
@@ -69,8 +71,9 @@ int main(int argc, char** argv) {
   app.add_option("--tolerance", tolerance, "success tolerance, pixels")->check(CLI::PositiveNumber);
   app.add_option("--trackers", trackers, "comma-separated tracker ids (default: all)");
   app.add_option("--sets", sets, "comma-separated set names (default: all)");
-  app.add_option("--data-dir", dataDir, "folder holding the skimage textures (or the root they "
-                                        "were extracted into)");
+  app.add_option("--data-dir", dataDir,
+                 "folder holding the skimage textures (or the root they "
+                 "were extracted into)");
   app.add_flag("--quick", quick, "4 sequences per set, 40 frames (a smoke test)");
   CLI11_PARSE(app, argc, argv);
 

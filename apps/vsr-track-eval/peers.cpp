@@ -63,8 +63,7 @@ double parabola(double l, double c, double r) {
 // last position in working pixels (0: the whole image, the paper's).
 class NccTracker final : public PeerTracker {
  public:
-  NccTracker(std::string id, std::string label, std::optional<cv::Size> work, int templ,
-             int window)
+  NccTracker(std::string id, std::string label, std::optional<cv::Size> work, int templ, int window)
       : id_(std::move(id)), label_(std::move(label)), work_(work), templ_(templ), window_(window) {}
   [[nodiscard]] std::string id() const override { return id_; }
   [[nodiscard]] std::string label() const override { return label_; }
@@ -136,8 +135,8 @@ class NccTracker final : public PeerTracker {
     }
   }
   void cut() {
-    cv::getRectSubPix(image_, cv::Size(templ_, templ_), cv::Point2f(static_cast<float>(q_.x), static_cast<float>(q_.y)),
-                      templ_img_);
+    cv::getRectSubPix(image_, cv::Size(templ_, templ_),
+                      cv::Point2f(static_cast<float>(q_.x), static_cast<float>(q_.y)), templ_img_);
   }
   [[nodiscard]] cv::Point2d toWork(cv::Point2d p) const {
     return {(p.x + 0.5) / sx_ - 0.5, (p.y + 0.5) / sy_ - 0.5};
@@ -166,9 +165,7 @@ class OpenCvTracker final : public PeerTracker {
  public:
   explicit OpenCvTracker(bool csrt) : csrt_(csrt) {}
   [[nodiscard]] std::string id() const override { return csrt_ ? "opencv-csrt" : "opencv-kcf"; }
-  [[nodiscard]] std::string label() const override {
-    return csrt_ ? "OpenCV CSRT" : "OpenCV KCF";
-  }
+  [[nodiscard]] std::string label() const override { return csrt_ ? "OpenCV CSRT" : "OpenCV KCF"; }
   bool init(const cv::Mat& frame, cv::Point2d point) override {
     if (csrt_) {
       tracker_ = cv::TrackerCSRT::create();
@@ -279,8 +276,8 @@ class VispTemplateTracker final : public PeerTracker {
 }  // namespace
 
 std::vector<std::string> trackerIds() {
-  return {"sign-paper", "sign-default", "opencv-ncc-128", "opencv-ncc-full", "opencv-csrt",
-          "opencv-kcf", "visp-tt-zncc"};
+  return {"sign-paper",  "sign-default", "opencv-ncc-128", "opencv-ncc-full",
+          "opencv-csrt", "opencv-kcf",   "visp-tt-zncc"};
 }
 
 std::unique_ptr<PeerTracker> makeTracker(const std::string& id) {
@@ -292,8 +289,8 @@ std::unique_ptr<PeerTracker> makeTracker(const std::string& id) {
     return std::make_unique<SignTracker>(id, "sign correlation, default", TrackerOptions{});
   }
   if (id == "opencv-ncc-128") {
-    return std::make_unique<NccTracker>(id, "OpenCV NCC 128x120, paper refresh",
-                                        cv::Size(128, 120), 32, 0);
+    return std::make_unique<NccTracker>(id, "OpenCV NCC 128x120, paper refresh", cv::Size(128, 120),
+                                        32, 0);
   }
   if (id == "opencv-ncc-full") {
     return std::make_unique<NccTracker>(id, "OpenCV NCC full-res window, paper refresh",

@@ -107,7 +107,7 @@ cv::Rect texturedCrop(const cv::Mat& t, int side, std::mt19937_64& rng) {
 }
 
 struct World {
-  cv::Mat image;     // CV_8UC1
+  cv::Mat image;      // CV_8UC1
   cv::Point2d point;  // the designated world point
 };
 
@@ -116,7 +116,8 @@ World makeWorld(const SequenceSpec& spec, const TextureLibrary& lib, std::mt1993
   auto uni = [&](double a, double b) { return a + (b - a) * u01(rng); };
   World w;
   w.image = bombedTerrain(lib.get(spec.background), 2560, 2560, rng);
-  const cv::Point2d centre(w.image.cols / 2.0 + uni(-200, 200), w.image.rows / 2.0 + uni(-200, 200));
+  const cv::Point2d centre(w.image.cols / 2.0 + uni(-200, 200),
+                           w.image.rows / 2.0 + uni(-200, 200));
 
   // The feature: a 200x200 crop of another texture with more contrast and a shifted mean, inside
   // an irregular soft outline ("a rock").
@@ -141,9 +142,8 @@ World makeWorld(const SequenceSpec& spec, const TextureLibrary& lib, std::mt1993
       const double dx = x - side / 2.0 + 0.5;
       const double dy = y - side / 2.0 + 0.5;
       const double phi = std::atan2(dy, dx);
-      const double radius =
-          r0 * (1.0 + 0.12 * std::sin(2 * phi + a1) + 0.08 * std::sin(3 * phi + a2) +
-                0.05 * std::sin(5 * phi + a3));
+      const double radius = r0 * (1.0 + 0.12 * std::sin(2 * phi + a1) +
+                                  0.08 * std::sin(3 * phi + a2) + 0.05 * std::sin(5 * phi + a3));
       const double alpha = std::clamp((radius - std::hypot(dx, dy)) / 6.0 + 0.5, 0.0, 1.0);
       const double v = alpha * src[x] + (1.0 - alpha) * dst[x];
       dst[x] = static_cast<std::uint8_t>(std::clamp(std::lround(v), 0L, 255L));
@@ -196,8 +196,10 @@ TextureLibrary::TextureLibrary(const fs::path& dataDir) {
     tried += "\n  " + folder.string();
   }
   if (folder_.empty()) {
-    throw IoError("texture 'gravel.png' (python3-skimage) not found; run scripts/setup.sh or pass "
-                  "--data-dir. Searched:" + tried);
+    throw IoError(
+        "texture 'gravel.png' (python3-skimage) not found; run scripts/setup.sh or pass "
+        "--data-dir. Searched:" +
+        tried);
   }
   for (const auto& n : names()) {
     const fs::path p = folder_ / (n + ".png");
@@ -213,7 +215,9 @@ const cv::Mat& TextureLibrary::get(const std::string& name) const {
   return it->second;
 }
 
-std::vector<std::string> TextureLibrary::names() { return {"gravel", "grass", "moon", "brick"}; }
+std::vector<std::string> TextureLibrary::names() {
+  return {"gravel", "grass", "moon", "brick"};
+}
 
 Sequence render(const SequenceSpec& spec, const TextureLibrary& textures) {
   if (spec.frames < 2) throw InvalidArgument("sequence '" + spec.name + "': fewer than 2 frames");
@@ -282,10 +286,9 @@ Sequence render(const SequenceSpec& spec, const TextureLibrary& textures) {
       wx1 = std::max(wx1, world.point.x + w[0]);
       wy1 = std::max(wy1, world.point.y + w[1]);
     }
-    const cv::Rect roi =
-        cv::Rect(cv::Point(static_cast<int>(wx0) - 8, static_cast<int>(wy0) - 8),
-                 cv::Point(static_cast<int>(wx1) + 9, static_cast<int>(wy1) + 9)) &
-        cv::Rect(0, 0, world.image.cols, world.image.rows);
+    const cv::Rect roi = cv::Rect(cv::Point(static_cast<int>(wx0) - 8, static_cast<int>(wy0) - 8),
+                                  cv::Point(static_cast<int>(wx1) + 9, static_cast<int>(wy1) + 9)) &
+                         cv::Rect(0, 0, world.image.cols, world.image.rows);
     cv::Mat src = world.image(roi);
     cv::Mat smoothed;
     if (s < 0.95) {
@@ -336,7 +339,9 @@ std::vector<std::string> standardSetNames() {
   return {"pan_tilt", "approach_4x", "roll_2_5", "roll_5_10", "photometric", "combined"};
 }
 
-std::vector<std::string> goalSetNames() { return {"roll_2_5", "combined"}; }
+std::vector<std::string> goalSetNames() {
+  return {"roll_2_5", "combined"};
+}
 
 std::vector<SequenceSpec> standardSets(int perSet, int frames, std::uint64_t seed) {
   if (perSet < 1 || frames < 2) {
@@ -344,8 +349,8 @@ std::vector<SequenceSpec> standardSets(int perSet, int frames, std::uint64_t see
                           std::to_string(perSet) + " and " + std::to_string(frames));
   }
   const std::vector<std::pair<std::string, std::string>> pairs = {
-      {"gravel", "moon"}, {"grass", "gravel"}, {"moon", "brick"},
-      {"gravel", "grass"}, {"moon", "gravel"}, {"grass", "moon"}};
+      {"gravel", "moon"},  {"grass", "gravel"}, {"moon", "brick"},
+      {"gravel", "grass"}, {"moon", "gravel"},  {"grass", "moon"}};
   std::vector<SequenceSpec> out;
   const auto sets = standardSetNames();
   for (std::size_t si = 0; si < sets.size(); ++si) {

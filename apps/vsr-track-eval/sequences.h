@@ -37,29 +37,29 @@ class TextureLibrary {
 
 /// How one sequence moves and degrades.
 struct SequenceSpec {
-  std::string name;         ///< Unique, e.g. "roll_2_5/07".
-  std::string set;          ///< Set it belongs to (see standardSets()).
-  std::string background;   ///< Texture of the terrain.
-  std::string feature;      ///< Texture of the feature.
-  int frames = 60;          ///< Number of frames including the designation frame.
-  std::uint64_t seed = 1;   ///< Everything random in the sequence derives from it.
-  double scaleStart = 1.0;  ///< Image pixels per world (texture) pixel at the first frame ...
-  double scaleEnd = 1.0;    ///< ... and at the last (exponential in between: a steady approach).
-  double panSpeed = 4.0;    ///< Largest image speed of the pan/tilt motion, pixels per frame.
-  double rollMinDeg = 0.0;  ///< Roll jolt amplitudes are drawn from [min, max] with a random sign
-  double rollMaxDeg = 0.0;  ///< (max 0: no jolts).
-  int rollJolts = 2;        ///< Number of jolts.
-  bool photometric = false;  ///< Brightness (gain and offset) drifts and steps.
-  double gainRange = 0.4;    ///< Gain stays within 1 +- gainRange.
-  double noiseSigma = 2.0;   ///< Sensor noise (grey levels).
+  std::string name;           ///< Unique, e.g. "roll_2_5/07".
+  std::string set;            ///< Set it belongs to (see standardSets()).
+  std::string background;     ///< Texture of the terrain.
+  std::string feature;        ///< Texture of the feature.
+  int frames = 60;            ///< Number of frames including the designation frame.
+  std::uint64_t seed = 1;     ///< Everything random in the sequence derives from it.
+  double scaleStart = 1.0;    ///< Image pixels per world (texture) pixel at the first frame ...
+  double scaleEnd = 1.0;      ///< ... and at the last (exponential in between: a steady approach).
+  double panSpeed = 4.0;      ///< Largest image speed of the pan/tilt motion, pixels per frame.
+  double rollMinDeg = 0.0;    ///< Roll jolt amplitudes are drawn from [min, max] with a random sign
+  double rollMaxDeg = 0.0;    ///< (max 0: no jolts).
+  int rollJolts = 2;          ///< Number of jolts.
+  bool photometric = false;   ///< Brightness (gain and offset) drifts and steps.
+  double gainRange = 0.4;     ///< Gain stays within 1 +- gainRange.
+  double noiseSigma = 2.0;    ///< Sensor noise (grey levels).
   double blurMaxSigma = 0.0;  ///< Gaussian blur sigma varies in [0, blurMaxSigma] (0: none).
 };
 
 /// One rendered frame.
 struct Frame {
-  cv::Mat image;        ///< 640x480 CV_8UC1.
-  cv::Point2d truth;    ///< Where the designated point is (pixel centres at integers).
-  double scale = 1.0;   ///< Magnification relative to the first frame.
+  cv::Mat image;         ///< 640x480 CV_8UC1.
+  cv::Point2d truth;     ///< Where the designated point is (pixel centres at integers).
+  double scale = 1.0;    ///< Magnification relative to the first frame.
   double rollDeg = 0.0;  ///< Roll of the image content (counter-clockwise on screen positive).
 };
 

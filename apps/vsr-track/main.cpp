@@ -9,17 +9,16 @@
 // it, sorted by name), a folder (its images, sorted), or one video file (read through OpenCV).
 // The first frame is the designation frame; X,Y is the designated pixel in it (column, row,
 // full resolution, sub-pixel allowed).
-#include <CLI/CLI.hpp>
-
 #include <algorithm>
 #include <cstdio>
 #include <fnmatch.h>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -38,7 +37,8 @@ namespace {
 
 bool isImageFile(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   for (const char* e : {".png", ".pgm", ".ppm", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pnm"}) {
     if (ext == e) return true;
   }
@@ -47,7 +47,8 @@ bool isImageFile(const fs::path& p) {
 
 bool isVideoFile(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   for (const char* e : {".avi", ".mp4", ".mkv", ".mov", ".webm", ".mpg", ".mpeg"}) {
     if (ext == e) return true;
   }
@@ -94,7 +95,8 @@ class FrameSource {
  public:
   explicit FrameSource(const std::vector<std::string>& args) {
     if (args.size() == 1 && isVideoFile(args[0])) {
-      if (!fs::is_regular_file(args[0])) throw vsr::IoError("video '" + args[0] + "' does not exist");
+      if (!fs::is_regular_file(args[0]))
+        throw vsr::IoError("video '" + args[0] + "' does not exist");
       video_.open(args[0]);
       if (!video_.isOpened()) throw vsr::IoError("cannot open video '" + args[0] + "'");
       videoName_ = args[0];
@@ -136,8 +138,9 @@ std::vector<vsr::Point2d> outline(const vsrSignCorrelationTracker& t, vsr::Track
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"Tracks a designated point through image files (or a video) with the "
-               "sign-correlation tracker; writes per-frame position, score and state."};
+  CLI::App app{
+      "Tracks a designated point through image files (or a video) with the "
+      "sign-correlation tracker; writes per-frame position, score and state."};
   std::string init;
   std::vector<std::string> frames;
   std::string config;
@@ -145,11 +148,13 @@ int main(int argc, char** argv) {
   std::string out;
   std::string overlay;
   bool json = false;
-  app.add_option("--init", init, "designated pixel X,Y (column,row) in the first frame")->required();
+  app.add_option("--init", init, "designated pixel X,Y (column,row) in the first frame")
+      ->required();
   app.add_option("frames", frames, "image files, a quoted glob, a folder, or one video file")
       ->required();
-  app.add_option("--config", config, "tracker YAML (vsrover/track/tracker_yaml.h; a 'track' "
-                                     "section or the root map)");
+  app.add_option("--config", config,
+                 "tracker YAML (vsrover/track/tracker_yaml.h; a 'track' "
+                 "section or the root map)");
   app.add_option("--preset", preset, "paper or default (applied before --config)");
   app.add_option("--out", out, "CSV of per-frame results (default: stdout)");
   app.add_option("--overlay", overlay, "folder for PNG frames with the template box and cross");
@@ -157,7 +162,8 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   return vsr::app::runMain("vsr-track", [&]() -> int {
-    vsr::TrackerOptions options = preset.empty() ? vsr::TrackerOptions{} : vsr::TrackerOptions::preset(preset);
+    vsr::TrackerOptions options =
+        preset.empty() ? vsr::TrackerOptions{} : vsr::TrackerOptions::preset(preset);
     if (!config.empty()) {
       const vsr::config::Node root = vsr::config::loadFile(config);
       vsr::config::read(root.isMap() && root.has("track") ? root.child("track") : root, options);
@@ -168,8 +174,8 @@ int main(int argc, char** argv) {
     }
     FrameSource source(frames);
     std::optional<vsr::report::CsvWriter> csvFile;
-    const std::vector<std::string> header{"frame", "file", "x", "y", "score", "state", "level",
-                                          "scale", "roll_deg", "micros"};
+    const std::vector<std::string> header{"frame", "file",  "x",     "y",        "score",
+                                          "state", "level", "scale", "roll_deg", "micros"};
     if (!out.empty()) csvFile.emplace(out, header);
     if (out.empty()) {
       for (std::size_t i = 0; i < header.size(); ++i) std::cout << (i ? "," : "") << header[i];
@@ -191,7 +197,8 @@ int main(int argc, char** argv) {
       vsr::report::Overlay ov(vsr::view(grey));
       const vsr::TrackResult& r = t.getResult();
       const bool seen = r.level != vsr::TrackLevel::kNone;
-      const vsr::report::Rgb boxColor = seen ? vsr::report::colors::kGreen : vsr::report::colors::kRed;
+      const vsr::report::Rgb boxColor =
+          seen ? vsr::report::colors::kGreen : vsr::report::colors::kRed;
       ov.polyline(outline(t, vsr::TrackLevel::kCoarse), boxColor, true, 2);
       const auto fov = outline(t, vsr::TrackLevel::kFoveal);
       if (!fov.empty()) ov.polyline(fov, vsr::report::colors::kYellow, true, 1);
@@ -239,26 +246,27 @@ int main(int argc, char** argv) {
     if (json) {
       const vsr::TrackResult& last = tracker.getResult();
       const vsr::DesignationReport& d = tracker.getDesignation();
-      nlohmann::json j = {
-          {"frames", n + 1},
-          {"designated", {start.x, start.y}},
-          {"designation", {{"ambiguity", d.ambiguity},
-                           {"coarse_strong_fraction", d.coarseStrongFraction},
-                           {"foveal_active", d.fovealActive},
-                           {"foveal_reason", d.fovealReason},
-                           {"foveal_pixel", d.fovealPixel}}},
-          {"tracked", tracked},
-          {"weak", weak},
-          {"lost_or_searching", lost},
-          {"mean_score", n > 0 ? scoreSum / static_cast<double>(n) : 0.0},
-          {"mean_micros_per_frame", n > 0 ? micros / static_cast<double>(n) : 0.0},
-          {"final", {{"x", last.position.x},
-                     {"y", last.position.y},
-                     {"state", vsr::trackStateName(last.state)},
-                     {"scale", last.scale},
-                     {"roll_deg", last.rollDeg}}},
-          {"csv", out},
-          {"overlay", overlay}};
+      nlohmann::json j = {{"frames", n + 1},
+                          {"designated", {start.x, start.y}},
+                          {"designation",
+                           {{"ambiguity", d.ambiguity},
+                            {"coarse_strong_fraction", d.coarseStrongFraction},
+                            {"foveal_active", d.fovealActive},
+                            {"foveal_reason", d.fovealReason},
+                            {"foveal_pixel", d.fovealPixel}}},
+                          {"tracked", tracked},
+                          {"weak", weak},
+                          {"lost_or_searching", lost},
+                          {"mean_score", n > 0 ? scoreSum / static_cast<double>(n) : 0.0},
+                          {"mean_micros_per_frame", n > 0 ? micros / static_cast<double>(n) : 0.0},
+                          {"final",
+                           {{"x", last.position.x},
+                            {"y", last.position.y},
+                            {"state", vsr::trackStateName(last.state)},
+                            {"scale", last.scale},
+                            {"roll_deg", last.rollDeg}}},
+                          {"csv", out},
+                          {"overlay", overlay}};
       std::cout << j.dump(2) << "\n";
     }
     return vsr::app::kExitOk;

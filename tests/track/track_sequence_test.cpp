@@ -2,12 +2,12 @@
 // Sequence suite of the tracker: the generated sequences' ground truth, and the tracker (default
 // and paper preset) against the NCC peer on a CI-sized set of vsr-track-eval's sequences. The
 // full evaluation (all peers, 120 sequences) is `vsr-track-eval` (docs/tracker.md).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <numbers>
 
 #include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
 
 #include "evaluation.h"
 #include "sequences.h"
@@ -42,8 +42,9 @@ TEST(Sequences, GroundTruthFollowsTheContent) {
     const Sequence seq = render(specOf(set, 1, 30), textures());
     const Frame& f0 = seq.frames[0];
     cv::Mat ref;
-    cv::getRectSubPix(f0.image, cv::Size(41, 41), cv::Point2f(static_cast<float>(f0.truth.x),
-                                                               static_cast<float>(f0.truth.y)), ref);
+    cv::getRectSubPix(f0.image, cv::Size(41, 41),
+                      cv::Point2f(static_cast<float>(f0.truth.x), static_cast<float>(f0.truth.y)),
+                      ref);
     for (std::size_t k = 5; k < seq.frames.size(); k += 6) {
       const Frame& f = seq.frames[k];
       auto backAt = [&](cv::Point2d c) {
@@ -51,9 +52,11 @@ TEST(Sequences, GroundTruthFollowsTheContent) {
         const double a = f.rollDeg * std::numbers::pi / 180.0;
         const double cs = f.scale * std::cos(a);
         const double sn = f.scale * std::sin(a);
-        const cv::Matx23d M(cs, sn, c.x - cs * 20.0 - sn * 20.0, -sn, cs, c.y + sn * 20.0 - cs * 20.0);
+        const cv::Matx23d M(cs, sn, c.x - cs * 20.0 - sn * 20.0, -sn, cs,
+                            c.y + sn * 20.0 - cs * 20.0);
         cv::Mat back;
-        cv::warpAffine(f.image, back, cv::Mat(M), cv::Size(41, 41), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
+        cv::warpAffine(f.image, back, cv::Mat(M), cv::Size(41, 41),
+                       cv::INTER_LINEAR | cv::WARP_INVERSE_MAP);
         return back;
       };
       const double at = ncc(ref, backAt(f.truth));

@@ -33,14 +33,16 @@ std::vector<double> terrain(int w, int h, unsigned seed) {
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         double s = 0.0;
-        for (int k = -r; k <= r; ++k) s += src[static_cast<std::size_t>(y * w + std::clamp(x + k, 0, w - 1))];
+        for (int k = -r; k <= r; ++k)
+          s += src[static_cast<std::size_t>(y * w + std::clamp(x + k, 0, w - 1))];
         tmp[static_cast<std::size_t>(y * w + x)] = s / (2 * r + 1);
       }
     }
     for (int y = 0; y < h; ++y) {
       for (int x = 0; x < w; ++x) {
         double s = 0.0;
-        for (int k = -r; k <= r; ++k) s += tmp[static_cast<std::size_t>(std::clamp(y + k, 0, h - 1) * w + x)];
+        for (int k = -r; k <= r; ++k)
+          s += tmp[static_cast<std::size_t>(std::clamp(y + k, 0, h - 1) * w + x)];
         out[static_cast<std::size_t>(y * w + x)] = s / (2 * r + 1);
       }
     }
@@ -106,9 +108,10 @@ int main() {
     }
     const vpImagePoint cog = tracker.getCog();
     error = std::hypot(cog.get_j() - (320.0 + dx), cog.get_i() - (240.0 + dy));
-    std::printf("frame %2d  x %7.2f  y %7.2f  score %.3f  state %-8s  p = (%.4f, %.4f)  error %.2f px\n",
-                k, cog.get_j(), cog.get_i(), tracker.getScore(),
-                vsr::trackStateName(tracker.getState()).c_str(), tracker.p[0], tracker.p[1], error);
+    std::printf(
+        "frame %2d  x %7.2f  y %7.2f  score %.3f  state %-8s  p = (%.4f, %.4f)  error %.2f px\n", k,
+        cog.get_j(), cog.get_i(), tracker.getScore(),
+        vsr::trackStateName(tracker.getState()).c_str(), tracker.p[0], tracker.p[1], error);
   }
   return error < 2.0 ? 0 : 1;
 }

@@ -116,7 +116,8 @@ bool PatchSource::gridMeans(double cx0, double cy0, double pitchX, double pitchY
   for (int j = 0; j < ny; ++j) {
     const double v = std::min(v0 + (j + 1) * dv, static_cast<double>(height_));
     for (int i = 0; i <= nx; ++i) {
-      cur[static_cast<std::size_t>(i)] = integral(std::min(u0 + i * du, static_cast<double>(width_)), v);
+      cur[static_cast<std::size_t>(i)] =
+          integral(std::min(u0 + i * du, static_cast<double>(width_)), v);
     }
     std::uint8_t* row = out + j * stride;
     for (int i = 0; i < nx; ++i) {
@@ -129,9 +130,8 @@ bool PatchSource::gridMeans(double cx0, double cy0, double pitchX, double pitchY
   return true;
 }
 
-SignTemplate buildTemplate(const PatchSource& source, Point2d centre, double scale,
-                           double rollDeg, const LevelGeometry& g, const SignImage& like,
-                           BuildScratch& scratch) {
+SignTemplate buildTemplate(const PatchSource& source, Point2d centre, double scale, double rollDeg,
+                           const LevelGeometry& g, const SignImage& like, BuildScratch& scratch) {
   const DogOptions& dog = like.info().dog;
   const int m = dog.outer / 2;
   const int pw = g.templateSize.width + 2 * m;
@@ -144,10 +144,8 @@ SignTemplate buildTemplate(const PatchSource& source, Point2d centre, double sca
   const double bh = g.pixelY / scale;
   const int ax = m + g.templateSize.width / 2;
   const int ay = m + g.templateSize.height / 2;
-  const bool grid =
-      rollDeg == 0.0 &&
-      source.gridMeans(centre.x - ax * bw, centre.y - ay * bh, bw, bh, pw, ph, scratch.grey.data(),
-                       pw);
+  const bool grid = rollDeg == 0.0 && source.gridMeans(centre.x - ax * bw, centre.y - ay * bh, bw,
+                                                       bh, pw, ph, scratch.grey.data(), pw);
   for (int j = 0; j < ph && !grid; ++j) {
     const double dy = (j - ay) * g.pixelY;
     std::uint8_t* row = scratch.grey.row(j);

@@ -89,9 +89,8 @@ struct BuildScratch {
 // \p centre of \p source, as the current view would see it when the content is magnified by
 // \p scale and rolled by \p rollDeg (counter-clockwise on screen) about that point. \p like is a
 // sign image of the level (gives DoG, resolution and whether there is a weak mask).
-SignTemplate buildTemplate(const PatchSource& source, Point2d centre, double scale,
-                           double rollDeg, const LevelGeometry& g, const SignImage& like,
-                           BuildScratch& scratch);
+SignTemplate buildTemplate(const PatchSource& source, Point2d centre, double scale, double rollDeg,
+                           const LevelGeometry& g, const SignImage& like, BuildScratch& scratch);
 
 // Half extent (camera pixels, x and y) of the source area buildTemplate() reads for scales down
 // to \p minScale and rolls up to \p maxRollDeg.

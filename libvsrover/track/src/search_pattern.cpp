@@ -9,7 +9,9 @@ SearchPattern::SearchPattern(const SearchPatternOptions& options) : options_(opt
   options_.validate();
 }
 
-int SearchPattern::size() const { return (2 * options_.rings + 1) * (2 * options_.rings + 1); }
+int SearchPattern::size() const {
+  return (2 * options_.rings + 1) * (2 * options_.rings + 1);
+}
 
 Point2d SearchPattern::unitOffset(int index) const {
   const int n = size();

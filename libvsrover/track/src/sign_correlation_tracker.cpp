@@ -18,6 +18,7 @@
 #include <visp3/core/vpTrackingException.h>
 
 #include "patch_sampler.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/signal/adapt_visp.h"
@@ -34,7 +35,9 @@ using vsr::Size;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kWhole = -1;  // search radius meaning "the whole image"
 
-double dist(Point2d a, Point2d b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double dist(Point2d a, Point2d b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 std::string fmt(double v) {
   char buf[32];
@@ -100,9 +103,9 @@ struct vsrSignCorrelationTracker::Impl {
   Level coarse;
   Level foveal;
   vsr::detail::PatchSource designation;  // full-resolution patch around the designated point
-  double fovealPixel = 1.0;    // camera pixels per foveal sign pixel now
-  double fovealPixel0 = 1.0;   // ... at designation (scale 1)
-  Size fovealCrop;             // camera size of every foveal window
+  double fovealPixel = 1.0;              // camera pixels per foveal sign pixel now
+  double fovealPixel0 = 1.0;             // ... at designation (scale 1)
+  Size fovealCrop;                       // camera size of every foveal window
   Point2d designated;
   vsr::detail::BuildScratch scratch;
   vsr::GrayImage sourceScratch;
@@ -179,8 +182,8 @@ struct vsrSignCorrelationTracker::Impl {
     foveal.builtScale = kNaN;
     foveal.anchorScale = kNaN;
     // A sign image of this level's resolution, to make templates before the first window.
-    foveal.like = vsr::SignImage(work, true,
-                                 vsr::SignImageInfo{fovealCrop, fo.dog, fo.weakThreshold});
+    foveal.like =
+        vsr::SignImage(work, true, vsr::SignImageInfo{fovealCrop, fo.dog, fo.weakThreshold});
   }
 
   [[nodiscard]] double maxRollDeg() const {
@@ -188,8 +191,7 @@ struct vsrSignCorrelationTracker::Impl {
   }
 
   // Captures a template source for `level` around camera point `c` of `img`.
-  void captureSource(Level& level, const vsr::GrayView& img, Point2d c, double scale,
-                     double roll) {
+  void captureSource(Level& level, const vsr::GrayView& img, Point2d c, double scale, double roll) {
     const Point2d h = vsr::detail::sourceHalfExtent(level.geom, 0.7, maxRollDeg());
     const vsr::GrayImage& sub = level.frontEnd.subsampled();
     if (&level == &coarse && !sub.empty()) {
@@ -207,8 +209,8 @@ struct vsrSignCorrelationTracker::Impl {
       const int y0 = static_cast<int>(std::floor(c.y - h.y));
       const int x1 = static_cast<int>(std::ceil(c.x + h.x));
       const int y1 = static_cast<int>(std::ceil(c.y + h.y));
-      const Rect r = Rect{x0, y0, x1 - x0 + 1, y1 - y0 + 1}.intersect(
-          Rect{0, 0, img.width(), img.height()});
+      const Rect r =
+          Rect{x0, y0, x1 - x0 + 1, y1 - y0 + 1}.intersect(Rect{0, 0, img.width(), img.height()});
       const double px = level.geom.pixelX;
       const double py = level.geom.pixelY;
       if ((px > 1.01 || py > 1.01) && !r.empty()) {
@@ -244,8 +246,8 @@ struct vsrSignCorrelationTracker::Impl {
   }
 
   vsr::SignTemplate buildAnchor(const Level& level, double scale, double roll) {
-    return vsr::detail::buildTemplate(designation, designated, scale, roll, level.geom,
-                                      level.like, scratch);
+    return vsr::detail::buildTemplate(designation, designated, scale, roll, level.geom, level.like,
+                                      scratch);
   }
 
   void ensureTemplate(Level& level, double scale, double roll) {
@@ -303,8 +305,10 @@ struct vsrSignCorrelationTracker::Impl {
     int bx = 0;
     int by = 0;
     int bs = -1;
-    for (int y = static_cast<int>(std::ceil(q.y - 1.5)); y <= static_cast<int>(std::floor(q.y + 1.5)); ++y) {
-      for (int x = static_cast<int>(std::ceil(q.x - 1.5)); x <= static_cast<int>(std::floor(q.x + 1.5)); ++x) {
+    for (int y = static_cast<int>(std::ceil(q.y - 1.5));
+         y <= static_cast<int>(std::floor(q.y + 1.5)); ++y) {
+      for (int x = static_cast<int>(std::ceil(q.x - 1.5));
+           x <= static_cast<int>(std::floor(q.x + 1.5)); ++x) {
         if (!a.contains(x, y)) continue;
         const int v = sf.at(x, y);
         if (v > bs) {
@@ -318,7 +322,8 @@ struct vsrSignCorrelationTracker::Impl {
     // It must be a peak, not the slope of the far one.
     for (int dy = -1; dy <= 1; ++dy) {
       for (int dx = -1; dx <= 1; ++dx) {
-        if ((dx != 0 || dy != 0) && a.contains(bx + dx, by + dy) && sf.at(bx + dx, by + dy) > bs) return;
+        if ((dx != 0 || dy != 0) && a.contains(bx + dx, by + dy) && sf.at(bx + dx, by + dy) > bs)
+          return;
       }
     }
     m.best = vsr::Peak{bx, by, bs};
@@ -340,7 +345,8 @@ struct vsrSignCorrelationTracker::Impl {
       const Point2d q = img.fromSource(c);
       const int qx = static_cast<int>(std::lround(q.x));
       const int qy = static_cast<int>(std::lround(q.y));
-      const Rect w = Rect{qx - radius, qy - radius, 2 * radius + 1, 2 * radius + 1}.intersect(valid);
+      const Rect w =
+          Rect{qx - radius, qy - radius, 2 * radius + 1, 2 * radius + 1}.intersect(valid);
       if (w.empty()) return s;
       window = w;
     }
@@ -480,8 +486,8 @@ struct vsrSignCorrelationTracker::Impl {
     initialised = false;
     if (!(std::isfinite(p.x) && std::isfinite(p.y)) || p.x < 0 || p.y < 0 ||
         p.x > img.width() - 1 || p.y > img.height() - 1) {
-      throw vsr::SizeError("designated point (" + fmt(p.x) + ", " + fmt(p.y) +
-                           ") is outside the " + vsr::toString(img.size()) + " image");
+      throw vsr::SizeError("designated point (" + fmt(p.x) + ", " + fmt(p.y) + ") is outside the " +
+                           vsr::toString(img.size()) + " image");
     }
     setUpLevels(img.size());
     imageSize = img.size();
@@ -496,13 +502,14 @@ struct vsrSignCorrelationTracker::Impl {
       const int qx = static_cast<int>(std::lround(q.x));
       const int qy = static_cast<int>(std::lround(q.y));
       if (!valid.contains(qx, qy)) {
-        const Point2d lo = coarse.signs.toSource({static_cast<double>(valid.x),
-                                                  static_cast<double>(valid.y)});
-        const Point2d hi = coarse.signs.toSource({static_cast<double>(valid.right() - 1),
-                                                  static_cast<double>(valid.bottom() - 1)});
-        throw vsr::SizeError("designated point (" + fmt(p.x) + ", " + fmt(p.y) + ") is too close to the border of the " +
-                             vsr::toString(img.size()) + " image for a " + vsr::toString(t) +
-                             " template on the " + vsr::toString(coarse.signs.size()) +
+        const Point2d lo =
+            coarse.signs.toSource({static_cast<double>(valid.x), static_cast<double>(valid.y)});
+        const Point2d hi = coarse.signs.toSource(
+            {static_cast<double>(valid.right() - 1), static_cast<double>(valid.bottom() - 1)});
+        throw vsr::SizeError("designated point (" + fmt(p.x) + ", " + fmt(p.y) +
+                             ") is too close to the border of the " + vsr::toString(img.size()) +
+                             " image for a " + vsr::toString(t) + " template on the " +
+                             vsr::toString(coarse.signs.size()) +
                              " sign image: designate inside x " + fmt(lo.x) + ".." + fmt(hi.x) +
                              ", y " + fmt(lo.y) + ".." + fmt(hi.y));
       }
@@ -511,8 +518,8 @@ struct vsrSignCorrelationTracker::Impl {
     const double roll0 = rollHint.value_or(0.0);
     // Designation patch: enough for both levels at the smallest scale.
     {
-      const Point2d h = vsr::detail::sourceHalfExtent(coarse.geom, options.scale.minScale,
-                                                      maxRollDeg());
+      const Point2d h =
+          vsr::detail::sourceHalfExtent(coarse.geom, options.scale.minScale, maxRollDeg());
       const int x0 = static_cast<int>(std::floor(p.x - h.x));
       const int y0 = static_cast<int>(std::floor(p.y - h.y));
       designation.capture(img, Rect{x0, y0, static_cast<int>(std::ceil(2 * h.x)) + 2,
@@ -523,8 +530,8 @@ struct vsrSignCorrelationTracker::Impl {
     const vsr::TextureReport tex = coarse.templ.texture();
     const vsr::TextureVerdict verdict = vsr::assessTexture(tex, options.texture);
     if (!verdict.textured) {
-      throw vsr::InvalidArgument("cannot designate (" + fmt(p.x) + ", " + fmt(p.y) + "): " +
-                                 verdict.reason);
+      throw vsr::InvalidArgument("cannot designate (" + fmt(p.x) + ", " + fmt(p.y) +
+                                 "): " + verdict.reason);
     }
     report = vsr::DesignationReport{};
     report.position = p;
@@ -598,7 +605,8 @@ struct vsrSignCorrelationTracker::Impl {
   void noteScale(double scale, long cycle) {
     if (!scaleHistory.empty() && scaleHistory.back().first == cycle) scaleHistory.pop_back();
     scaleHistory.emplace_back(cycle, std::log(scale));
-    while (!scaleHistory.empty() && (scaleHistory.front().first < cycle - 12 || scaleHistory.size() > 10)) {
+    while (!scaleHistory.empty() &&
+           (scaleHistory.front().first < cycle - 12 || scaleHistory.size() > 10)) {
       scaleHistory.pop_front();
     }
     measuredScale = scale;
@@ -739,8 +747,7 @@ struct vsrSignCorrelationTracker::Impl {
     }
     if (img.size() != imageSize) {
       throw vsr::SizeError("vsrSignCorrelationTracker: image " + vsr::toString(img.size()) +
-                           " differs from the " + vsr::toString(imageSize) +
-                           " designation image");
+                           " differs from the " + vsr::toString(imageSize) + " designation image");
     }
     const vsr::TrackResult prev = result;
     vsr::TrackResult out;
@@ -859,7 +866,8 @@ struct vsrSignCorrelationTracker::Impl {
     if (!cOk && options.search.wholeImageFallback && radius != kWhole) {
       const Sighting w = searchCoarse(coarse.templ, pred, kWhole);
       out.wholeImageSearched = true;
-      const bool nearEnough = options.accept.maxJump <= 0.0 || dist(w.pos, pred) <= options.accept.maxJump;
+      const bool nearEnough =
+          options.accept.maxJump <= 0.0 || dist(w.pos, pred) <= options.accept.maxJump;
       if (acceptStrict(w) && nearEnough) {
         c = w;
         cOk = true;
@@ -899,8 +907,8 @@ struct vsrSignCorrelationTracker::Impl {
       out.level = vsr::TrackLevel::kNone;
       out.score = 0.0;
       out.misses = misses + 1;
-      out.state = out.misses >= options.loss.lossCount ? vsr::TrackState::kLost
-                                                       : vsr::TrackState::kWeak;
+      out.state =
+          out.misses >= options.loss.lossCount ? vsr::TrackState::kLost : vsr::TrackState::kWeak;
     }
     out.scale = s;
     out.rollDeg = r;
@@ -921,7 +929,8 @@ struct vsrSignCorrelationTracker::Impl {
           const double cRef = std::isfinite(coarse.refScore) ? coarse.refScore : 1.0;
           const double fRef = std::isfinite(foveal.refScore) ? foveal.refScore : 1.0;
           const bool cDecay = cOk && c.score < options.refresh.scoreDecay * cRef;
-          const bool fDecay = foveal.active && (!fOk || f.score < options.refresh.scoreDecay * fRef);
+          const bool fDecay =
+              foveal.active && (!fOk || f.score < options.refresh.scoreDecay * fRef);
           const bool scaleMoved =
               std::abs(s / coarse.sourceScale - 1.0) > options.refresh.scaleChange;
           const bool rollMoved = std::abs(r - coarse.sourceRoll) > options.refresh.rollChangeDeg;
@@ -942,8 +951,8 @@ struct vsrSignCorrelationTracker::Impl {
             options.refresh.policy == vsr::RefreshPolicy::kAdaptive && !confident;
         double rs = s;
         double rr = r;
-        const bool newRoll =
-            out.bankSearched || std::abs(r - coarse.sourceRoll) > 0.5 * options.refresh.rollChangeDeg;
+        const bool newRoll = out.bankSearched ||
+                             std::abs(r - coarse.sourceRoll) > 0.5 * options.refresh.rollChangeDeg;
         if (const auto at = refresh(img, out.position, cOk ? c.pos : out.position, rs, rr,
                                     out.cycle, requireAnchor, anchored, newRoll)) {
           out.position = *at;
@@ -1065,8 +1074,8 @@ struct vsrSignCorrelationTracker::Impl {
     const double ys[4] = {-hh, -hh, hh, hh};
     for (int k = 0; k < 4; ++k) {
       // Content rolled counter-clockwise on screen: (x, y) -> (c x + s y, -s x + c y).
-      out[static_cast<std::size_t>(k)] =
-          Point2d{result.position.x + ca * xs[k] + sa * ys[k], result.position.y - sa * xs[k] + ca * ys[k]};
+      out[static_cast<std::size_t>(k)] = Point2d{result.position.x + ca * xs[k] + sa * ys[k],
+                                                 result.position.y - sa * xs[k] + ca * ys[k]};
     }
     return out;
   }
@@ -1098,9 +1107,10 @@ vsrSignCorrelationTracker::vsrSignCorrelationTracker(const Options& options)
 }
 
 vsrSignCorrelationTracker::~vsrSignCorrelationTracker() = default;
-vsrSignCorrelationTracker::vsrSignCorrelationTracker(vsrSignCorrelationTracker&&) noexcept = default;
-vsrSignCorrelationTracker& vsrSignCorrelationTracker::operator=(vsrSignCorrelationTracker&&) noexcept =
+vsrSignCorrelationTracker::vsrSignCorrelationTracker(vsrSignCorrelationTracker&&) noexcept =
     default;
+vsrSignCorrelationTracker& vsrSignCorrelationTracker::operator=(
+    vsrSignCorrelationTracker&&) noexcept = default;
 
 void vsrSignCorrelationTracker::setOptions(const Options& options) {
   options.validate();
@@ -1119,7 +1129,9 @@ void vsrSignCorrelationTracker::setCameraParameters(const vpCameraParameters& ca
   updateVispMembers();
 }
 
-bool vsrSignCorrelationTracker::hasCameraParameters() const { return impl_->cam.has_value(); }
+bool vsrSignCorrelationTracker::hasCameraParameters() const {
+  return impl_->cam.has_value();
+}
 
 void vsrSignCorrelationTracker::setDepth(double Z) {
   if (!std::isfinite(Z) || Z <= 0.0) {
@@ -1170,11 +1182,21 @@ vpImagePoint vsrSignCorrelationTracker::getCog() const {
   return vpImagePoint(impl_->result.position.y, impl_->result.position.x);
 }
 
-double vsrSignCorrelationTracker::getScore() const { return impl_->result.score; }
-vsr::TrackState vsrSignCorrelationTracker::getState() const { return impl_->result.state; }
-double vsrSignCorrelationTracker::getScale() const { return impl_->result.scale; }
-double vsrSignCorrelationTracker::getRoll() const { return impl_->result.rollDeg; }
-const vsr::TrackResult& vsrSignCorrelationTracker::getResult() const { return impl_->result; }
+double vsrSignCorrelationTracker::getScore() const {
+  return impl_->result.score;
+}
+vsr::TrackState vsrSignCorrelationTracker::getState() const {
+  return impl_->result.state;
+}
+double vsrSignCorrelationTracker::getScale() const {
+  return impl_->result.scale;
+}
+double vsrSignCorrelationTracker::getRoll() const {
+  return impl_->result.rollDeg;
+}
+const vsr::TrackResult& vsrSignCorrelationTracker::getResult() const {
+  return impl_->result;
+}
 const vsr::DesignationReport& vsrSignCorrelationTracker::getDesignation() const {
   return impl_->report;
 }
@@ -1194,7 +1216,9 @@ void vsrSignCorrelationTracker::setRollHint(double rollDeg) {
   impl_->rollHint = rollDeg;
 }
 
-void vsrSignCorrelationTracker::clearRollHint() { impl_->rollHint.reset(); }
+void vsrSignCorrelationTracker::clearRollHint() {
+  impl_->rollHint.reset();
+}
 
 void vsrSignCorrelationTracker::setScaleHint(double scale) {
   if (!std::isfinite(scale) || scale <= 0.0) {
@@ -1204,7 +1228,9 @@ void vsrSignCorrelationTracker::setScaleHint(double scale) {
   impl_->scaleHint = scale;
 }
 
-void vsrSignCorrelationTracker::clearScaleHint() { impl_->scaleHint.reset(); }
+void vsrSignCorrelationTracker::clearScaleHint() {
+  impl_->scaleHint.reset();
+}
 
 std::vector<Point2d> vsrSignCorrelationTracker::getTemplateOutline(vsr::TrackLevel level) const {
   const Impl& im = *impl_;
@@ -1225,7 +1251,6 @@ int vsrSignCorrelationTracker::getSearchStep() const {
   if (st != vsr::TrackState::kLost && st != vsr::TrackState::kSearching) return 0;
   return impl_->pattern.indexAt(impl_->searchCycles);
 }
-
 
 void vsrSignCorrelationTracker::display(const vpImage<unsigned char>& I, const vpColor& color,
                                         unsigned int thickness) const {

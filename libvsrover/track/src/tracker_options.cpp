@@ -83,8 +83,9 @@ std::string trackLevelName(TrackLevel l) {
 void SearchPatternOptions::validate() const {
   inRange("loss.pattern.step", step, 0.01, 10.0);
   atLeast("loss.pattern.rings", rings, 0);
-  if (rings > 50) throw InvalidArgument("tracker option loss.pattern.rings = " +
-                                        std::to_string(rings) + " must be <= 50");
+  if (rings > 50)
+    throw InvalidArgument("tracker option loss.pattern.rings = " + std::to_string(rings) +
+                          " must be <= 50");
   atLeast("loss.pattern.dwellCycles", dwellCycles, 1);
 }
 

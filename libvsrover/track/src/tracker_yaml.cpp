@@ -122,8 +122,7 @@ void read(const Node& n, TrackerOptions& o) {
   if (n.has("foveal")) {
     const Node f = n.child("foveal");
     f.allowOnly({"enabled", "template_size", "dog", "weak_threshold", "min_strong_fraction",
-                 "radius", "max_disagreement",
-                 "anchor_max_scale", "follow_scale"});
+                 "radius", "max_disagreement", "anchor_max_scale", "follow_scale"});
     f.read("enabled", o.foveal.enabled);
     readSize(f, "template_size", o.foveal.templateSize);
     readDog(f, "dog", o.foveal.dog);

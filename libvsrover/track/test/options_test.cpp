@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
-
 #include <functional>
 #include <string>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
 #include "vsrover/track/tracker_options.h"
@@ -113,7 +113,8 @@ TEST(TrackerYaml, PresetThenOverrides) {
 
 TEST(TrackerYaml, ErrorsNameFileLineAndField) {
   TrackerOptions o;
-  std::string e = errorOf([&] { config::read(config::parse("refresh:\n  evry_n: 3\n", "a.yaml"), o); });
+  std::string e =
+      errorOf([&] { config::read(config::parse("refresh:\n  evry_n: 3\n", "a.yaml"), o); });
   EXPECT_NE(e.find("evry_n"), std::string::npos) << e;
   EXPECT_NE(e.find("a.yaml:2"), std::string::npos) << e;
 

@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "patch_sampler.h"
 
 #include <cmath>
 
-#include "patch_sampler.h"
+#include <gtest/gtest.h>
+
 #include "scene.h"
+
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
@@ -15,7 +17,8 @@ namespace {
 // Mean pixel index over the centre-coordinate interval [a, b] (pixel k covers [k - 0.5, k + 0.5)).
 double meanIndex(double a, double b) {
   double sum = 0.0;
-  for (int k = static_cast<int>(std::floor(a + 0.5)); k <= static_cast<int>(std::floor(b + 0.5)); ++k) {
+  for (int k = static_cast<int>(std::floor(a + 0.5)); k <= static_cast<int>(std::floor(b + 0.5));
+       ++k) {
     const double lo = std::max(a, k - 0.5);
     const double hi = std::min(b, k + 0.5);
     if (hi > lo) sum += k * (hi - lo);
@@ -60,7 +63,7 @@ TEST(PatchSource, GridMeansEqualBoxMeans) {
     }
   }
   EXPECT_LE(maxDiff, 1);  // rounding of the last bit only
-  EXPECT_FALSE(src.gridMeans(50.0, 150.0, 3.3, 2.6, 20, 15, out.data(), 20));  // leaves the patch
+  EXPECT_FALSE(src.gridMeans(50.0, 150.0, 3.3, 2.6, 20, 15, out.data(), 20));   // leaves the patch
   EXPECT_FALSE(src.gridMeans(180.0, 150.0, 0.5, 0.5, 20, 15, out.data(), 20));  // sub-pixel boxes
 }
 
@@ -75,7 +78,8 @@ TEST(PatchSource, TemplateFromTheSubsampledImageEqualsTheFrontEndsCut) {
   g.pixelY = 4.0;
   g.templateSize = Size{32, 32};
   BuildScratch scratch;
-  const SignTemplate built = buildTemplate(src, signs.toSource({70.0, 55.0}), 1.0, 0.0, g, signs, scratch);
+  const SignTemplate built =
+      buildTemplate(src, signs.toSource({70.0, 55.0}), 1.0, 0.0, g, signs, scratch);
   const SignTemplate cut = SignTemplate::cut(signs, 70, 55);
   int differ = 0;
   for (int y = 0; y < 32; ++y) {

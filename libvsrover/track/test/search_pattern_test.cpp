@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/track/search_pattern.h"
 
 #include <cmath>
 #include <set>
 #include <utility>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/track/search_pattern.h"
 
 namespace vsr {
 namespace {

@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <string>
 
@@ -8,7 +6,10 @@
 #include <visp3/core/vpImage.h>
 #include <visp3/core/vpTrackingException.h>
 
+#include <gtest/gtest.h>
+
 #include "scene.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/track/search_pattern.h"
@@ -35,7 +36,8 @@ TEST(Tracker, RefusesAPatchWithoutTexture) {
   cv::Mat flat(480, 640, CV_8UC1, cv::Scalar(120));
   // A gentle ramp has no DoG texture either.
   for (int y = 0; y < 480; ++y) {
-    for (int x = 0; x < 640; ++x) flat.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(60 + x / 8);
+    for (int x = 0; x < 640; ++x)
+      flat.at<std::uint8_t>(y, x) = static_cast<std::uint8_t>(60 + x / 8);
   }
   vsrSignCorrelationTracker t;
   try {
@@ -90,8 +92,8 @@ TEST(Tracker, FollowsPanAndTiltToAFractionOfAPixel) {
       m.noiseSigma = 2.0;
       m.seed = static_cast<std::uint64_t>(k);
       const TrackResult r = t.trackFrame(view(test::warp(frame, m)));
-      EXPECT_TRUE(r.state == TrackState::kTracking) << preset << " frame " << k << ": "
-                                                    << trackStateName(r.state);
+      EXPECT_TRUE(r.state == TrackState::kTracking)
+          << preset << " frame " << k << ": " << trackStateName(r.state);
       worst = std::max(worst, err(r, Point2d{kCentre.x + m.dx, kCentre.y + m.dy}));
     }
     EXPECT_LT(worst, preset == "default" ? 0.5 : 1.5) << preset;
@@ -312,8 +314,8 @@ TEST(Tracker, AnchoredRefreshDoesNotIntegrateErrors) {
     finalError[anchored] = err(r, Point2d{kCentre.x + m.dx, kCentre.y + m.dy});
   }
   EXPECT_LT(finalError[1], 1.0) << "anchored";
-  EXPECT_LT(finalError[1], finalError[0]) << "anchored " << finalError[1] << " vs chained "
-                                          << finalError[0];
+  EXPECT_LT(finalError[1], finalError[0])
+      << "anchored " << finalError[1] << " vs chained " << finalError[0];
 }
 
 TEST(Tracker, AmbiguousWholeImagePeaksAreRejectedNotJumpedTo) {
@@ -322,7 +324,8 @@ TEST(Tracker, AmbiguousWholeImagePeaksAreRejectedNotJumpedTo) {
   t.initTracking(view(frame), kCentre);
   // The feature is covered (a different texture over it) and two copies of it appear far away.
   cv::Mat f = test::sceneFrame("grass.png");
-  const cv::Rect patch(static_cast<int>(kCentre.x) - 90, static_cast<int>(kCentre.y) - 75, 180, 150);
+  const cv::Rect patch(static_cast<int>(kCentre.x) - 90, static_cast<int>(kCentre.y) - 75, 180,
+                       150);
   frame(patch).copyTo(f(cv::Rect(60, 20, 180, 150)));
   frame(patch).copyTo(f(cv::Rect(400, 310, 180, 150)));
   const TrackResult r = t.trackFrame(view(f));

@@ -68,7 +68,7 @@ struct TrackResult {
 
 /// What the tracker found out about a designated patch.
 struct DesignationReport {
-  Point2d position;             ///< Designated pixel (full resolution).
+  Point2d position;                   ///< Designated pixel (full resolution).
   double coarseStrongFraction = 0.0;  ///< Texture of the coarse template (see texture.h).
   double coarseSignBalance = 0.0;
   /// Second-peak ratio of the coarse template over the whole designation image (near 1: the

@@ -32,7 +32,8 @@ namespace vsr {
 /// When the tracking template is replaced by one cut from the current image.
 enum class RefreshPolicy {
   kEveryN,    ///< Every N cycles (the paper: N = 5, ~15 cm of travel).
-  kAdaptive,  ///< When the score decays or the estimated scale or roll moved away from the template's.
+  kAdaptive,  ///< When the score decays or the estimated scale or roll moved away from the
+              ///< template's.
   kNever,     ///< Keep the designation template (rebuilt for roll and scale only).
 };
 
@@ -42,7 +43,8 @@ RefreshPolicy parseRefreshPolicy(const std::string& name);
 
 /// Expanding search pattern used after the target is lost (the paper: "stop, expanding search
 /// pattern"): a square spiral of gaze offsets around where the target was last seen, exposed
-/// to the control layer, which points the pan-tilt at it (vsrSignCorrelationTracker::getSearchTarget()).
+/// to the control layer, which points the pan-tilt at it
+/// (vsrSignCorrelationTracker::getSearchTarget()).
 struct SearchPatternOptions {
   /// Spacing of the pattern's points, as a fraction of the image width (horizontal) and height
   /// (vertical). Default 0.5: neighbouring views overlap by half a field of view.
