@@ -11,6 +11,8 @@ add_subdirectory(vsr-drive)       # drive base as a DDS device (limits, watchdog
 add_subdirectory(vsr-pantilt)     # pan-tilt head as a DDS device
 add_subdirectory(vsr-camera)      # stereo pair as a DDS device (image files, simulator)
 add_subdirectory(vsr-world)       # the simulated world in its own process
+add_subdirectory(vsr-servo)       # the vision-based controller as a DDS process
+add_subdirectory(vsr-launch)      # starts the set on loopback for a scenario
 add_subdirectory(vsr-dds)         # DDS command-line tool
 if(VSR_BUILD_BENCHMARKS)
   add_subdirectory(vsr-bench)

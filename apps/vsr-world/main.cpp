@@ -14,15 +14,22 @@
 // (rosgraph_msgs/Clock, for use_sim_time clients) and the chassis attitude on rt/imu
 // (sensor_msgs/Imu); and its ground truth on rt/sim/truth (vsrover_msgs/SimTruth).
 //
-// Time: simulated time advances with the wall clock times --time-scale, in steps of 1/--rate
-// (a step that falls behind is not caught up: the world then runs slower than asked and says
-// so). Frames are rendered every 1/--camera-rate simulated seconds.
+// Time, free-running (default): simulated time advances with the wall clock times --time-scale,
+// in steps of 1/--rate (a step that falls behind is not caught up: the world then runs slower
+// than asked and says so). Frames are rendered every 1/--camera-rate simulated seconds.
+//
+// Time, --lockstep: the world's clock drives every process (lockstep.h). Per frame the world
+// waits for the controller's answer (vsr-servo's ServoStatus stamped with the frame's time) and
+// for its drive command to arrive, then advances one frame period (1/--camera-rate) in one
+// Simulator::step, as `vsr-sim run` does; without an answer within --lockstep-timeout (wall
+// clock) it advances anyway. The loop then runs as fast as the processes allow.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
+#include "lockstep.h"
 #include "sim_devices.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover/transport/camera.h"
@@ -83,6 +90,18 @@ int main(int argc, char** argv) {
   app.add_option("--camera-rate", cameraRate, "stereo frames per simulated second (default 10)");
   app.add_option("--time-scale", timeScale, "simulated seconds per wall-clock second (default 1)");
   app.add_flag("--no-cameras", noCameras, "do not render (drive and head only)");
+  bool lockstep = false;
+  vsr::worldapp::LockstepOptions lockstepOptions;
+  std::optional<double> statePeriod;
+  app.add_flag("--lockstep", lockstep,
+               "advance one frame period per answer of the controller (vsr-servo), as fast as "
+               "the processes allow (--rate and --time-scale do not apply)");
+  app.add_option("--lockstep-timeout", lockstepOptions.timeout,
+                 "with --lockstep: advance without an answer after this many wall-clock seconds "
+                 "(default 0.2)");
+  app.add_option("--state-period", statePeriod,
+                 "period of the world's drive and head states (s; default 0.05, with --lockstep "
+                 "0.005)");
   CLI11_PARSE(app, argc, argv);
 
   return vsr::app::runMain("vsr-world", [&]() -> int {
@@ -99,11 +118,17 @@ int main(int argc, char** argv) {
     tr::Participant participant(domain);
     vsr::worldapp::SimDriveBase base(sim);
     vsr::worldapp::SimPanTilt head(sim);
+    if (lockstep && noCameras) throw vsr::InvalidArgument("--lockstep needs the cameras (no --no-cameras)");
+    lockstepOptions.validate();
     tr::DriveServerOptions driveOptions;
     driveOptions.maxSpeed = scenario.sim.drive.maxSpeed;
     driveOptions.maxTurnRate = scenario.sim.drive.maxTurnRate;
+    tr::PanTiltServerOptions headOptions;
+    if (statePeriod || lockstep) {
+      driveOptions.statePeriod = headOptions.statePeriod = statePeriod.value_or(0.005);
+    }
     tr::DriveServer drive(participant, base, driveOptions, common.ns, vsr::ddsapp::logEvents());
-    tr::PanTiltServer pantilt(participant, head, {}, common.ns, vsr::ddsapp::logEvents());
+    tr::PanTiltServer pantilt(participant, head, headOptions, common.ns, vsr::ddsapp::logEvents());
     std::optional<tr::CameraServer> camera;
     if (!noCameras) camera.emplace(participant, vsr::worldapp::cameraModel(sim), tr::CameraServerOptions{}, common.ns);
 
@@ -118,70 +143,186 @@ int main(int argc, char** argv) {
     drive.attach(waitset);
     pantilt.attach(waitset);
 
-    using Clock = std::chrono::steady_clock;
-    const auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
-    auto last = Clock::now();
-    auto nextTick = last + tick;
-    double nextFrame = sim.time();
-    double nextTruth = sim.time();
     std::uint64_t frames = 0;
-    double behind = 0.0;
-    bool warnedBehind = false;
     vsr::sim::StereoFrame rendered;
     vsr::robot::StereoFrame out;
-    spdlog::info("world ready: namespace '{}', {} Hz steps, {} frames/s, time x{}", common.ns, rate,
-                 noCameras ? 0.0 : cameraRate, timeScale);
-    while (!tr::stopRequested()) {
-      drive.process();
-      pantilt.process();
-      const auto now = Clock::now();
-      if (now >= nextTick) {
-        const double wall = std::chrono::duration<double>(now - last).count();
-        const double dt = std::min(wall, 4.0 / rate) * timeScale;  // no catching up after stalls
-        behind += std::max(0.0, wall - 4.0 / rate) * timeScale;
-        last = now;
-        nextTick = std::max(nextTick + tick, now);
-        sim.step(dt);
-        tr::ClockMsg c{};
-        c.clock = tr::toTimeMsg(sim.time());
-        (void)clock.tryWrite(c);
+    auto publishClock = [&] {
+      tr::ClockMsg c{};
+      c.clock = tr::toTimeMsg(sim.time());
+      (void)clock.tryWrite(c);
+    };
+    auto publishTruth = [&] {
+      const vsr::sim::Truth tt = sim.truth();
+      vsr::transport::Owned<tr::SimTruthMsg> m;
+      tr::toMessage(toTruth(tt, frames), m);
+      (void)truth.tryWrite(*m);
+      tr::ImuMsg i{};
+      i.header.stamp = tr::toTimeMsg(tt.time);
+      i.header.frame_id = const_cast<char*>("base_link");
+      tr::quaternionFromRollPitchYaw(tt.chassis.roll, tt.chassis.pitch, tt.chassis.yaw,
+                                     i.orientation.x, i.orientation.y, i.orientation.z,
+                                     i.orientation.w);
+      // Body rates (x forward, y left, z up): roll about x, pitch nose-up is about -y.
+      i.angular_velocity.x = tt.rollRate;
+      i.angular_velocity.y = -tt.pitchRate;
+      i.angular_velocity.z = tt.yawRate;
+      i.linear_acceleration_covariance[0] = -1.0;  // not measured (ROS convention)
+      (void)imu.tryWrite(i);
+    };
+    auto render = [&] {
+      sim.renderStereo(rendered);
+      out.time = sim.time();
+      out.sequence = ++frames;
+      std::swap(out.left, rendered.left);
+      std::swap(out.right, rendered.right);
+    };
+    auto publishFrame = [&] {
+      camera->publish(out);
+      std::swap(out.left, rendered.left);
+      std::swap(out.right, rendered.right);
+    };
+
+    if (lockstep) {
+      // The world's clock drives everyone (lockstep.h): one frame period per answer.
+      using Clock = std::chrono::steady_clock;
+      vsr::worldapp::Lockstep ls(participant, publicNs, lockstepOptions);
+      ls.attach(waitset);
+      const double period = 1.0 / cameraRate;
+      enum class Phase { kStates, kAnswer, kCommand, kGrace };
+      auto since = [](Clock::time_point t) {
+        return std::chrono::duration<double>(Clock::now() - t).count();
+      };
+      publishClock();
+      publishTruth();
+      render();
+      Phase phase = Phase::kStates;
+      auto phaseStart = Clock::now();
+      auto lastRepeat = phaseStart;
+      auto lastReport = phaseStart;
+      std::uint64_t reportedFrames = 0;
+      spdlog::info("world ready (lockstep): namespace '{}', {} s per frame, answers from '{}', "
+                   "timeout {} s", common.ns, period,
+                   tr::topicName(publicNs, tr::topic::kServoStatus), lockstepOptions.timeout);
+      while (!tr::stopRequested()) {
+        drive.process();
+        pantilt.process();
         const double t = sim.time();
-        if (camera && t >= nextFrame) {
-          nextFrame += 1.0 / cameraRate;
-          if (nextFrame < t) nextFrame = t + 1.0 / cameraRate;
-          sim.renderStereo(rendered);
-          out.time = t;
-          out.sequence = ++frames;
-          std::swap(out.left, rendered.left);
-          std::swap(out.right, rendered.right);
-          camera->publish(out);
-          std::swap(out.left, rendered.left);
-          std::swap(out.right, rendered.right);
+        // Take every waiting sample each pass (a waiting sample keeps the WaitSet triggered).
+        const bool statesNow = ls.statesAt(t);
+        const bool answerNow = ls.answered(t);
+        bool step = false;
+        double wait = 0.0;
+        switch (phase) {
+          case Phase::kStates:
+            if (statesNow || since(phaseStart) >= lockstepOptions.stateWait) {
+              publishFrame();
+              phase = Phase::kAnswer;
+              phaseStart = Clock::now();
+            } else {
+              wait = lockstepOptions.stateWait - since(phaseStart);
+            }
+            break;
+          case Phase::kAnswer:
+            if (answerNow) {
+              ++ls.answers;
+              phase = Phase::kCommand;
+              phaseStart = Clock::now();
+            } else if (since(phaseStart) >= lockstepOptions.timeout) {
+              ++ls.timeouts;  // nobody answered: advance at once
+              step = true;
+            } else {
+              wait = lockstepOptions.timeout - since(phaseStart);
+            }
+            break;
+          case Phase::kCommand: {
+            const tr::DriveReport r = drive.report();
+            if ((r.commandedV == ls.answerV() && r.commandedW == ls.answerW()) ||
+                since(phaseStart) >= lockstepOptions.commandWait) {
+              phase = Phase::kGrace;
+              phaseStart = Clock::now();
+            } else {
+              wait = std::min(0.001, lockstepOptions.commandWait - since(phaseStart));
+            }
+            break;
+          }
+          case Phase::kGrace:
+            if (since(phaseStart) >= lockstepOptions.grace) {
+              step = true;
+            } else {
+              wait = lockstepOptions.grace - since(phaseStart);
+            }
+            break;
         }
-        if (t >= nextTruth) {
-          nextTruth = t + 0.1;
-          const vsr::sim::Truth tt = sim.truth();
-          vsr::transport::Owned<tr::SimTruthMsg> m;
-          tr::toMessage(toTruth(tt, frames), m);
-          (void)truth.tryWrite(*m);
-          tr::ImuMsg i{};
-          i.header.stamp = tr::toTimeMsg(t);
-          i.header.frame_id = const_cast<char*>("base_link");
-          tr::quaternionFromRollPitchYaw(tt.chassis.roll, tt.chassis.pitch, tt.chassis.yaw,
-                                         i.orientation.x, i.orientation.y, i.orientation.z,
-                                         i.orientation.w);
-          i.angular_velocity.z = tt.drive.w;
-          i.linear_acceleration_covariance[0] = -1.0;  // not measured (ROS convention)
-          (void)imu.tryWrite(i);
+        if (step) {
+          sim.step(period);
+          publishClock();
+          publishTruth();
+          render();
+          phase = Phase::kStates;
+          phaseStart = lastRepeat = Clock::now();
+          continue;
         }
-        if (behind > 1.0 && !warnedBehind) {
-          spdlog::warn("the world runs behind the wall clock (rendering or load): {:.1f} simulated "
-                       "seconds lost so far", behind);
-          warnedBehind = true;
+        // While waiting, repeat the clock and the truth for late joiners (a restarted servo
+        // needs a clock sample).
+        if (since(lastRepeat) >= 0.05) {
+          publishClock();
+          publishTruth();
+          lastRepeat = Clock::now();
         }
+        if (since(lastReport) >= 10.0) {
+          spdlog::info("t = {:.1f} s: {:.1f} frames per wall-clock second, {} answered, {} timed out",
+                       sim.time(), static_cast<double>(frames - reportedFrames) / since(lastReport),
+                       ls.answers, ls.timeouts);
+          reportedFrames = frames;
+          lastReport = Clock::now();
+        }
+        if (wait > 0.0) waitset.wait(std::min(wait, 0.05));
       }
-      const double untilTick = std::chrono::duration<double>(nextTick - Clock::now()).count();
-      waitset.wait(std::clamp(untilTick, 0.0, 0.05));
+      spdlog::info("lockstep: {} frames answered by the controller, {} advanced without an answer",
+                   ls.answers, ls.timeouts);
+    } else {
+      using Clock = std::chrono::steady_clock;
+      const auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
+      auto last = Clock::now();
+      auto nextTick = last + tick;
+      double nextFrame = sim.time();
+      double nextTruth = sim.time();
+      double behind = 0.0;
+      bool warnedBehind = false;
+      spdlog::info("world ready: namespace '{}', {} Hz steps, {} frames/s, time x{}", common.ns, rate,
+                   noCameras ? 0.0 : cameraRate, timeScale);
+      while (!tr::stopRequested()) {
+        drive.process();
+        pantilt.process();
+        const auto now = Clock::now();
+        if (now >= nextTick) {
+          const double wall = std::chrono::duration<double>(now - last).count();
+          const double dt = std::min(wall, 4.0 / rate) * timeScale;  // no catching up after stalls
+          behind += std::max(0.0, wall - 4.0 / rate) * timeScale;
+          last = now;
+          nextTick = std::max(nextTick + tick, now);
+          sim.step(dt);
+          publishClock();
+          const double t = sim.time();
+          if (camera && t >= nextFrame) {
+            nextFrame += 1.0 / cameraRate;
+            if (nextFrame < t) nextFrame = t + 1.0 / cameraRate;
+            render();
+            publishFrame();
+          }
+          if (t >= nextTruth) {
+            nextTruth = t + 0.1;
+            publishTruth();
+          }
+          if (behind > 1.0 && !warnedBehind) {
+            spdlog::warn("the world runs behind the wall clock (rendering or load): {:.1f} simulated "
+                         "seconds lost so far", behind);
+            warnedBehind = true;
+          }
+        }
+        const double untilTick = std::chrono::duration<double>(nextTick - Clock::now()).count();
+        waitset.wait(std::clamp(untilTick, 0.0, 0.05));
+      }
     }
     drive.stop("shutdown");
     spdlog::info("world stopped at t = {:.2f} s after {} frames", sim.time(), frames);

@@ -1,0 +1,174 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// vsr-servo: the vision-based controller as a DDS process.
+//
+//   vsr-servo --calib CALIBRATION.yaml [--preset default|paper] [--config FILE] [--use-sim-time]
+//             [--no-attitude] [--max-designation-age S] [--wait-for-devices S]
+//             [--domain N] [--namespace NS] [--log-level L]
+//
+// Runs vsr::control::VisualServo, unchanged from `vsr-sim run`, over the DDS clients of the
+// rover's devices (DdsDevices: rt/<ns>/cmd_vel, head/..., camera/..., clock with
+// --use-sim-time, imu). One control cycle per stereo frame. It takes the operator's
+// designations on rt/<ns>/vsrover/designation (latched) and run-time parameters as the `servo`
+// node (rt/<ns>/vsrover/servo/parameters, answered on .../parameter_status), and publishes
+// vsrover_msgs/ServoStatus on rt/<ns>/vsrover/servo/status after every cycle, stamped with the
+// capture time of the frame the cycle processed (vsr-world --lockstep waits for it). The rules
+// for designations, parameters and restarts are in servo_node.h and docs/topics.md: a
+// restarted vsr-servo is idle, refuses the latched designation from before its start, and
+// commands nothing until a fresh designation arrives.
+#include <spdlog/spdlog.h>
+
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include "vsrover/control/control_yaml.h"
+#include "vsrover/stereo/calibration.h"
+#include "vsrover/transport/devices.h"
+#include "vsrover/transport/parameters.h"
+#include "vsrover/transport/process.h"
+#include "vsrover/transport/servo_messages.h"
+#include "vsrover/transport/topics.h"
+#include "vsrover_app/cli.h"
+#include "vsrover_dds_app/device_app.h"
+#include "vsrover_servo/servo_node.h"
+
+namespace {
+
+namespace tr = vsr::transport;
+using Clock = std::chrono::steady_clock;
+
+double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"The vision-based controller as a DDS process: VisualServo over the rover's DDS "
+               "devices; designations in, servo status out, run-time parameters as node 'servo'."};
+  vsr::ddsapp::CommonOptions common;
+  vsr::ddsapp::addCommonOptions(app, common);
+  std::string calibFile;
+  std::string preset = "default";
+  std::string config;
+  bool useSimTime = false;
+  bool noAttitude = false;
+  double waitDevices = 60.0;
+  vsr::servoapp::ServoNodeOptions nodeOptions;
+  app.add_option("--calib", calibFile, "stereo calibration file (vsr-calibrate, vsr-launch)")->required();
+  app.add_option("--preset", preset, "controller preset: default or paper")
+      ->check(CLI::IsMember({"default", "paper"}));
+  app.add_option("--config", config, "controller options YAML (docs/control.md), over the preset");
+  app.add_flag("--use-sim-time", useSimTime, "take time from rt/<ns>/clock (vsr-world), like ROS 2 use_sim_time");
+  app.add_flag("--no-attitude", noAttitude, "do not read the chassis attitude from rt/<ns>/imu");
+  app.add_option("--max-designation-age", nodeOptions.maxDesignationAge,
+                 "refuse designations stamped further than this from the latest frame (s; default 5)");
+  app.add_option("--wait-for-devices", waitDevices,
+                 "give up when the drive, head and camera are not all there after this many seconds (default 60)");
+  CLI11_PARSE(app, argc, argv);
+
+  return vsr::app::runMain("vsr-servo", [&]() -> int {
+    tr::DomainOptions domain;
+    if (!vsr::ddsapp::start("vsr-servo", common, domain)) return 0;
+    if (!(waitDevices > 0.0 && waitDevices <= 3600.0)) {
+      throw vsr::InvalidArgument("--wait-for-devices " + std::to_string(waitDevices) + " must be in (0, 3600] s");
+    }
+    nodeOptions.validate();
+    vsr::control::ServoOptions options = vsr::control::ServoOptions::preset(preset);
+    if (!config.empty()) {
+      const vsr::config::Node root = vsr::config::loadFile(config);
+      vsr::config::read(root.isMap() && root.has("control") ? root.child("control") : root, options);
+    }
+    const vsr::StereoCalibration calibration = vsr::StereoCalibration::load(calibFile);
+
+    tr::Participant participant(domain);
+    tr::DdsDevicesOptions deviceOptions;
+    deviceOptions.ns = common.ns;
+    deviceOptions.useSimTime = useSimTime;
+    deviceOptions.attitude = !noAttitude;
+    tr::DdsDevices rover(participant, deviceOptions);
+    const auto waitStart = Clock::now();
+    for (;;) {
+      const std::string missing = rover.waitForServers(1.0);
+      if (missing.empty()) break;
+      if (tr::stopRequested()) return 0;
+      if (since(waitStart) >= waitDevices) {
+        throw vsr::IoError("no " + missing + " after " + std::to_string(waitDevices) +
+                           " s (namespace '" + common.ns + "'): are vsr-drive, vsr-pantilt, "
+                           "vsr-camera (and vsr-world with --use-sim-time) running?");
+      }
+      spdlog::info("waiting for {}", missing);
+    }
+    vsr::servoapp::ServoNode node(rover.devices(), calibration, options, nodeOptions);
+    const vsr::robot::CameraModel cam = node.servo().camera();
+    spdlog::info("servo ready: preset {}{}, camera {}x{}, period {} s, {} time, attitude {}", preset,
+                 config.empty() ? "" : " + " + config, cam.width, cam.height, options.period,
+                 useSimTime ? "simulated" : "system", noAttitude ? "off" : "on");
+
+    tr::Topic<tr::DesignationMsg> designationTopic(participant, tr::topicName(common.ns, tr::topic::kDesignation));
+    tr::Reader<tr::DesignationMsg> designations(participant, designationTopic, tr::latchedQos());
+    tr::Topic<tr::ServoStatusMsg> statusTopic(participant, tr::topicName(common.ns, tr::topic::kServoStatus));
+    tr::Writer<tr::ServoStatusMsg> statusWriter(participant, statusTopic, tr::stateQos());
+    std::uint32_t revision = 0;
+    tr::ParameterServer params(
+        participant, common.ns, "servo",
+        [&](const vsr::config::Node& root) { return node.setParameters(root); },
+        node.parametersYaml(), vsr::ddsapp::logEvents());
+
+    auto publish = [&] {
+      tr::ServoStatus s = node.status();
+      s.parametersRevision = revision;
+      tr::Owned<tr::ServoStatusMsg> m;
+      tr::toMessage(s, m);
+      if (!statusWriter.tryWrite(*m)) spdlog::warn("could not write the servo status");
+    };
+    std::string lastMessage;
+    auto logMessage = [&] {
+      if (node.message() != lastMessage) {
+        lastMessage = node.message();
+        spdlog::info("{}", lastMessage);
+      }
+    };
+
+    std::optional<tr::Designation> pending;
+    long cycles = 0;
+    long framesLost = 0;
+    auto lastReport = Clock::now();
+    long reportedCycles = 0;
+    while (!tr::stopRequested()) {
+      if (params.process() > 0 && params.last().accepted) revision = params.last().revision;
+      designations.take([&](const tr::DesignationMsg& m, const tr::SampleMeta&) {
+        const tr::Designation d = tr::fromMessage(m);
+        if (!pending || d.id > pending->id) pending = d;
+      });
+      if (pending && node.haveFrame()) {
+        const vsr::servoapp::DesignationOutcome o = node.handle(*pending);
+        pending.reset();
+        if (o.accepted) {
+          spdlog::info("{}", o.message);
+        } else {
+          spdlog::warn("{}", o.message);
+        }
+        lastMessage = node.message();
+        publish();
+      }
+      const vsr::control::CycleRecord& r = node.cycle();
+      ++cycles;
+      if (!r.frame) ++framesLost;
+      publish();
+      logMessage();
+      if (since(lastReport) >= 10.0) {
+        const vsr::transport::ServoStatus s = node.status();
+        spdlog::info("t = {:.1f} s: {} cycles ({:.1f}/s wall), state {}, range {:.2f} m, v {:.3f} m/s, "
+                     "{} without a frame", s.time, cycles,
+                     static_cast<double>(cycles - reportedCycles) / since(lastReport), s.state,
+                     s.range, s.vCommand, framesLost);
+        reportedCycles = cycles;
+        lastReport = Clock::now();
+      }
+    }
+    node.stop("vsr-servo stopped (signal " + std::to_string(tr::stopSignal()) + ")");
+    publish();
+    logMessage();
+    spdlog::info("stopped after {} cycles", cycles);
+    return 0;
+  });
+}
