@@ -165,6 +165,7 @@ int runRender(const RenderArgs& a) {
     }
   }
   std::vector<long> at;
+  at.reserve(static_cast<std::size_t>(a.frames));
   for (int k = 0; k < a.frames; ++k) {
     at.push_back(a.frames == 1 ? 0
                                : static_cast<long>(std::lround(static_cast<double>(cycles) * k /

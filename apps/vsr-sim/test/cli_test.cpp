@@ -46,6 +46,7 @@ ProcessResult run(const std::vector<std::string>& args) {
   std::vector<std::string> all{VSR_SIM};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<char*> argv;
+  argv.reserve(all.size() + 1);
   for (std::string& a : all) argv.push_back(a.data());
   argv.push_back(nullptr);
   pid_t pid = 0;

@@ -94,6 +94,8 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
   capture.validate();
   options.validate();
   std::vector<double> distances;
+  distances.reserve(static_cast<std::size_t>(capture.targets) +
+                    static_cast<std::size_t>(capture.distantTargets));
   for (int i = 0; i < capture.targets; ++i) {
     distances.push_back(capture.nearest * std::pow(capture.farthest / capture.nearest,
                                                    static_cast<double>(i) / (capture.targets - 1)));

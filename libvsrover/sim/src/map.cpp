@@ -144,6 +144,7 @@ report::RgbImage renderMap(const World& world, const std::vector<Eigen::Vector2d
         false, 2);
   };
   std::vector<Point2d> line;
+  line.reserve(path.size());
   for (const Eigen::Vector2d& p : path) line.push_back(pt(p.x(), p.y()));
   ov.polyline(line, report::colors::kBlue, false, 2);
   footprint(start, report::colors::kGreen);

@@ -35,12 +35,12 @@ enum class Mode : int {
 
 /// A triangle ready for the kernel.
 struct Triangle {
-  float x[3];  ///< Screen columns of the vertices.
-  float y[3];  ///< Screen rows of the vertices.
-  Plane w;     ///< 1 / Z.
-  Plane s;     ///< s / Z (level-0 texels).
-  Plane t;     ///< t / Z.
-  Plane h;     ///< shade / Z.
+  float x[3] = {};  ///< Screen columns of the vertices.
+  float y[3] = {};  ///< Screen rows of the vertices.
+  Plane w;          ///< 1 / Z.
+  Plane s;          ///< s / Z (level-0 texels).
+  Plane t;          ///< t / Z.
+  Plane h;          ///< shade / Z.
   /// Mip level (bias included, not clamped), linear over the screen between its values at the
   /// vertices, where it is computed from the exact screen derivatives of s and t.
   Plane lod;

@@ -181,7 +181,8 @@ void skyRowAvx2(std::uint8_t* color, float* depth, int count, float e0, float de
   }
   for (; c < count; ++c) {
     const float e = std::min(std::max(e0 + de * static_cast<float>(c), 0.0F), 1.0F);
-    color[c] = static_cast<std::uint8_t>(static_cast<int>(horizon + (zenith - horizon) * e + 0.5F));
+    const float v = horizon + (zenith - horizon) * e + 0.5F;  // >= 0: truncation rounds
+    color[c] = static_cast<std::uint8_t>(static_cast<int>(v));
     depth[c] = 0.0F;
   }
 }

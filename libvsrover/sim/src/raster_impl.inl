@@ -82,7 +82,7 @@ inline long walkTriangle(const Triangle& tri, const Frame& frame, Span&& span) {
 // 2^31 (a triangle would have to span thousands of kilometres of texture to overflow).
 
 inline float bitsToFloat(std::uint32_t b) {
-  float f;
+  float f = 0.0F;
   std::memcpy(&f, &b, sizeof f);
   return f;
 }
@@ -143,7 +143,7 @@ inline ChunkLevels chunkLevels(const Triangle& tri, const SpanStart& st, int i, 
   const float lod =
       std::min(std::max(st.lod + tri.lod.dx * ic, 0.0F), static_cast<float>(T.maxLevel));
   if (tri.mode == Mode::kBilinear) {
-    c.L0 = static_cast<int>(lod + 0.5F);
+    c.L0 = static_cast<int>(lod + 0.5F);  // NOLINT(bugprone-incorrect-roundings): lod >= 0
     c.L1 = c.L0;
     return c;
   }
@@ -183,7 +183,7 @@ inline void shadeScalar(const Triangle& tri, const SpanStart& st, int from, int 
       }
     }
     const float o = std::min(std::max(v * h + 0.5F, 0.0F), 255.0F);
-    color[i] = static_cast<std::uint8_t>(static_cast<int>(o));
+    color[i] = static_cast<std::uint8_t>(static_cast<int>(o));  // o >= 0: truncation, as cvttps
     depth[i] = w;
   }
 }

@@ -28,7 +28,8 @@ void skyRowScalar(std::uint8_t* color, float* depth, int count, float e0, float 
   const float span = zenith - horizon;
   for (int c = 0; c < count; ++c) {
     const float e = std::min(std::max(e0 + de * static_cast<float>(c), 0.0F), 1.0F);
-    color[c] = static_cast<std::uint8_t>(static_cast<int>(horizon + span * e + 0.5F));
+    const float v = horizon + span * e + 0.5F;  // >= 0: truncation rounds, as cvttps
+    color[c] = static_cast<std::uint8_t>(static_cast<int>(v));
     depth[c] = 0.0F;
   }
 }

@@ -21,6 +21,12 @@ constexpr int kChunkCells = 16;  // base grid cells per chunk side
 constexpr int kChunkLevels = 5;  // 16, 8, 4, 2, 1 cells per side
 constexpr int kPadding = 64;     // elements after each buffer for vector loads and stores
 
+// Row-major index, computed in size_t.
+std::size_t at(int row, int width, int col) {
+  return static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
+         static_cast<std::size_t>(col);
+}
+
 std::string num(double v) {
   std::string s = std::to_string(v);
   s.erase(s.find_last_not_of('0') + 1);
@@ -170,7 +176,7 @@ void Renderer::Impl::buildChunks() {
   chunks.resize(static_cast<std::size_t>(ncx) * static_cast<std::size_t>(ncy));
   for (int cj = 0; cj < ncy; ++cj) {
     for (int ci = 0; ci < ncx; ++ci) {
-      Chunk& ch = chunks[static_cast<std::size_t>(cj * ncx + ci)];
+      Chunk& ch = chunks[at(cj, ncx, ci)];
       ch.i0 = ci * kChunkCells;
       ch.j0 = cj * kChunkCells;
       ch.zmin = std::numeric_limits<float>::max();
@@ -379,7 +385,7 @@ void Renderer::Impl::submit(const ProjVertex& a, const ProjVertex& b, const Proj
     if (pin) out[n++] = p;
     if (pin != qin) {
       const float f = (nearZ - p.z) / (q.z - p.z);
-      ProjVertex v;
+      ProjVertex v{};
       v.x = p.x + f * (q.x - p.x);
       v.y = p.y + f * (q.y - p.y);
       v.z = nearZ * 1.0001F;
@@ -429,7 +435,7 @@ void Renderer::Impl::drawTerrain() {
   order.clear();
   for (int cj = 0; cj < ncy; ++cj) {
     for (int ci = 0; ci < ncx; ++ci) {
-      const std::size_t idx = static_cast<std::size_t>(cj * ncx + ci);
+      const std::size_t idx = at(cj, ncx, ci);
       const Chunk& ch = chunks[idx];
       const float x0 = ox + static_cast<float>(ch.i0) * sp;
       const float y0 = oy + static_cast<float>(ch.j0) * sp;
@@ -469,10 +475,10 @@ void Renderer::Impl::drawTerrain() {
       const int i = ci + di;
       const int j = cj + dj;
       if (i < 0 || j < 0 || i >= ncx || j >= ncy) return L;
-      return std::max(L, levels[static_cast<std::size_t>(j * ncx + i)]);
+      return std::max(L, levels[at(j, ncx, i)]);
     };
     const int nl[4] = {neighbour(-1, 0), neighbour(1, 0), neighbour(0, -1), neighbour(0, 1)};
-    verts.resize(static_cast<std::size_t>((n + 1) * (n + 1)));
+    verts.resize(static_cast<std::size_t>(n + 1) * static_cast<std::size_t>(n + 1));
     for (int b = 0; b <= n; ++b) {
       for (int a = 0; a <= n; ++a) {
         const int gi = ch.i0 + a * step;
@@ -498,7 +504,7 @@ void Renderer::Impl::drawTerrain() {
         const float x = ox + static_cast<float>(gi) * sp;
         const float y = oy + static_cast<float>(gj) * sp;
         const Eigen::Vector3f p = toCamera(x, y, z);
-        ProjVertex& v = verts[static_cast<std::size_t>(b * (n + 1) + a)];
+        ProjVertex& v = verts[at(b, n + 1, a)];
         v.x = p.x();
         v.y = p.y();
         v.z = p.z();
@@ -508,7 +514,7 @@ void Renderer::Impl::drawTerrain() {
         project(v);
       }
     }
-    const std::size_t row = static_cast<std::size_t>(n + 1);
+    const std::size_t row = static_cast<std::size_t>(n) + 1;
     for (int b = 0; b < n; ++b) {
       for (int a = 0; a < n; ++a) {
         const std::size_t i00 = static_cast<std::size_t>(b) * row + static_cast<std::size_t>(a);

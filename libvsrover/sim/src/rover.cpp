@@ -97,8 +97,8 @@ ChassisState settleChassis(const Terrain& terrain, const DriveOptions& o, double
   const double r = o.wheelRadius;
   const double bx[3] = {o.axleSpacing, 0.0, -o.axleSpacing};
   const double by[2] = {o.track / 2, -o.track / 2};
-  for (int axle = 0; axle < 3; ++axle) {
-    for (int side = 0; side < 2; ++side) {
+  for (std::size_t axle = 0; axle < 3; ++axle) {
+    for (std::size_t side = 0; side < 2; ++side) {
       const double wx = x + cy * bx[axle] - sy * by[side];
       const double wy = y + sy * bx[axle] + cy * by[side];
       // The wheel rests on the highest ground under its rim: sample along the heading.
@@ -112,7 +112,7 @@ ChassisState settleChassis(const Terrain& terrain, const DriveOptions& o, double
     }
   }
   double z[3];
-  for (int axle = 0; axle < 3; ++axle) {
+  for (std::size_t axle = 0; axle < 3; ++axle) {
     const double zl = c.wheelZ[axle * 2];
     const double zr = c.wheelZ[axle * 2 + 1];
     z[axle] = (zl + zr) / 2;

@@ -101,7 +101,8 @@ std::vector<double> cells(int size, double scale, int octaves, std::uint64_t see
           const int j = cj + dj;
           const int wi = ((i % n) + n) % n;
           const int wj = ((j % n) + n) % n;
-          const std::size_t k = static_cast<std::size_t>(wj * n + wi);
+          const std::size_t k = static_cast<std::size_t>(wj) * static_cast<std::size_t>(n) +
+                                static_cast<std::size_t>(wi);
           const double dx = i + px[k] - fx;
           const double dy = j + py[k] - fy;
           const double d = std::sqrt(dx * dx + dy * dy);
@@ -408,10 +409,11 @@ MipTexture::MipTexture(const GrayImage& image) {
       const int y1 = (y + 1) & (h - 1);
       for (int x = 0; x < w; ++x) {
         const int x1 = (x + 1) & (w - 1);
-        words[static_cast<std::size_t>(y * w + x)] = static_cast<std::uint32_t>(l(x, y)) |
-                                                     (static_cast<std::uint32_t>(l(x1, y)) << 8) |
-                                                     (static_cast<std::uint32_t>(l(x, y1)) << 16) |
-                                                     (static_cast<std::uint32_t>(l(x1, y1)) << 24);
+        words[static_cast<std::size_t>(y) * static_cast<std::size_t>(w) +
+              static_cast<std::size_t>(x)] = static_cast<std::uint32_t>(l(x, y)) |
+                                             (static_cast<std::uint32_t>(l(x1, y)) << 8) |
+                                             (static_cast<std::uint32_t>(l(x, y1)) << 16) |
+                                             (static_cast<std::uint32_t>(l(x1, y1)) << 24);
       }
     }
     packed_.insert(packed_.end(), words.begin(), words.end());

@@ -21,7 +21,10 @@ using testing::flatWorld;
 using testing::kDeg;
 using testing::lookAlongX;
 
-const CameraIntrinsics kCam = CameraIntrinsics::fromFov(640, 480, 28.0, 26.0);
+const CameraIntrinsics& cam640() {
+  static const CameraIntrinsics cam = CameraIntrinsics::fromFov(640, 480, 28.0, 26.0);
+  return cam;
+}
 
 // Full ambient light (shade 1 everywhere), flat grey ground, so pixel values are texture values.
 WorldSpec plainWorld() {
@@ -44,9 +47,9 @@ TEST(Render, CoverageFollowsViSPProjectionOfTheEdges) {
   Renderer renderer(world);
   RenderTarget target;
   const vpHomogeneousMatrix wMc = lookAlongX(Eigen::Vector3d(0.0, 0.0, 1.5));
-  renderer.render(wMc.inverse(), kCam, target);
+  renderer.render(wMc.inverse(), cam640(), target);
   // The board's corners in the camera frame: x = -y_world, y = -(z - 1.5), z = 6.
-  const vpCameraParameters cam = kCam.visp();
+  const vpCameraParameters cam = cam640().visp();
   double uL = 0, uR = 0, vT = 0, vB = 0, tmp = 0;
   vpMeterPixelConversion::convertPoint(cam, -(0.4 + 0.15) / 6.0, -(1.8 - 1.5) / 6.0, uL, vT);
   vpMeterPixelConversion::convertPoint(cam, -(0.4 - 0.15) / 6.0, -(1.6 - 1.5) / 6.0, uR, vB);
@@ -54,8 +57,8 @@ TEST(Render, CoverageFollowsViSPProjectionOfTheEdges) {
   // Pixel centres (c, r) with uL <= c < uR and vT <= r < vB are the board's, none else.
   int mismatches = 0;
   int inside = 0;
-  for (int r = 0; r < kCam.height; ++r) {
-    for (int c = 0; c < kCam.width; ++c) {
+  for (int r = 0; r < cam640().height; ++r) {
+    for (int c = 0; c < cam640().width; ++c) {
       const bool expected = c >= uL && c < uR && r >= vT && r < vB;
       const bool bright = target.radiance().at(c, r) > 225;
       mismatches += expected != bright ? 1 : 0;
@@ -82,14 +85,14 @@ TEST(Render, NearQuadOccludesFarQuadWhateverTheDrawingOrder) {
     const World world(w, DataPath(), 1);
     Renderer renderer(world);
     RenderTarget target;
-    renderer.render(lookAlongX(Eigen::Vector3d(0.0, 0.0, 1.5)).inverse(), kCam, target);
+    renderer.render(lookAlongX(Eigen::Vector3d(0.0, 0.0, 1.5)).inverse(), cam640(), target);
     // Centre of the near board (world y = 0.2 -> camera x = -0.2).
-    const int nx = static_cast<int>(std::lround(kCam.u0 - kCam.px * 0.2 / 4.0));
-    const int ny = static_cast<int>(std::lround(kCam.v0));
+    const int nx = static_cast<int>(std::lround(cam640().u0 - cam640().px * 0.2 / 4.0));
+    const int ny = static_cast<int>(std::lround(cam640().v0));
     EXPECT_EQ(target.radiance().at(nx, ny), 240) << "near first: " << nearFirst;
     EXPECT_NEAR(target.depth(nx, ny), 4.0, 1e-4);
     // A point of the far board beside the near one (world y = -0.6).
-    const int fx = static_cast<int>(std::lround(kCam.u0 + kCam.px * 0.6 / 8.0));
+    const int fx = static_cast<int>(std::lround(cam640().u0 + cam640().px * 0.6 / 8.0));
     EXPECT_EQ(target.radiance().at(fx, ny), 60) << "near first: " << nearFirst;
     EXPECT_NEAR(target.depth(fx, ny), 8.0, 1e-3);
   }
@@ -169,13 +172,13 @@ TEST(Render, EveryKernelGivesTheSamePixels) {
       o.filter = filter;
       Renderer renderer(world, o);
       EXPECT_EQ(renderer.kernel(), kernels[k]);
-      renderer.render(tiltedCamera(1.5, 8.0, 5.0).inverse(), kCam, out[k]);
+      renderer.render(tiltedCamera(1.5, 8.0, 5.0).inverse(), cam640(), out[k]);
       EXPECT_GT(renderer.stats().trianglesDrawn, 500);
     }
     for (std::size_t k = 1; k < kernels.size(); ++k) {
       int diff = 0;
-      for (int r = 0; r < kCam.height; ++r) {
-        for (int c = 0; c < kCam.width; ++c) {
+      for (int r = 0; r < cam640().height; ++r) {
+        for (int c = 0; c < cam640().width; ++c) {
           diff += out[k].radiance().at(c, r) != out[0].radiance().at(c, r) ||
                           out[k].inverseDepth(c, r) != out[0].inverseDepth(c, r)
                       ? 1
@@ -203,14 +206,14 @@ TEST(Render, TerrainLevelsOfDetailLeaveNoCracks) {
   RenderTarget target;
   int columnsChecked = 0;
   for (const double yaw : {0.0, 33.0, 71.0, 140.0}) {
-    renderer.render(tiltedCamera(world.terrain().baseHeight(0, 0) + 2.0, 6.0, yaw).inverse(), kCam,
-                    target);
-    for (int c = 0; c < kCam.width; ++c) {
+    renderer.render(tiltedCamera(world.terrain().baseHeight(0, 0) + 2.0, 6.0, yaw).inverse(),
+                    cam640(), target);
+    for (int c = 0; c < cam640().width; ++c) {
       int r = 0;
-      while (r < kCam.height && target.inverseDepth(c, r) == 0.0F) ++r;
-      if (r >= kCam.height) continue;
+      while (r < cam640().height && target.inverseDepth(c, r) == 0.0F) ++r;
+      if (r >= cam640().height) continue;
       ++columnsChecked;
-      for (; r < kCam.height; ++r) {
+      for (; r < cam640().height; ++r) {
         ASSERT_GT(target.inverseDepth(c, r), 0.0F)
             << "hole at (" << c << ", " << r << ") yaw " << yaw;
       }
@@ -230,7 +233,8 @@ std::vector<double> blocks(GrayView img, int factor) {
       for (int j = 0; j < factor; ++j) {
         for (int i = 0; i < factor; ++i) s += img.at(x * factor + i, y * factor + j);
       }
-      out[static_cast<std::size_t>(y * W + x)] = s / (factor * factor);
+      out[static_cast<std::size_t>(y) * static_cast<std::size_t>(W) + static_cast<std::size_t>(x)] =
+          s / (factor * factor);
     }
   }
   return out;
@@ -268,16 +272,16 @@ TEST(Render, MipMappingKeepsAliasingFarBelowPointSampling) {
   };
   const CameraIntrinsics big = CameraIntrinsics::fromFov(2560, 1920, 28.0, 26.0);
   const GrayImage ref4 = renderWith(RenderOptions::Filter::kTrilinear, big);
-  const GrayImage tri = renderWith(RenderOptions::Filter::kTrilinear, kCam);
-  const GrayImage bil = renderWith(RenderOptions::Filter::kBilinear, kCam);
-  const GrayImage pt = renderWith(RenderOptions::Filter::kNearest, kCam);
+  const GrayImage tri = renderWith(RenderOptions::Filter::kTrilinear, cam640());
+  const GrayImage bil = renderWith(RenderOptions::Filter::kBilinear, cam640());
+  const GrayImage pt = renderWith(RenderOptions::Filter::kNearest, cam640());
   // Compare 5x4-ish low-pass versions (4x4 blocks of the 640x480 images; 16x16 of the reference).
   const std::vector<double> ref = blocks(view(ref4), 16);
   const std::vector<double> lowTri = blocks(view(tri), 4);
   const std::vector<double> lowBil = blocks(view(bil), 4);
   const std::vector<double> lowPt = blocks(view(pt), 4);
   // Skip the sky: the horizon lies above the 4x4-block row 40 (tilt 12 deg down).
-  const std::size_t from = 40 * 160;
+  const std::size_t from = std::size_t{40} * 160;
   const double eTri = rms(lowTri, ref, from);
   const double eBil = rms(lowBil, ref, from);
   const double ePt = rms(lowPt, ref, from);

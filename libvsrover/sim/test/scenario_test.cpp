@@ -23,7 +23,7 @@ std::string errorOf(const std::function<void()>& f) {
   return "";
 }
 
-const std::string kMinimal =
+constexpr const char* kMinimalText =
     "name: tiny\n"
     "terrain: {origin: [-5, -5], size: [20, 10], spacing: 0.5}\n"
     "features:\n"
@@ -34,8 +34,12 @@ const std::string kMinimal =
     "    texture: {procedural: cells, size: 64, scale: 16}\n"
     "target: {feature: rock, point: [0.1, 0.4]}\n";
 
+std::string minimal() {
+  return kMinimalText;
+}
+
 TEST(Scenario, MinimalFileKeepsTheDefaults) {
-  const Scenario s = parseScenario(kMinimal, "tiny.yaml");
+  const Scenario s = parseScenario(minimal(), "tiny.yaml");
   EXPECT_EQ(s.name, "tiny");
   EXPECT_EQ(s.seed, 1U);
   ASSERT_EQ(s.world.features.size(), 1U);
@@ -63,32 +67,32 @@ TEST(Scenario, ErrorsNameFileLineAndField) {
   EXPECT_NE(missing.find("m.yaml"), std::string::npos) << missing;
   EXPECT_NE(missing.find("missing field 'name'"), std::string::npos) << missing;
 
-  std::string text = kMinimal;
+  std::string text = minimal();
   text.replace(text.find("spacing"), 7, "spasing");
   const std::string unknown = errorOf([&] { (void)parseScenario(text, "u.yaml"); });
   EXPECT_NE(unknown.find("u.yaml:2"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("unknown field 'terrain.spasing'"), std::string::npos) << unknown;
   EXPECT_NE(unknown.find("spacing"), std::string::npos) << unknown;  // the allowed list
 
-  text = kMinimal;
+  text = minimal();
   text.replace(text.find("[1, 2, 0.8]"), 11, "2");
   const std::string type = errorOf([&] { (void)parseScenario(text, "t.yaml"); });
   EXPECT_NE(type.find("t.yaml:7"), std::string::npos) << type;
   EXPECT_NE(type.find("features[0].size"), std::string::npos) << type;
   EXPECT_NE(type.find("must be a list"), std::string::npos) << type;
 
-  text = kMinimal + "cameras: {baseline: fast}\n";
+  text = minimal() + "cameras: {baseline: fast}\n";
   const std::string number = errorOf([&] { (void)parseScenario(text, "n.yaml"); });
   EXPECT_NE(number.find("n.yaml:10"), std::string::npos) << number;
   EXPECT_NE(number.find("cameras.baseline"), std::string::npos) << number;
   EXPECT_NE(number.find("'fast'"), std::string::npos) << number;
 
-  text = kMinimal + "cameras: {baseline: -0.25}\n";
+  text = minimal() + "cameras: {baseline: -0.25}\n";
   const std::string range = errorOf([&] { (void)parseScenario(text, "r.yaml"); });
   EXPECT_NE(range.find("r.yaml:10"), std::string::npos) << range;
   EXPECT_NE(range.find("baseline -0.25"), std::string::npos) << range;
 
-  text = kMinimal;
+  text = minimal();
   text.replace(text.find("{procedural: cells, size: 64, scale: 16}"), 40,
                "{file: no_such_texture.png}");
   const std::string file = errorOf([&] { (void)parseScenario(text, "f.yaml"); });
@@ -97,13 +101,13 @@ TEST(Scenario, ErrorsNameFileLineAndField) {
   EXPECT_NE(file.find("no_such_texture.png"), std::string::npos) << file;
   EXPECT_NE(file.find("searched"), std::string::npos) << file;
 
-  text = kMinimal;
+  text = minimal();
   text.replace(text.find("feature: rock"), 13, "feature: ledge");
   const std::string target = errorOf([&] { (void)parseScenario(text, "g.yaml"); });
   EXPECT_NE(target.find("g.yaml:9"), std::string::npos) << target;
   EXPECT_NE(target.find("'ledge'"), std::string::npos) << target;
 
-  text = kMinimal;
+  text = minimal();
   text.replace(text.find("shape: box"), 10, "shape: cube");
   const std::string shape = errorOf([&] { (void)parseScenario(text, "s.yaml"); });
   EXPECT_NE(shape.find("s.yaml:5"), std::string::npos) << shape;

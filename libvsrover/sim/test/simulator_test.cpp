@@ -147,7 +147,7 @@ TEST(Simulator, LightingGainOffsetDriftAndRightCameraGain) {
   EXPECT_DOUBLE_EQ(f.truth.gainRight, 0.8 * 1.1);
   const GrayView r0 = sim.lastRender(0).radiance();
   const int v = r0.at(100, 400);
-  EXPECT_EQ(f.left(100, 400), static_cast<int>(0.8 * v + 10.0 + 0.5));
+  EXPECT_EQ(f.left(100, 400), static_cast<int>(std::floor(0.8 * v + 10.0 + 0.5)));
   sim.step(30.0);  // half a minute: gain * (1 + 0.5 * 0.5)
   f = sim.renderStereo();
   EXPECT_NEAR(f.truth.gainLeft, 0.8 * 1.25, 1e-12);
