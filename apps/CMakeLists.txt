@@ -1,8 +1,10 @@
 # Programs. Each lives in its own folder; apps/common holds what several of them share.
 add_subdirectory(common)
+add_subdirectory(closedloop)       # the controller on the simulated rover (vsr-sim run, vsr-demo)
 add_subdirectory(vsr-match)
 add_subdirectory(vsr-range)
-add_subdirectory(vsr-demo)
+add_subdirectory(vsr-demo)         # the main job: the simulated traverse
+add_subdirectory(vsr-correlator-demo)  # the correlator on a panned photograph (docs pictures)
 add_subdirectory(vsr-track)        # track a designated point through image files
 add_subdirectory(vsr-track-eval)   # the tracker against OpenCV and ViSP peers
 add_subdirectory(vsr-sim)

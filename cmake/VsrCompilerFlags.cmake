@@ -10,6 +10,11 @@ target_compile_options(vsr_warnings INTERFACE
 if(VSR_WARNINGS_AS_ERRORS)
   target_compile_options(vsr_warnings INTERFACE -Werror)
 endif()
+# GCC 12 at -O3 reports -Wrestrict inside libstdc++'s own std::string code (GCC bug 105329,
+# fixed in GCC 13); it names no line of ours, so it stays a warning there, not an error.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  target_compile_options(vsr_warnings INTERFACE -Wno-error=restrict)
+endif()
 
 if(VSR_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer

@@ -9,7 +9,7 @@ img="$root/docs/images/correlator"
 mkdir -p "$img"
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
-"$build/apps/vsr-demo/vsr-demo" --out "$tmp/demo" >/dev/null
+"$build/apps/vsr-correlator-demo/vsr-correlator-demo" --out "$tmp/demo" >/dev/null
 cp "$tmp/demo/sign_image.png" "$tmp/demo/surface.png" "$tmp/demo/track.png" "$img/"
 cp "$tmp/demo/frame.png" "$img/"
 (cd "$build/libvsrover/correlate" && rm -f correlator_accuracy.md && ./correlate_accuracy_test >/dev/null \

@@ -13,3 +13,5 @@ set_tests_properties(consumer.find_package PROPERTIES LABELS "unit;install" TIME
 add_subdirectory(cli)
 add_subdirectory(dds)    # multi-process DDS suites: fail-safe, ROS 2 compatibility, world
 add_subdirectory(track)  # tracker sequence suite and vsr-track CLI tests
+add_subdirectory(servo)  # vsr-servo and vsr-launch: node rules, multi-process arrival and faults
+add_subdirectory(closedloop)  # the controller on the simulated rover (closedloop label)

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// vsr-demo [--out DIR] [--image NAME] [--frames N]
+// vsr-correlator-demo [--out DIR] [--image NAME] [--frames N]
 //
-// The README's main job. Until the simulated traverse exists (control/ and sim/), it shows the
-// correlator at work on real imagery: a 640x480 camera window pans across a real photograph
+// The correlator at work on real imagery (the project's first demo; the README's main job is
+// now vsr-demo, the simulated traverse): a 640x480 camera window pans across a real photograph
 // (opencv-doc's aloe scene) with sub-pixel steps, sensor noise and a slow brightness drift; the
 // feature designated in the first frame is found again in every frame by the packed
 // sign-of-DoG correlator, and the result is compared with the known motion.
@@ -36,7 +36,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Args {
-  std::string out = "out/demo";
+  std::string out = "out/correlator-demo";
   std::string image = "aloeL.jpg";
   int frames = 60;
 };
@@ -92,7 +92,7 @@ int run(const Args& args) {
   const fs::path out(args.out);
   fs::create_directories(out);
   const cv::Mat photo = app::loadGray(DataPath::standard().find(args.image));
-  std::printf("vsr-demo: correlator demo on %s (%dx%d): a 640x480 camera pans %d frames\n",
+  std::printf("vsr-correlator-demo: correlator demo on %s (%dx%d): a 640x480 camera pans %d frames\n",
               args.image.c_str(), photo.cols, photo.rows, args.frames);
 
   std::mt19937 rng(1997);
@@ -184,7 +184,7 @@ int run(const Args& args) {
 
 int main(int argc, char** argv) {
   vsr::Args args;
-  CLI::App cli{"vsrover demo (the README's main job)"};
+  CLI::App cli{"vsr-correlator-demo: the packed sign-of-DoG correlator on a panned photograph"};
   cli.add_option("--out", args.out, "report folder")->capture_default_str();
   cli.add_option("--image", args.image, "photograph to pan across (a data file name or path)")
       ->capture_default_str();
@@ -194,5 +194,5 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
   }
-  return vsr::app::runMain("vsr-demo", [&] { return vsr::run(args); });
+  return vsr::app::runMain("vsr-correlator-demo", [&] { return vsr::run(args); });
 }

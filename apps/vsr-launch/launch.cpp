@@ -16,15 +16,13 @@
 #include "vsrover/core/error.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/progress.h"
-#include "vsrover/sim/capture.h"
 #include "vsrover/sim/scenario.h"
-#include "vsrover/stereo/calibrate.h"
-#include "vsrover/stereo/capture_set.h"
 #include "vsrover/transport/messages.h"
 #include "vsrover/transport/participant.h"
 #include "vsrover/transport/process.h"
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
+#include "vsrover_servo/sim_calibration.h"
 
 namespace vsr::launch {
 namespace {
@@ -66,23 +64,6 @@ fs::path findProgram(const fs::path& binDir, const std::string& name) {
   for (const fs::path& p : candidates) where += (where.empty() ? "" : ", ") + p.string();
   throw IoError("program '" + name + "' not found (looked for " + where +
                 "); build it or give --bin-dir");
-}
-
-// A scenario's cameras calibrated for the controller's range correlator: a simulated
-// twelve-target capture set (target points at the image centre) fitted by vsr::calibrate, the
-// calibration vsr-sim run makes for itself.
-StereoCalibration calibrateScenario(const sim::Scenario& s, const RangeCorrelatorOptions& correlator,
-                                    const fs::path& dir) {
-  fs::remove_all(dir);
-  sim::CaptureOptions capture;
-  capture.maxOffsetPixels = 0.0;
-  capture.seed = s.seed;
-  sim::writeCaptureSet(dir, capture, s.sim, s.dataPath);
-  CalibrationOptions o;
-  o.correlator = correlator;
-  StereoCalibration c = calibrate(loadCaptureSet(dir), o).calibration;
-  fs::remove_all(dir);
-  return c;
 }
 
 // The child processes, ended by pid in reverse start order (the controller first).
@@ -321,7 +302,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
   if (calib.empty()) {
     calib = out / "calibration.yaml";
     spdlog::info("calibrating the scenario's cameras for the controller's range correlator");
-    calibrateScenario(scenario, servo.range, out / "calibration-capture").save(calib);
+    servoapp::calibrateScenario(scenario, servo.range, out / "calibration-capture").save(calib);
     spdlog::info("calibration written to {}", calib.string());
   } else {
     (void)StereoCalibration::load(calib);  // fail early on a bad file

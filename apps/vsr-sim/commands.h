@@ -16,5 +16,9 @@ using Action = std::function<int()>;
 void addRenderCommand(CLI::App& app, Action& action);
 /// `vsr-sim capture-calibration [--scenario S] -o DIR [--targets 12] [--seed N]`.
 void addCaptureCalibrationCommand(CLI::App& app, Action& action);
+/// `vsr-sim run SCENARIO.yaml [--preset paper|default] [--out DIR]` (run.cpp, issue 6).
+void addRunCommand(CLI::App& app, Action& action);
+/// `vsr-sim batch [--seeds N] [--presets default,paper] [--out DIR]` (batch.cpp, issue 6).
+void addBatchCommand(CLI::App& app, Action& action);
 
 }  // namespace vsr::simapp

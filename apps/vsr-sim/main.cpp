@@ -2,6 +2,8 @@
 // vsr-sim <subcommand> ...: the Marsokhod simulator from the command line.
 //   render               PNG frames, a top-down map and the truth log of a scenario's traverse
 //   capture-calibration  a simulated twelve-target stereo capture set for vsr-calibrate
+//   run                  the closed loop: drive to a scenario's target with the controller
+//   batch                Monte Carlo runs of the closed loop, default vs paper preset
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
@@ -13,6 +15,8 @@ int main(int argc, char** argv) {
   vsr::simapp::Action action;
   vsr::simapp::addRenderCommand(app, action);
   vsr::simapp::addCaptureCalibrationCommand(app, action);
+  vsr::simapp::addRunCommand(app, action);
+  vsr::simapp::addBatchCommand(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

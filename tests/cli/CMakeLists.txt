@@ -51,7 +51,14 @@ vsr_cli_test(vsr-match.not-an-image RC 1 STDERR "could not be decoded"
 vsr_cli_test(vsr-match.usage RC 2 STDERR "IMAGE is required|required"
   COMMAND $<TARGET_FILE:vsr-match> ${_left} 10)
 
-# vsr-demo: the interim main job runs to the end and writes its report.
-vsr_cli_test(vsr-demo.report RC 0 STDOUT "tracked 20 frames: mean error 0\\.[0-9]+ px"
-  FILE ${_out}/demo/summary.json
-  COMMAND $<TARGET_FILE:vsr-demo> --out ${_out}/demo --frames 20)
+# vsr-correlator-demo: the correlator on a panned photograph runs to the end and writes its report.
+vsr_cli_test(vsr-correlator-demo.report RC 0 STDOUT "tracked 20 frames: mean error 0\\.[0-9]+ px"
+  FILE ${_out}/correlator-demo/summary.json
+  COMMAND $<TARGET_FILE:vsr-correlator-demo> --out ${_out}/correlator-demo --frames 20)
+
+# vsr-demo: the main job, the simulated traverse to the ledge, reaches it and says where the
+# report is (exit status 0 only when the goals are met).
+vsr_cli_test(vsr-demo.report RC 0
+  STDOUT "ledge-8m \\(default\\): REACHED.*final range 1\\.[0-9]+ m true.*report: .*/demo/report\\.md"
+  FILE ${_out}/demo/trajectory.png
+  COMMAND $<TARGET_FILE:vsr-demo> --out ${_out}/demo -q)

@@ -56,10 +56,11 @@ void read(const Node& n, control::GazeOptions& o) {
 
 void read(const Node& n, control::DriveLawOptions& o) {
   if (n.isNull()) return;
-  n.allowOnly({"pan_offset_deg", "steer_gain", "turn_in_place_deg", "turn_in_place_rate", "bands",
-               "no_range_speed", "stop_distance", "stop_sigmas", "tilt_cue", "range_period",
+  n.allowOnly({"pan_offset_deg", "bearing_from_body_centre", "steer_gain", "turn_in_place_deg", "turn_in_place_rate", "bands",
+               "no_range_speed", "stop_distance", "stop_sigmas", "stop_margin", "tilt_cue", "range_period",
                "range_median", "predict_range", "weak_speed_factor"});
   n.read("pan_offset_deg", o.panOffsetDeg);
+  n.read("bearing_from_body_centre", o.bearingFromBodyCentre);
   n.read("steer_gain", o.steerGain);
   n.read("turn_in_place_deg", o.turnInPlaceDeg);
   n.read("turn_in_place_rate", o.turnInPlaceRate);
@@ -77,6 +78,7 @@ void read(const Node& n, control::DriveLawOptions& o) {
   n.read("no_range_speed", o.noRangeSpeed);
   n.read("stop_distance", o.stopDistance);
   n.read("stop_sigmas", o.stopSigmas);
+  n.read("stop_margin", o.stopMargin);
   if (n.has("tilt_cue")) {
     const Node t = n.child("tilt_cue");
     t.allowOnly({"enabled", "tolerance", "min_drop", "learn_rate", "learn_above"});
@@ -141,7 +143,7 @@ void read(const Node& n, control::HeadGeometry& o) {
 void read(const Node& n, control::ServoOptions& o) {
   if (n.isNull()) return;
   n.allowOnly({"preset", "period", "motion_hints", "roll_from_attitude", "scale_from_range",
-               "max_dropped_frames", "grab_timeout", "track", "range", "gaze", "drive",
+               "scale_hint_max_rel_sigma", "feed_forward_lead", "max_dropped_frames", "grab_timeout", "track", "range", "gaze", "drive",
                "supervisor", "limits", "head"});
   if (n.has("preset")) {
     const Node p = n.child("preset");
@@ -151,6 +153,8 @@ void read(const Node& n, control::ServoOptions& o) {
   n.read("motion_hints", o.motionHints);
   n.read("roll_from_attitude", o.rollFromAttitude);
   n.read("scale_from_range", o.scaleFromRange);
+  n.read("scale_hint_max_rel_sigma", o.scaleHintMaxRelSigma);
+  n.read("feed_forward_lead", o.feedForwardLead);
   n.read("max_dropped_frames", o.maxDroppedFrames);
   n.read("grab_timeout", o.grabTimeout);
   if (n.has("track")) read(n.child("track"), o.track);
@@ -180,6 +184,8 @@ void write(YAML::Emitter& out, const control::ServoOptions& o) {
   kv(out, "motion_hints", o.motionHints);
   kv(out, "roll_from_attitude", o.rollFromAttitude);
   kv(out, "scale_from_range", o.scaleFromRange);
+  kv(out, "scale_hint_max_rel_sigma", o.scaleHintMaxRelSigma);
+  kv(out, "feed_forward_lead", o.feedForwardLead);
   kv(out, "max_dropped_frames", o.maxDroppedFrames);
   kv(out, "grab_timeout", o.grabTimeout);
   out << YAML::Key << "track" << YAML::Value;
@@ -222,6 +228,7 @@ void write(YAML::Emitter& out, const control::ServoOptions& o) {
   const control::DriveLawOptions& d = o.drive;
   out << YAML::Key << "drive" << YAML::Value << YAML::BeginMap;
   kv(out, "pan_offset_deg", d.panOffsetDeg);
+  kv(out, "bearing_from_body_centre", d.bearingFromBodyCentre);
   kv(out, "steer_gain", d.steerGain);
   kv(out, "turn_in_place_deg", d.turnInPlaceDeg);
   kv(out, "turn_in_place_rate", d.turnInPlaceRate);
@@ -237,6 +244,7 @@ void write(YAML::Emitter& out, const control::ServoOptions& o) {
   kv(out, "no_range_speed", d.noRangeSpeed);
   kv(out, "stop_distance", d.stopDistance);
   kv(out, "stop_sigmas", d.stopSigmas);
+  kv(out, "stop_margin", d.stopMargin);
   out << YAML::Key << "tilt_cue" << YAML::Value << YAML::Flow << YAML::BeginMap;
   kv(out, "enabled", d.tiltCue.enabled);
   kv(out, "tolerance", d.tiltCue.tolerance);

@@ -22,6 +22,7 @@ DriveLawOptions DriveLawOptions::paper() {
   o.bands = {{4.0, 0.07, 0.15}, {0.0, 0.05, 0.1}};
   o.noRangeSpeed = 0.05;
   o.stopSigmas = 0.0;
+  o.stopMargin = 0.0;
   o.rangePeriod = 2.5;
   o.rangeMedian = 1;
   o.predictRange = false;
@@ -48,6 +49,7 @@ void DriveLawOptions::validate() const {
   detail::inRange(c, "no_range_speed", noRangeSpeed, 0.0, 5.0);
   detail::inRange(c, "stop_distance", stopDistance, 0.1, 100.0);
   detail::inRange(c, "stop_sigmas", stopSigmas, 0.0, 10.0);
+  detail::inRange(c, "stop_margin", stopMargin, 0.0, 0.5);
   detail::inRange(c, "tilt_cue.tolerance", tiltCue.tolerance, 0.0, 10.0);
   detail::inRange(c, "tilt_cue.min_drop", tiltCue.minDrop, 0.0, 100.0);
   detail::inRange(c, "tilt_cue.learn_rate", tiltCue.learnRate, 1e-3, 1.0);
@@ -97,12 +99,12 @@ void RangeKeeper::missed(double time) {
 
 double RangeKeeper::measured() const {
   if (samples_.empty()) return kNaN;
-  // Median of the recent measurements, each moved to the odometer of the newest one (the rover
+  // Median of the recent measurements, each moved to the progress of the newest one (the rover
   // drives between them; without this a median lags by half the window).
   const RangeSample& last = samples_.back();
   std::vector<double> r;
   r.reserve(samples_.size());
-  for (const RangeSample& s : samples_) r.push_back(s.range - (last.odometer - s.odometer));
+  for (const RangeSample& s : samples_) r.push_back(s.range - (last.progress - s.progress));
   std::sort(r.begin(), r.end());
   const std::size_t n = r.size();
   return n % 2 == 1 ? r[n / 2] : 0.5 * (r[n / 2 - 1] + r[n / 2]);
@@ -110,10 +112,10 @@ double RangeKeeper::measured() const {
 
 double RangeKeeper::sigma() const { return samples_.empty() ? kNaN : samples_.back().sigma; }
 
-double RangeKeeper::current(double odometer, double bearing) const {
+double RangeKeeper::current(double progress) const {
   const double m = measured();
   if (!std::isfinite(m) || !options_.predictRange) return m;
-  return m - (odometer - samples_.back().odometer) * std::cos(bearing);
+  return m - (progress - samples_.back().progress);
 }
 
 double RangeKeeper::tiltRange(double elevation) const {
@@ -134,13 +136,14 @@ DriveDecision DriveLaw::decide(const DriveInput& in) const {
   // cycle when the range is predicted, otherwise at each measurement; and the tilt cue agrees.
   if (haveRange && (options_.predictRange || in.rangeFresh)) {
     const double margin = options_.stopSigmas * (std::isfinite(in.sigma) ? in.sigma : 0.0);
-    if (in.range + margin < options_.stopDistance) {
+    if (in.range + margin < options_.stopDistance * (1.0 - options_.stopMargin)) {
       const double limit = options_.stopDistance * (1.0 + options_.tiltCue.tolerance);
       if (!options_.tiltCue.enabled || !std::isfinite(in.tiltRange) ||
           (in.tiltRange <= limit && !std::isinf(in.tiltRange))) {
         d.stop = true;
         d.reason = "range " + detail::num(in.range) + " m (sigma " + detail::num(in.sigma) +
-                   ") under the stopping distance " + detail::num(options_.stopDistance) + " m" +
+                   ") under the stopping distance " + detail::num(options_.stopDistance) +
+                   " m less its margin" +
                    (std::isfinite(in.tiltRange)
                         ? ", tilt cue " + detail::num(in.tiltRange) + " m agrees"
                         : "");

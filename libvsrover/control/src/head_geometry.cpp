@@ -116,6 +116,12 @@ double lineOfSightElevation(const HeadGeometry& g, const robot::CameraModel& cam
   return std::asin(std::clamp(z, -1.0, 1.0));
 }
 
+double bodyBearing(const HeadGeometry& g, double mastBearing, double horizontalRange) {
+  if (!(horizontalRange > 0.0)) return mastBearing;
+  return std::atan2(g.mastY + horizontalRange * std::sin(mastBearing),
+                    g.mastX + horizontalRange * std::cos(mastBearing));
+}
+
 std::pair<double, double> anglesToBring(const HeadGeometry& g, const robot::CameraModel& cam,
                                         double u, double v, double uc, double vc, double pan,
                                         double tilt) {

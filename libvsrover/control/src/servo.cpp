@@ -21,6 +21,13 @@ bool isLost(TrackState s) { return s == TrackState::kLost || s == TrackState::kS
 
 }  // namespace
 
+TrackerOptions ServoOptions::servoTracker() {
+  TrackerOptions t;
+  t.scale.maxScale = 40.0;
+  t.refresh.anchorWeight = 0.7;
+  return t;
+}
+
 ServoOptions ServoOptions::paper() {
   ServoOptions o;
   o.track = TrackerOptions::paper();
@@ -51,6 +58,8 @@ void ServoOptions::validate() const {
   detail::inRange("servo", "period", period, 0.01, 10.0);
   detail::atLeast("servo", "max_dropped_frames", maxDroppedFrames, 1);
   detail::inRange("servo", "grab_timeout", grabTimeout, 1e-3, 60.0);
+  detail::inRange("servo", "scale_hint_max_rel_sigma", scaleHintMaxRelSigma, 0.0, 1.0);
+  detail::inRange("servo", "feed_forward_lead", feedForwardLead, 0.0, 1.0);
 }
 
 struct VisualServo::Impl {
@@ -171,6 +180,29 @@ struct VisualServo::Impl {
   double roll0 = 0.0;  // image roll at designation (deg)
   double range0 = kNaN;
   bool designated = false;
+
+  // Progress toward the feature since designation (distance driven projected on the line of
+  // sight) and the designation range estimated from every measurement (Z0 = R + progress).
+  double progress = 0.0;
+  double z0Sum = 0.0;
+  double z0Weight = 0.0;
+
+  void noteRange(double range, double sigma) {
+    const double s = std::max(sigma, 1e-3 * range);
+    z0Sum += (range + progress) / (s * s);
+    z0Weight += 1.0 / (s * s);
+  }
+  // The scale hint for the current range (or none while the range is too uncertain).
+  void scaleHint(double range, double sigma) {
+    if (!options.scaleFromRange) return;
+    if (z0Weight > 0.0 && std::isfinite(range) && range > 0.0 && std::isfinite(sigma) &&
+        sigma / range < options.scaleHintMaxRelSigma) {
+      tracker.setScaleHint(std::clamp(z0Sum / z0Weight / range, options.track.scale.minScale,
+                                      options.track.scale.maxScale));
+    } else {
+      tracker.clearScaleHint();
+    }
+  }
 };
 
 VisualServo::VisualServo(const robot::Devices& devices, const StereoCalibration& calibration,
@@ -211,7 +243,9 @@ bool VisualServo::designate(Point2d pixel) {
   const std::optional<robot::Attitude> att = m.attitude();
   m.keeper = RangeKeeper(m.options.drive);
   m.range0 = r.valid ? r.estimate.range : kNaN;
-  if (r.valid && m.options.scaleFromRange) m.tracker.setDepth(r.estimate.range);
+  m.progress = 0.0;
+  m.z0Sum = 0.0;
+  m.z0Weight = 0.0;
   try {
     m.tracker.initTracking(view(m.frame.left), pixel);
   } catch (const InvalidArgument& e) {
@@ -220,8 +254,9 @@ bool VisualServo::designate(Point2d pixel) {
     return false;
   }
   if (r.valid) {
-    m.keeper.add(RangeSample{m.frame.time, r.estimate.range, r.estimate.sigma,
-                             m.devices.base->state().odometer, m.elevationOf(pixel, h, att)});
+    m.keeper.add(RangeSample{m.frame.time, r.estimate.range, r.estimate.sigma, 0.0,
+                             m.elevationOf(pixel, h, att)});
+    m.noteRange(r.estimate.range, r.estimate.sigma);
   } else {
     m.keeper.missed(m.frame.time);
   }
@@ -313,6 +348,15 @@ const CycleRecord& VisualServo::Impl::runCycle() {
     tracker.setRollHint(record.rollHintDeg);
   }
 
+  // Progress toward the feature since the last frame: the distance driven projected on the
+  // line of sight (bearing and elevation of the last position).
+  if (havePrev) {
+    const Point2d last = tracker.getResult().position;
+    progress += (base.odometer - prevBase.odometer) * std::cos(bearingOf(last, prevHead)) *
+                std::cos(elevationOf(last, prevHead, prevAttitude));
+  }
+  scaleHint(keeper.current(progress), keeper.sigma());
+
   // Track.
   record.track = tracker.trackFrame(view(frame.left));
   const TrackResult& tr = record.track;
@@ -326,16 +370,20 @@ const CycleRecord& VisualServo::Impl::runCycle() {
     if (r.valid) {
       record.rangeValid = true;
       record.rangeMeasuredM = r.estimate.range;
-      keeper.add(RangeSample{frame.time, r.estimate.range, r.estimate.sigma, base.odometer,
+      keeper.add(RangeSample{frame.time, r.estimate.range, r.estimate.sigma, progress,
                              elevationOf(tr.position, head, att)});
-      if (options.scaleFromRange) tracker.setDepth(keeper.measured());
+      noteRange(r.estimate.range, r.estimate.sigma);
     } else {
       record.rangeStatus = r.status;
       keeper.missed(frame.time);
     }
   }
+  record.range = keeper.current(progress);
   record.bearing = bearingOf(tr.position, head);
-  record.range = keeper.current(base.odometer, record.bearing);
+  if (options.drive.bearingFromBodyCentre && std::isfinite(record.range)) {
+    const double el = elevationOf(tr.position, head, att);
+    record.bearing = bodyBearing(options.head, record.bearing, record.range * std::cos(el));
+  }
   record.rangeSigma = keeper.sigma();
   record.tiltRange = keeper.tiltRange(elevationOf(tr.position, head, att));
 
@@ -345,8 +393,12 @@ const CycleRecord& VisualServo::Impl::runCycle() {
   gi.depth = std::isfinite(record.range) ? std::max(record.range, 0.3) : 0.0;
   gi.pan = head.pan;
   gi.tilt = head.tilt;
-  gi.v = base.v;
-  gi.w = yawRate;
+  {
+    const double a = options.feedForwardLead;
+    const Commands& last = limiter.last();
+    gi.v = (1.0 - a) * base.v + a * last.v;
+    gi.w = (1.0 - a) * yawRate + a * last.w;
+  }
   gi.haveAttitudeRates = att.has_value();
   if (att) {
     gi.rollRate = att->rollRate;

@@ -63,9 +63,11 @@ TEST(DriveLaw, StopsInsideTheStoppingDistanceWithItsMargin) {
   const DriveLaw law{DriveLawOptions{}};
   DriveInput in = at(2.05);
   EXPECT_FALSE(law.decide(in).stop);
-  in.range = 1.995;  // + 1 sigma (0.01) is still above 2 m
+  in.range = 1.98;  // under 2 m but not under 2 m less the 3 % margin (1.94 m)
   EXPECT_FALSE(law.decide(in).stop);
-  in.range = 1.98;
+  in.range = 1.935;  // + 1 sigma (0.01) is still above 1.94 m
+  EXPECT_FALSE(law.decide(in).stop);
+  in.range = 1.92;
   const DriveDecision d = law.decide(in);
   EXPECT_TRUE(d.stop);
   EXPECT_EQ(d.v, 0.0);
@@ -90,7 +92,7 @@ TEST(DriveLaw, TiltCueVetoesAShortRangeItContradicts) {
 
 TEST(DriveLaw, PaperChecksTheStopOnlyAtRangeMeasurements) {
   const DriveLaw law{DriveLawOptions::paper()};
-  DriveInput in = at(1.9);
+  DriveInput in = at(1.98);  // the paper stops on the range itself, no margin
   in.rangeFresh = false;
   EXPECT_FALSE(law.decide(in).stop);
   in.rangeFresh = true;
@@ -104,20 +106,20 @@ TEST(RangeKeeper, PeriodMedianAndPrediction) {
   RangeKeeper k(o);
   EXPECT_TRUE(k.due(0.0));
   EXPECT_FALSE(k.have());
-  EXPECT_TRUE(std::isnan(k.current(0.0, 0.0)));
+  EXPECT_TRUE(std::isnan(k.current(0.0)));
   k.add(RangeSample{0.0, 8.0, 0.1, 0.0, -0.1});
   EXPECT_FALSE(k.due(0.3));
   EXPECT_TRUE(k.due(0.5));
   k.add(RangeSample{0.5, 12.0, 0.1, 0.04, -0.1});  // an outlier
   k.add(RangeSample{1.0, 7.92, 0.1, 0.08, -0.1});
-  // Median of the three moved to the newest odometer: 7.92, 11.96, 7.92 -> 7.92.
+  // Median of the three moved to the newest progress: 7.92, 11.96, 7.92 -> 7.92.
   EXPECT_NEAR(k.measured(), 7.92, 1e-9);
-  // Predicted from odometry: 0.5 m further along a 60 deg bearing closes 0.25 m.
-  EXPECT_NEAR(k.current(0.58, 60.0 * kDeg), 7.92 - 0.25, 1e-9);
+  // Predicted from the progress since the last measurement.
+  EXPECT_NEAR(k.current(0.33), 7.92 - 0.25, 1e-9);
   o.predictRange = false;
   RangeKeeper p(o);
   p.add(RangeSample{0.0, 8.0, 0.1, 0.0, -0.1});
-  EXPECT_NEAR(p.current(1.0, 0.0), 8.0, 1e-12);
+  EXPECT_NEAR(p.current(1.0), 8.0, 1e-12);
   EXPECT_EQ(k.count(), 3);
   k.missed(1.5);
   EXPECT_EQ(k.failures(), 1);

@@ -165,7 +165,8 @@ TEST(Servo, RangesApproachesAndStopsTheBaseOnLoss) {
       EXPECT_NEAR(c.track.position.x, 320.0, 1.5);
     }
     EXPECT_GT(r.base.v, 0.0);
-    EXPECT_NEAR(r.base.w, 0.0, 0.01);  // feature straight ahead
+    // Straight ahead of the mast, which is 0.3 m left of centre: steer the centre at it.
+    EXPECT_NEAR(r.base.w, o.drive.steerGain * std::atan2(o.head.mastY, 8.0), 0.005);
     // The scene changes under the tracker: lost within lossCount cycles, base stopped at once.
     r.camera.scene("brick.png", 40.0);
     const int stops = r.base.stops;

@@ -10,17 +10,19 @@
 ///   motion_hints: true
 ///   roll_from_attitude: true
 ///   scale_from_range: true
+///   scale_hint_max_rel_sigma: 0.02
+///   feed_forward_lead: 1.0
 ///   max_dropped_frames: 3
 ///   grab_timeout: 1.0
 ///   track: {...}                   # vsrover/track/tracker_yaml.h (its own preset key too)
 ///   range: {...}                   # the `correlator` map of vsrover/stereo/stereo_yaml.h
 ///   gaze: {lambda_near: 4, lambda_far: 2, lambda_slope: 30, deadband_px: 1.5, max_rate: 0.5,
 ///          offset: [0, 0], feed_forward: true, feed_forward_attitude: true, default_depth: 10}
-///   drive: {pan_offset_deg: 0, steer_gain: 0.8, turn_in_place_deg: 25, turn_in_place_rate: 0.15,
+///   drive: {pan_offset_deg: 0, bearing_from_body_centre: true, steer_gain: 0.8, turn_in_place_deg: 25, turn_in_place_rate: 0.15,
 ///           bands: [{min_range: 6, speed: 0.08, max_turn_rate: 0.2},
 ///                   {min_range: 3.5, speed: 0.06, max_turn_rate: 0.15},
 ///                   {min_range: 0, speed: 0.04, max_turn_rate: 0.1}],
-///           no_range_speed: 0.04, stop_distance: 2.0, stop_sigmas: 1.0,
+///           no_range_speed: 0.04, stop_distance: 2.0, stop_sigmas: 1.0, stop_margin: 0.03,
 ///           tilt_cue: {enabled: true, tolerance: 0.3, min_drop: 0.25, learn_rate: 0.3,
 ///                      learn_above: 1.3},
 ///           range_period: 0.5, range_median: 3, predict_range: true, weak_speed_factor: 0.5}

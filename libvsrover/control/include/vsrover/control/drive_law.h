@@ -3,7 +3,8 @@
 /// The motion loop: steering from the pan angle, speed from the range, and the stop.
 ///
 /// - Steering. The bearing of the feature from the body's heading is the pan angle plus the
-///   feature's angle from the image centre. The base turns to hold it at a desired pan offset
+///   feature's angle from the image centre (seen from the mast; converted to the body centre
+///   with the range). The base turns to hold it at a desired pan offset
 ///   (a non-zero offset approaches with the feature off the nose, so the rover does not hide it
 ///   behind itself): w = steerGain * (bearing - panOffset), bounded by the band's turn rate.
 ///   The forward speed shrinks as that pan error grows (v * (1 - |e| / turnInPlace)) and beyond
@@ -11,9 +12,11 @@
 /// - Speed. Range thresholds (bands) set the forward speed and the turn-rate bound: fast far
 ///   away, slow on the final approach.
 /// - Range. A stereo range is taken every rangePeriod seconds (the paper: 2.5 s, ~15 cm of
-///   motion); optionally the range between measurements is predicted from odometry, and
-///   measurements are median-filtered.
-/// - Stop. When the range (minus stopSigmas of its uncertainty) is under the stopping distance,
+///   motion); optionally the range between measurements is predicted from odometry (the
+///   distance driven projected on the line of sight: times the cosines of the bearing and of the
+///   line of sight's elevation), and measurements are median-filtered.
+/// - Stop. When the range (plus stopSigmas of its uncertainty) is under the stopping distance
+///   less a margin,
 ///   and the tilt cue agrees: the line of sight drops as the feature nears, and the drop height
 ///   learnt from earlier range measurements (h = R sin(depression)) predicts the range from the
 ///   current depression; a short stereo range the depression contradicts (a false match) does
@@ -56,6 +59,10 @@ struct TiltCueOptions {
 struct DriveLawOptions {
   /// Desired bearing of the feature from the heading (deg, -60 .. 60, positive left). Default 0.
   double panOffsetDeg = 0.0;
+  /// Measure that bearing from the body centre (the mast is 0.3 m left of it: with range known,
+  /// the servo converts the pan angle), so a 0 offset drives the centre of the rover at the
+  /// feature; false: the pan angle itself (the mast's line of sight). Default true.
+  bool bearingFromBodyCentre = true;
   /// Turn rate per radian of pan error (1/s, > 0). Default 0.8.
   double steerGain = 0.8;
   /// Pan error beyond which the rover turns in place (deg, 1 .. 90). Default 25.
@@ -70,16 +77,20 @@ struct DriveLawOptions {
   double noRangeSpeed = 0.04;
   /// Stopping distance (m, > 0). Default 2 (the paper's "within sampling distance").
   double stopDistance = 2.0;
-  /// Stop when range + stopSigmas * sigma < stopDistance (>= 0; 0 uses the range itself).
-  /// Default 1.
+  /// Stop when range + stopSigmas * sigma < stopDistance * (1 - stopMargin) (>= 0; 0 uses the
+  /// range itself). Default 1.
   double stopSigmas = 1.0;
+  /// Share of the stopping distance kept as a margin for range errors the model's sigma does
+  /// not know (the range template straddles depths; about 1 % near 2 m in the simulator)
+  /// (0 .. 0.5). Default 0.03 (stops inside 1.94 m; paper: 0).
+  double stopMargin = 0.03;
   TiltCueOptions tiltCue;
   /// Seconds between stereo range measurements (> 0). Default 0.5 (paper: 2.5).
   double rangePeriod = 0.5;
   /// Median over this many recent measurements (1 .. 9; 1: none). Default 3.
   int rangeMedian = 3;
-  /// Predict the range between measurements from odometry (distance driven times the cosine
-  /// of the bearing) and check the stop every cycle. Default true (paper: false, the stop is
+  /// Predict the range between measurements from odometry (distance driven projected on the
+  /// line of sight) and check the stop every cycle. Default true (paper: false, the stop is
   /// checked at each range measurement).
   bool predictRange = true;
   /// Speed factor while the tracker reports a weak sighting (0 .. 1). Default 0.5.
@@ -99,7 +110,10 @@ struct RangeSample {
   double time = 0.0;    ///< s
   double range = 0.0;   ///< m
   double sigma = 0.0;   ///< m
-  double odometer = 0.0;  ///< Odometer reading at the measurement (m).
+  /// The rover's own progress toward the feature when it was taken (m): the distance driven
+  /// projected on the line of sight, summed since designation (see VisualServo). Measurements
+  /// taken at different places are compared through it.
+  double progress = 0.0;
   double elevation = 0.0; ///< Line-of-sight elevation at the measurement (rad).
 };
 
@@ -122,9 +136,9 @@ class RangeKeeper {
   [[nodiscard]] double measured() const;
   /// Its sigma (m); NaN when none.
   [[nodiscard]] double sigma() const;
-  /// Range now: measured(), minus the distance driven since along the bearing when prediction
-  /// is on. \p odometer: reading now; \p bearing: rad. NaN when none.
-  [[nodiscard]] double current(double odometer, double bearing) const;
+  /// Range now: measured(), minus the progress made since it when prediction is on.
+  /// \p progress: RangeSample::progress now. NaN when none.
+  [[nodiscard]] double current(double progress) const;
   /// Learnt drop height of the feature below the camera (m); NaN before it is known.
   [[nodiscard]] double dropHeight() const { return drop_; }
   /// Range the tilt cue predicts for line-of-sight elevation \p elevation (rad), NaN when the

@@ -61,6 +61,12 @@ double imageRollDeg(const HeadGeometry& g, double roll, double pitch, double pan
 double lineOfSightElevation(const HeadGeometry& g, const robot::CameraModel& cam, double u,
                             double v, double pan, double tilt, double roll, double pitch);
 
+/// Bearing (rad, from the body's heading, positive left) of a point seen from the mast at
+/// bearing \p mastBearing and horizontal distance \p horizontalRange (m) from the pan axis, as
+/// seen from the body origin (the centre of the middle axle): the mast sits mastY to the side.
+/// \p horizontalRange <= 0 or NaN: \p mastBearing.
+double bodyBearing(const HeadGeometry& g, double mastBearing, double horizontalRange);
+
 /// Head angles (pan, tilt) that bring pixel (\p u, \p v) of the left camera to the pixel
 /// (\p uc, \p vc), from the current angles, by the direction of the pixel's ray: exact for
 /// (uc, vc) at the principal point and a camera on both axes; the centimetre offsets of the

@@ -46,7 +46,13 @@ namespace vsr::control {
 /// Everything the controller can be tuned with. Defaults: the improved controller (the paper's
 /// loops plus what it named as future work); paper() is the 1997 one. YAML: control_yaml.h.
 struct ServoOptions {
-  TrackerOptions track;           ///< The feature tracker (TrackerOptions{} / ::paper()).
+  /// The feature tracker: TrackerOptions{} with scale.maxScale 40 (a feature designated at
+  /// 60 m is magnified 30 times at a 2 m stop; the tracker's own default, 16, would clamp the
+  /// template scale beyond 32 m) and refresh.anchorWeight 0.7 (an anchor peak on repetitive
+  /// texture, such as grass, can be a few pixels off; a partial correction averages it out
+  /// while still bounding the drift: measured in docs/control.md); TrackerOptions::paper() in
+  /// the paper preset.
+  TrackerOptions track = servoTracker();
   RangeCorrelatorOptions range;   ///< Stereo range correlator (settings must match the calibration).
   GazeOptions gaze;               ///< Gaze fixation servo.
   DriveLawOptions drive;          ///< Steering, speed and stop.
@@ -62,14 +68,27 @@ struct ServoOptions {
   /// Tell the tracker the image roll caused by the chassis attitude (needs the attitude
   /// sensor). Default true (paper: false).
   bool rollFromAttitude = true;
-  /// Tell the tracker the range ratio to the designation (template scale) from stereo.
-  /// Default true (paper: false).
+  /// Tell the tracker the template scale (magnification since designation) from stereo:
+  /// Z0 / Z, with the designation range Z0 estimated as every measurement plus the progress
+  /// made since designation, weighted by the measurements' 1/sigma^2 (so the precise near
+  /// measurements fix the far, noisy designation range). Default true (paper: false).
   bool scaleFromRange = true;
+  /// The scale hint is given only while the range's relative sigma is below this (0 .. 1;
+  /// otherwise the tracker estimates the scale itself). Default 0.02.
+  double scaleHintMaxRelSigma = 0.02;
+  /// The base motion fed forward to the gaze servo: (1 - lead) * the measured speed and turn
+  /// rate + lead * the last command sent (which the base executes over the next period, after
+  /// its latency), 0 .. 1; about the base's latency over the period. Default 1 (the simulated
+  /// base's 0.1 s latency is one 10 Hz period: the measured rate lags by a whole cycle and the
+  /// gaze error at the start of a turn is 7 times larger with 0 than with 1).
+  double feedForwardLead = 1.0;
   /// Frames that may fail to arrive in a row before the base is stopped (>= 1). Default 3.
   int maxDroppedFrames = 3;
   /// Seconds to wait for a frame in grab() (> 0). Default 1.
   double grabTimeout = 1.0;
 
+  /// The tracker options of the default preset (see `track`).
+  static TrackerOptions servoTracker();
   /// The 1997 controller: TrackerOptions::paper(), the paper's 128x120 range correlator,
   /// GazeOptions::paper(), DriveLawOptions::paper(), 2 Hz, no hints.
   static ServoOptions paper();
@@ -100,7 +119,8 @@ struct CycleRecord {
   double range = 0.0;          ///< Range the drive law used (m; NaN when unknown).
   double rangeSigma = 0.0;     ///< Its sigma (m).
   double tiltRange = 0.0;      ///< Range from the tilt cue (m; NaN when unknown).
-  double bearing = 0.0;        ///< Feature bearing from the heading (rad).
+  double bearing = 0.0;        ///< Feature bearing from the heading (rad; from the body centre
+                               ///< with drive.bearingFromBodyCentre and a known range).
   GazeCommand gaze;            ///< Gaze servo output (before limiting).
   DriveDecision drive;         ///< Drive law output (before limiting).
   Commands sent;               ///< What was sent (after limiting; zero when stopped).

@@ -1,0 +1,24 @@
+# vsr-servo and vsr-launch (issue 7): the servo node's rules on the simulated rover in this
+# process (closedloop), and the multi-process suites (multiprocess): the paper's 8.5 m scenario
+# across processes to arrival through vsr-launch, the launcher's teardown, and kill -9 of the
+# servo mid-traverse. Each multi-process test starts what it needs with posix_spawn on the
+# loopback interface, in a random domain and its own namespace (tests/dds/harness.h), and ends
+# it by process id.
+vsr_add_test(servo_node_test
+  SOURCES servo_node_test.cpp
+  LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
+target_compile_definitions(servo_node_test PRIVATE
+  VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
+
+vsr_add_test(servo_multiprocess_test
+  SOURCES launch_test.cpp fault_test.cpp
+  LIBS vsr_servo_node vsrover::transport nlohmann_json::nlohmann_json
+  LABELS multiprocess TIMEOUT 600)
+target_include_directories(servo_multiprocess_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
+target_compile_definitions(servo_multiprocess_test PRIVATE
+  VSR_WORLD_EXE="$<TARGET_FILE:vsr-world>" VSR_DRIVE_EXE="$<TARGET_FILE:vsr-drive>"
+  VSR_PANTILT_EXE="$<TARGET_FILE:vsr-pantilt>" VSR_CAMERA_EXE="$<TARGET_FILE:vsr-camera>"
+  VSR_SERVO_EXE="$<TARGET_FILE:vsr-servo>" VSR_LAUNCH_EXE="$<TARGET_FILE:vsr-launch>"
+  VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
+add_dependencies(servo_multiprocess_test vsr-world vsr-drive vsr-pantilt vsr-camera vsr-servo
+                 vsr-launch)
