@@ -12,6 +12,9 @@ function(vsr_add_test name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main vsr_warnings)
   if(NOT VSR_CORE_ONLY)
     target_link_libraries(${name} PRIVATE vsr_test_support)  # defined in tests/support
+  else()
+    # The embedded-core build has no OpenCV: only the header-only helpers of tests/support.
+    target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include)
   endif()
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)

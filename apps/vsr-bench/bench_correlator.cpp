@@ -1,17 +1,20 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-bench correlator: the packed sign correlator against OpenCV on the same images.
-#include <benchmark/benchmark.h>
-
 #include <bit>
 #include <cstdint>
-#include <opencv2/core.hpp>
-#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <benchmark/benchmark.h>
+
 #include "bench.h"
 #include "popcount_bound.h"
+#include "terrain_texture.h"
+
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
@@ -19,20 +22,8 @@
 namespace vsr::bench {
 namespace {
 
-// Terrain-like test image: smoothed noise at two scales (timings do not depend on content, but
-// OpenCV and the correlator see the same pixels).
 cv::Mat textureImage(cv::Size size) {
-  cv::Mat noise(size, CV_32F);
-  cv::RNG rng(42);
-  rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-  cv::Mat fine;
-  cv::Mat coarse;
-  cv::GaussianBlur(noise, fine, cv::Size(0, 0), 1.5);
-  cv::GaussianBlur(noise, coarse, cv::Size(0, 0), 6.0);
-  cv::Mat mix = fine * 60.0 + coarse * 200.0 + 128.0;
-  cv::Mat out;
-  mix.convertTo(out, CV_8U);
-  return out;
+  return terrainTexture(size, 42);
 }
 
 FrontEndOptions fullResolution() {
@@ -67,8 +58,7 @@ void searchBench(benchmark::State& state, cv::Size size, Kernel kernel) {
 
 void opencvNcc(benchmark::State& state, cv::Size size) {
   const cv::Mat image = textureImage(size);
-  const cv::Mat templ =
-      image(cv::Rect(size.width / 2 - 16, size.height / 2 - 16, 32, 32)).clone();
+  const cv::Mat templ = image(cv::Rect(size.width / 2 - 16, size.height / 2 - 16, 32, 32)).clone();
   cv::Mat result;
   for (auto _ : state) {
     cv::matchTemplate(image, templ, result, cv::TM_CCOEFF_NORMED);
@@ -176,15 +166,15 @@ void registerAll() {
                                  [=](benchmark::State& s) { searchBench(s, paper, k); })
         ->Unit(benchmark::kMicrosecond);
   }
-  benchmark::RegisterBenchmark("correlator/search_640x480_32x32/auto",
-                               [=](benchmark::State& s) { searchBench(s, vga, Kernel::kAuto); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("correlator/opencv_ncc_128x120_32x32",
-                               [=](benchmark::State& s) { opencvNcc(s, paper); })
-      ->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("correlator/opencv_ncc_640x480_32x32",
-                               [=](benchmark::State& s) { opencvNcc(s, vga); })
-      ->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/search_640x480_32x32/auto", [=](benchmark::State& s) {
+    searchBench(s, vga, Kernel::kAuto);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/opencv_ncc_128x120_32x32", [=](benchmark::State& s) {
+    opencvNcc(s, paper);
+  })->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("correlator/opencv_ncc_640x480_32x32", [=](benchmark::State& s) {
+    opencvNcc(s, vga);
+  })->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("correlator/front_end_640x480_to_128x120", &frontEnd)
       ->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("correlator/opencv_front_end_640x480_to_128x120", &opencvFrontEnd)
@@ -194,8 +184,9 @@ void registerAll() {
                                [=](benchmark::State& s) { pairedSearch(s, paper, Kernel::kAuto); })
       ->Unit(benchmark::kMicrosecond);
   if (kernelAvailable(Kernel::kAvx2)) {
-    benchmark::RegisterBenchmark("correlator/paired_ncc_vs_search_128x120/avx2",
-                                 [=](benchmark::State& s) { pairedSearch(s, paper, Kernel::kAvx2); })
+    benchmark::RegisterBenchmark(
+        "correlator/paired_ncc_vs_search_128x120/avx2",
+        [=](benchmark::State& s) { pairedSearch(s, paper, Kernel::kAvx2); })
         ->Unit(benchmark::kMicrosecond);
   }
   benchmark::RegisterBenchmark("correlator/paired_ncc_vs_search_640x480/best",
@@ -242,7 +233,9 @@ const bool registered = addSubcommand(Subcommand{
         speedup("AVX2 vs scalar kernel (128x120)", "correlator/search_128x120_32x32/scalar",
                 "correlator/search_128x120_32x32/avx2", 1.0),
         Ratio{"popcnt kernel: ns per position / scalar popcount bound",
-              [](const Results& r) { return nsPerPosition(r, kSearch + "popcnt") / boundPerPosition(r); },
+              [](const Results& r) {
+                return nsPerPosition(r, kSearch + "popcnt") / boundPerPosition(r);
+              },
               2.0, true, "x"},
         Ratio{"best kernel: ns per position / scalar popcount bound",
               [](const Results& r) { return nsPerPosition(r, kBest) / boundPerPosition(r); }, 2.0,

@@ -11,6 +11,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench.h"
+#include "terrain_texture.h"
 
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/stereo/range_correlator.h"
@@ -23,16 +24,7 @@ struct Pair {
   cv::Mat left;
   cv::Mat right;
   Pair() {
-    cv::Mat noise(480, 700, CV_32F);
-    cv::RNG rng(42);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-    cv::Mat fine;
-    cv::Mat coarse;
-    cv::GaussianBlur(noise, fine, cv::Size(0, 0), 1.5);
-    cv::GaussianBlur(noise, coarse, cv::Size(0, 0), 6.0);
-    cv::Mat mix = fine * 60.0 + coarse * 200.0 + 128.0;
-    cv::Mat wide;
-    mix.convertTo(wide, CV_8U);
+    const cv::Mat wide = terrainTexture(cv::Size(700, 480), 42);
     left = wide(cv::Rect(0, 0, 640, 480)).clone();
     const cv::Matx23d shift(1, 0, -40.3, 0, 1, 0);
     cv::Mat moved;

@@ -12,6 +12,7 @@
 #include <benchmark/benchmark.h>
 
 #include "bench.h"
+#include "terrain_texture.h"
 
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
@@ -28,16 +29,7 @@ struct Sequence {
   std::vector<cv::Mat> bgr;
   cv::Point2d start;
   Sequence(bool approach) {
-    cv::Mat noise(1100, 1400, CV_32F);
-    cv::RNG rng(7);
-    rng.fill(noise, cv::RNG::NORMAL, 0.0, 1.0);
-    cv::Mat fine;
-    cv::Mat coarse;
-    cv::GaussianBlur(noise, fine, cv::Size(0, 0), 1.5);
-    cv::GaussianBlur(noise, coarse, cv::Size(0, 0), 6.0);
-    cv::Mat mix = fine * 60.0 + coarse * 200.0 + 128.0;
-    cv::Mat scene;
-    mix.convertTo(scene, CV_8U);
+    const cv::Mat scene = terrainTexture(cv::Size(1400, 1100), 7);
     const int n = 40;
     std::vector<cv::Mat> forward;
     const cv::Point2d p(700.0, 550.0);  // scene point the camera follows, at the image centre

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
-
 #include <opencv2/core.hpp>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
 #include "vsrover/signal/adapt_opencv.h"

@@ -1,24 +1,18 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/signal/dog.h"
 
 #include <algorithm>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/signal/dog.h"
+#include "vsrover_test/random_image.h"
 
 namespace vsr {
 namespace {
 
-GrayImage randomImage(int w, int h, unsigned seed) {
-  GrayImage img(w, h);
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> d(0, 255);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) img(x, y) = static_cast<std::uint8_t>(d(rng));
-  }
-  return img;
-}
+using test::randomImage;
 
 // Reference DoG straight from the documented definition, border replicated.
 std::int64_t naiveBox(const GrayImage& img, int x, int y, int n) {

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The front end on real imagery from Debian packages (DESIGN.md section 5).
-#include <gtest/gtest.h>
-
 #include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"

@@ -1,26 +1,20 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/signal/sign_front_end.h"
 
 #include <cstdlib>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 #include "vsrover/signal/dog.h"
-#include "vsrover/signal/sign_front_end.h"
 #include "vsrover/signal/subsample.h"
+#include "vsrover_test/random_image.h"
 
 namespace vsr {
 namespace {
 
-GrayImage randomImage(int w, int h, unsigned seed) {
-  GrayImage img(w, h);
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> d(0, 255);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) img(x, y) = static_cast<std::uint8_t>(d(rng));
-  }
-  return img;
-}
+using test::randomImage;
 
 TEST(SignFrontEnd, BitsFollowTheDogSignAndWeakThreshold) {
   const GrayImage img = randomImage(200, 90, 9);

@@ -1,24 +1,18 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/signal/subsample.h"
 
 #include <cmath>
 #include <random>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/signal/subsample.h"
+#include "vsrover_test/random_image.h"
 
 namespace vsr {
 namespace {
 
-GrayImage randomImage(int w, int h, unsigned seed) {
-  GrayImage img(w, h);
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int> d(0, 255);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) img(x, y) = static_cast<std::uint8_t>(d(rng));
-  }
-  return img;
-}
+using test::randomImage;
 
 // Reference: exact area average in floating point (fractional coverage at the edges).
 double areaMean(const GrayImage& src, int outW, int outH, int u, int v) {
@@ -69,13 +63,16 @@ TEST(SubsampleArea, HonoursRowStride) {
   const GrayView roi(padded.data(), 40, 20, 50);  // 40 columns of a 50-wide buffer
   GrayImage dst;
   subsampleArea(roi, Size{10, 5}, dst);
-  EXPECT_NEAR(dst(9, 4), areaMean([&] {
-                GrayImage c(40, 20);
-                for (int y = 0; y < 20; ++y) {
-                  for (int x = 0; x < 40; ++x) c(x, y) = padded(x, y);
-                }
-                return c;
-              }(), 10, 5, 9, 4),
+  EXPECT_NEAR(dst(9, 4),
+              areaMean(
+                  [&] {
+                    GrayImage c(40, 20);
+                    for (int y = 0; y < 20; ++y) {
+                      for (int x = 0; x < 40; ++x) c(x, y) = padded(x, y);
+                    }
+                    return c;
+                  }(),
+                  10, 5, 9, 4),
               0.5 + 1e-9);
 }
 
