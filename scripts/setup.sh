@@ -36,6 +36,7 @@ packages=(
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libcpp-httplib-dev
   clang-format clang-tidy
   visp-images-data
+  chromium chromium-driver nodejs
   g++-aarch64-linux-gnu qemu-user-static
 )
 # Data packages whose images the tests read; only their files are needed, so they are
