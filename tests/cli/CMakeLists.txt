@@ -62,3 +62,16 @@ vsr_cli_test(vsr-demo.report RC 0
   STDOUT "ledge-8m \\(default\\): REACHED.*final range 1\\.[0-9]+ m true.*report: .*/demo/report\\.md"
   FILE ${_out}/demo/trajectory.png
   COMMAND $<TARGET_FILE:vsr-demo> --out ${_out}/demo -q)
+
+# vsr-bench: each subcommand that needs no other process runs once (--quick) and prints its
+# ratio table; the numbers themselves are for people on a quiet machine, not for assertions.
+if(TARGET vsr-bench)
+  vsr_cli_test(vsr-bench.correlator-quick RC 0
+    STDOUT "search 128x120 vs OpenCV NCC \\(best kernel\\) +[0-9.]+x +goal >= 10.00"
+    COMMAND $<TARGET_FILE:vsr-bench> correlator --quick)
+  vsr_cli_test(vsr-bench.stereo-quick RC 0
+    STDOUT "range cycle 128x120 \\(front end \\+ search\\) vs dense StereoBM +[0-9.]+x"
+    COMMAND $<TARGET_FILE:vsr-bench> stereo --quick)
+  vsr_cli_test(vsr-bench.unknown-subcommand RC 2 STDERR "unknown subcommand 'nosuch'"
+    COMMAND $<TARGET_FILE:vsr-bench> nosuch)
+endif()
