@@ -1,5 +1,6 @@
-# calib/: the calibration app (vsr-calibrate), the interim synthetic capture-set generator
-# (vsr-make-captures, until vsr-sim capture-calibration exists) and their tests.
+# calib/: the calibration app (vsr-calibrate), the interim real-texture capture-set generator
+# (vsr-make-captures: pinhole-relation boards with exactly known disparities; the shipped set
+# data/calib/twelve-targets is the simulator's, vsr-sim capture-calibration) and their tests.
 if(DEFINED VSR_DEBIAN_DATA_DIR)
   set(_vsr_calib_data_dir "${VSR_DEBIAN_DATA_DIR}")
 else()
@@ -24,7 +25,7 @@ target_compile_definitions(vsr-calibrate PRIVATE VSR_VERSION="${PROJECT_VERSION}
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(calib_test SOURCES test/calibration_test.cpp
-    LIBS vsr_capture_synth vsrover::stereo LABELS unit)
+    LIBS vsr_capture_synth vsrover::stereo vsrover::sim LABELS unit)
   target_compile_definitions(calib_test PRIVATE VSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vsr_add_test(calib_cli_test SOURCES test/cli_test.cpp
     LIBS vsrover::stereo nlohmann_json::nlohmann_json LABELS unit)

@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The twelve-target calibration end to end: the shipped capture set (data/calib/twelve-targets,
-// made by vsr-make-captures with its defaults), ranges at held-out distances rendered by the
-// same generator, and the errors bad capture sets must give.
+// rendered by the simulator's stereo cameras: `vsr-sim capture-calibration --scenario
+// data/scenarios/misaligned_cameras.yaml --format jpg --jpeg-quality 75`), checked against the
+// simulator's camera model; ranges at held-out distances rendered by the simulator too (other
+// seed, other distances); the interim generator (vsr-make-captures); and the errors bad capture
+// sets must give.
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -14,7 +17,11 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/sim/camera.h"
+#include "vsrover/sim/capture.h"
+#include "vsrover/sim/scenario.h"
 #include "vsrover/stereo/calibrate.h"
+#include "vsrover/stereo/image_file.h"
 #include "vsrover_calib/synthetic_captures.h"
 
 namespace vsr {
@@ -25,7 +32,45 @@ fs::path shipped() {
   return fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
 }
 
-// Range goal of the issue: 2 % at 2-5 m, 5 % at 5-10 m.
+// The scenario whose cameras rendered the shipped set.
+const sim::Scenario& scenario() {
+  static const sim::Scenario s =
+      sim::loadScenario(fs::path(VSR_SOURCE_DIR) / "data/scenarios/misaligned_cameras.yaml");
+  return s;
+}
+
+// The capture options of the documented command (the scenario's seed, JPEG quality 75).
+sim::CaptureOptions shippedCapture() {
+  sim::CaptureOptions c;
+  c.seed = scenario().seed;
+  c.imageFormat = "jpg";
+  c.jpegQuality = 75;
+  return c;
+}
+
+// What the simulator's camera model says the calibration must find.
+struct SimTruth {
+  double rollDeg = 0.0;  // right camera about its optical axis
+  double fB = 0.0;       // focal length (px) times baseline (m)
+};
+
+SimTruth simTruth() {
+  const sim::StereoOptions& c = scenario().sim.cameras;
+  const sim::CameraIntrinsics cam =
+      sim::CameraIntrinsics::fromFov(c.width, c.height, c.hfovDeg, c.vfovDeg);
+  return SimTruth{c.rightRollDeg, cam.px * c.baseline};
+}
+
+// The full-resolution preset the shipped twelve-targets-full.yaml was made with
+// (data/calib/full-resolution-options.yaml): board t02 (moon texture) has 44 % strong DoG 4/8
+// pixels, under the default 50 %.
+RangeCorrelatorOptions fullResolution() {
+  RangeCorrelatorOptions o = RangeCorrelatorOptions::fullResolution();
+  o.texture.minStrongFraction = 0.4;
+  return o;
+}
+
+// Range goal of the issue: 2 % at 2-5 m, 5 % at 5-10 m (beyond 10 m: reported, not a goal).
 double goal(double z) {
   return z <= 5.0 ? 0.02 : 0.05;
 }
@@ -37,21 +82,51 @@ const RangeFit& fitOf(const CalibrationResult& r, RangeModelKind k) {
   throw std::runtime_error("model not fitted");
 }
 
-TEST(ShippedSet, CalibratesWithinTheGoalsLeavingEachTargetOut) {
-  const CaptureSet set = loadCaptureSet(shipped());
-  ASSERT_EQ(set.targets.size(), 12U);
-  const CalibrationResult r = calibrate(set);
-  std::printf("%s", r.fullReport().c_str());
+double meanAbsDiff(const GrayImage& a, const GrayImage& b) {
+  double s = 0.0;
+  for (int y = 0; y < a.height(); ++y) {
+    for (int x = 0; x < a.width(); ++x) s += std::abs(double(a(x, y)) - double(b(x, y)));
+  }
+  return s / static_cast<double>(a.size().area());
+}
+
+TEST(ShippedSet, IsWhatTheSimulatorRendersWithTheDocumentedCommand) {
+  const fs::path dir =
+      fs::temp_directory_path() / ("vsr_shipped_rerender_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::vector<sim::CaptureTarget> t =
+      sim::writeCaptureSet(dir, shippedCapture(), scenario().sim, scenario().dataPath);
+  std::ifstream a(dir / "manifest.yaml");
+  std::ifstream b(shipped() / "manifest.yaml");
+  std::stringstream sa;
+  std::stringstream sb;
+  sa << a.rdbuf();
+  sb << b.rdbuf();
+  EXPECT_EQ(sa.str(), sb.str()) << "data/calib/twelve-targets is not the simulator's capture";
+  ASSERT_EQ(t.size(), 13U);  // 12 boards from 2 to 12 m and one distant
+  for (const sim::CaptureTarget& c : t) {
+    // The same scene and noise; the rasteriser's code path may differ between machines.
+    for (const std::string& f : {c.left, c.right}) {
+      EXPECT_LT(meanAbsDiff(readGrayImage(dir / f), readGrayImage(shipped() / f)), 0.5) << f;
+    }
+  }
+  fs::remove_all(dir);
+}
+
+void checkShipped(const CalibrationResult& r, double rollTolDeg, double fbTol) {
+  const SimTruth truth = simTruth();
+  EXPECT_NEAR(truth.rollDeg, 0.3, 1e-12);  // the scenario the set documents
+  EXPECT_NEAR(truth.fB, 0.25 * 320.0 / std::tan(14.0 * std::numbers::pi / 180.0), 1e-9);
   EXPECT_TRUE(r.warnings.empty());
-  // The generator's defaults: roll 0.6 deg, d0 = 1 px, f * B = 320.86 px m.
-  const calib::SynthCamera cam;
-  EXPECT_NEAR(r.roll.deg, cam.rollDeg, 0.15);
+  ASSERT_TRUE(r.roll.estimated);
+  EXPECT_NEAR(r.roll.deg, truth.rollDeg, rollTolDeg);
   const RangeModel& inv = r.calibration.model(RangeModelKind::kInverse);
-  EXPECT_NEAR(inv.params()[0], cam.focalPx() * cam.baselineM, 0.01 * cam.focalPx() * cam.baselineM);
-  EXPECT_NEAR(inv.params()[1], cam.distantDisparityPx, 0.5);
+  EXPECT_NEAR(inv.params()[0], truth.fB, fbTol * truth.fB);
+  EXPECT_NEAR(inv.params()[1], 0.0, 0.5);  // parallel cameras: no disparity at infinity
   for (const SampleFit& s : fitOf(r, RangeModelKind::kInverse).report.samples) {
     if (s.distant) continue;
     ASSERT_TRUE(std::isfinite(s.looRelativeError)) << s.name << ": " << s.looNote;
+    if (s.distance > 10.0) continue;
     EXPECT_LE(std::abs(s.looRelativeError), goal(s.distance))
         << s.name << " at " << s.distance << " m, inverse model, left out";
   }
@@ -60,42 +135,80 @@ TEST(ShippedSet, CalibratesWithinTheGoalsLeavingEachTargetOut) {
     EXPECT_LT(std::abs(t.measurement.verticalOffset), 4.0) << t.name;
 }
 
-// Held-out distances rendered like the shipped set (same cameras, other textures crops and noise).
+TEST(ShippedSet, CalibratesWithinTheGoalsLeavingEachTargetOut) {
+  const CaptureSet set = loadCaptureSet(shipped());
+  ASSERT_EQ(set.targets.size(), 13U);
+  // The distant target is the simulator's far1, at 150 m.
+  EXPECT_EQ(set.targets.back().name, "far1");
+  EXPECT_GE(set.targets.back().distance, 50.0);
+  const CalibrationResult r = calibrate(set);
+  std::printf("%s", r.fullReport().c_str());
+  checkShipped(r, 0.05, 0.01);
+}
+
+TEST(ShippedSet, CalibratesAtFullResolutionLeavingEachTargetOut) {
+  CalibrationOptions o;
+  o.correlator = fullResolution();
+  const CalibrationResult r = calibrate(loadCaptureSet(shipped()), o);
+  std::printf("%s", r.fullReport().c_str());
+  EXPECT_EQ(r.calibration.settings.subsample, std::nullopt);
+  checkShipped(r, 0.05, 0.005);
+}
+
+// Held-out distances rendered by the simulator with the shipped set's cameras (the scenario's),
+// another seed (pixel offsets, sensor noise) and other distances: ten boards from 2.1 to 9.9 m,
+// each between two of the shipped ones.
 struct HeldOut {
-  std::vector<calib::SynthTarget> targets;
+  CaptureSet set;
+  std::vector<GrayImage> left;
+  std::vector<GrayImage> right;
   HeldOut() {
-    calib::SynthOptions o;
-    o.distances = {2.2, 2.7, 3.3, 4.5, 5.5, 6.5, 7.5, 8.5, 9.5};
-    o.seed = 4242;
-    targets = calib::renderTargets(o);
+    const fs::path dir = fs::temp_directory_path() / ("vsr_held_out_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    sim::CaptureOptions c = shippedCapture();
+    c.seed = 4242;
+    c.targets = 10;
+    c.nearest = 2.1;
+    c.farthest = 9.9;
+    c.distantTargets = 0;
+    (void)sim::writeCaptureSet(dir, c, scenario().sim, scenario().dataPath);
+    set = loadCaptureSet(dir);
+    for (const CaptureTarget& t : set.targets) {
+      left.push_back(readGrayImage(t.left));
+      right.push_back(readGrayImage(t.right));
+    }
+    fs::remove_all(dir);
   }
 };
 
 void checkHeldOut(const CalibrationResult& r, const RangeCorrelatorOptions& used, const char* label,
                   bool assertGoals) {
   static const HeldOut held;
+  ASSERT_EQ(held.set.targets.size(), 10U);
   RangeCorrelatorOptions o = used;
   r.calibration.apply(o, Size{640, 480});
   RangeCorrelator rc(o);
   std::printf("\nheld-out ranges, %s:\n| true m | inverse m | err %% | poly4 m | err %% |\n",
               label);
-  for (const calib::SynthTarget& t : held.targets) {
-    const DisparityMeasurement m = rc.measure(view(t.left), view(t.right), t.pixel);
+  for (std::size_t i = 0; i < held.set.targets.size(); ++i) {
+    const CaptureTarget& t = held.set.targets[i];
+    const double z = t.distance;  // the simulator's true distance
+    const DisparityMeasurement m = rc.measure(view(held.left[i]), view(held.right[i]), *t.pixel);
     ASSERT_TRUE(m.valid) << t.name << ": " << m.reason;
     const RangeEstimate inv = r.calibration.range(m.disparity, RangeModelKind::kInverse);
     const RangeEstimate poly = r.calibration.range(m.disparity, RangeModelKind::kPoly4);
     ASSERT_TRUE(inv.valid) << inv.reason;
-    const double ei = (inv.range - t.trueDistance) / t.trueDistance;
-    const double ep = poly.valid ? (poly.range - t.trueDistance) / t.trueDistance : NAN;
-    std::printf("| %6.2f | %9.3f | %+5.2f | %7.3f | %+5.2f |\n", t.trueDistance, inv.range,
-                100 * ei, poly.range, 100 * ep);
+    const double ei = (inv.range - z) / z;
+    const double ep = poly.valid ? (poly.range - z) / z : NAN;
+    std::printf("| %6.2f | %9.3f | %+5.2f | %7.3f | %+5.2f |\n", z, inv.range, 100 * ei, poly.range,
+                100 * ep);
     if (assertGoals) {
-      EXPECT_LE(std::abs(ei), goal(t.trueDistance)) << t.name << " at " << t.trueDistance << " m";
+      EXPECT_LE(std::abs(ei), goal(z)) << t.name << " at " << z << " m";
       // The reported sigma is of the right size: the error is within 4 sigma (plus 0.5 %).
-      EXPECT_LE(std::abs(inv.range - t.trueDistance), 4.0 * inv.sigma + 0.005 * t.trueDistance)
+      EXPECT_LE(std::abs(inv.range - z), 4.0 * inv.sigma + 0.005 * z)
           << t.name << " sigma " << inv.sigma;
       ASSERT_TRUE(poly.valid) << poly.reason;
-      EXPECT_LE(std::abs(ep), 0.05) << "poly4 at " << t.trueDistance << " m";
+      EXPECT_LE(std::abs(ep), 0.05) << "poly4 at " << z << " m";
     }
   }
 }
@@ -107,13 +220,15 @@ TEST(ShippedSet, RangesHeldOutDistancesWithinTheGoals) {
 
 TEST(ShippedSet, FullResolutionCalibrationRangesHeldOutDistances) {
   CalibrationOptions o;
-  o.correlator = RangeCorrelatorOptions::fullResolution();
+  o.correlator = fullResolution();
   const CalibrationResult r = calibrate(loadCaptureSet(shipped()), o);
   std::printf("%s", r.briefReport().c_str());
   EXPECT_EQ(r.calibration.settings.subsample, std::nullopt);
   checkHeldOut(r, o.correlator, "full resolution, 48x48", true);
 }
 
+// The interim generator (vsr-make-captures): real-texture boards placed by the pinhole stereo
+// relation, for capture sets with exactly known disparities.
 TEST(Generator, PlacesTargetsByThePinholeStereoRelation) {
   calib::SynthOptions o;
   o.distances = {2.0, 5.0, 10.0, std::numeric_limits<double>::infinity()};
@@ -190,7 +305,7 @@ class BadCaptures : public ::testing::Test {
 TEST_F(BadCaptures, TooFewTargetsForTheModelAndAWarningUnderTwelve) {
   // Keep t01..t04 and the distant target.
   const auto a = manifest_.find("  - name: t05");
-  const auto b = manifest_.find("  - name: far");
+  const auto b = manifest_.find("  - name: far1");
   manifest_.erase(a, b - a);
   std::ofstream(dir_ / "manifest.yaml") << manifest_;
   EXPECT_NE(error().find("too few targets for the poly4 model: 4 finite-range"), std::string::npos)
@@ -245,7 +360,7 @@ TEST_F(BadCaptures, TargetPixelOutsideTheImageOrOnBlankGround) {
   const std::string pix = manifest_.substr(p, manifest_.find('\n', p) - p);
   rewrite(pix, "pixel: [700, 100]");
   EXPECT_NE(error().find("outside the 640x480 image"), std::string::npos) << error();
-  rewrite("pixel: [700, 100]", "pixel: [90, 400]");  // the blank haze, no board there
+  rewrite("pixel: [700, 100]", "pixel: [90, 400]");  // ground sloping away, no board there
   const std::string e = error();
   EXPECT_NE(e.find("target 't04'"), std::string::npos) << e;
   EXPECT_NE(e.find("no valid disparity"), std::string::npos) << e;
@@ -253,8 +368,10 @@ TEST_F(BadCaptures, TargetPixelOutsideTheImageOrOnBlankGround) {
 
 TEST_F(BadCaptures, RollAtTheEndOfTheSearchRangeIsWarned) {
   CalibrationOptions o;
-  o.roll.rangeDeg = 0.3;  // the true roll is 0.6 deg
-  o.roll.fitWindowDeg = 0.3;
+  o.roll.rangeDeg = 0.15;  // the true roll is 0.3 deg (the simulator's right camera)
+  o.roll.stepDeg = 0.05;
+  o.roll.fitWindowDeg = 0.1;
+  ASSERT_GT(simTruth().rollDeg, o.roll.rangeDeg);
   const CalibrationResult r = calibrate(loadCaptureSet(dir_), o);
   bool warned = false;
   for (const std::string& w : r.warnings)

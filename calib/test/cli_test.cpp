@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The programs as a user runs them: vsr-calibrate, vsr-range and vsr-make-captures, started
+// The programs as a user runs them: vsr-calibrate and vsr-range on the shipped capture set (the
+// simulator's, data/calib/twelve-targets) and the interim generator vsr-make-captures, started
 // with posix_spawn and waited for by process id; exit codes, files written, messages.
 #include <algorithm>
 #include <cmath>
@@ -10,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <sys/wait.h>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -94,13 +96,14 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
                           "--report", txt.string(), "--csv", (dir_ / "t.csv").string(), "-q"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("leave-one-out"), std::string::npos) << r.out;
-  EXPECT_NE(r.out.find("t11"), std::string::npos);
+  EXPECT_NE(r.out.find("t12"), std::string::npos);
+  EXPECT_NE(r.out.find("far1"), std::string::npos);  // the simulator's distant target
   EXPECT_EQ(slurp(txt).substr(0, 9), "Settings:");
   const std::string csv = slurp(dir_ / "t.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "name,distance_m,disparity_px,vertical_px,score,margin,inverse_range_m,inverse_error_m,"
             "inverse_loo_error_m,poly4_range_m,poly4_error_m,poly4_loo_error_m");
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 13);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 14);  // header, 12 boards, far1
   const StereoCalibration c = StereoCalibration::load(cal);
   EXPECT_TRUE(c.inverse && c.poly4);
   EXPECT_NE(c.createdBy.find("vsr-calibrate"), std::string::npos);
@@ -127,8 +130,11 @@ TEST_F(Cli, CalibrateErrorsAndUsage) {
 }
 
 TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
+  // Board t02 (moon texture) has 44 % strong DoG 4/8 pixels: the texture test is relaxed.
   std::ofstream(dir_ / "opts.yaml") << "correlator:\n  front_end: {subsample: none, dog: [4, 8]}\n"
-                                       "  template: [48, 48]\nmodels: [inverse]\n";
+                                       "  template: [48, 48]\n"
+                                       "  texture: {min_strong_fraction: 0.4}\n"
+                                       "models: [inverse]\n";
   const fs::path cal = dir_ / "c.yaml";
   ProcessResult r =
       run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "--config",
@@ -148,11 +154,39 @@ TEST_F(Cli, CalibrateReadsOptionsFromYamlAndFlagsOverrideThem) {
   EXPECT_NE(r.err.find("max_disparty"), std::string::npos) << r.err;
 }
 
+// The shipped calibrations are what vsr-calibrate makes of the shipped set with the documented
+// commands (docs/calibration.md), not stale files.
+TEST_F(Cli, ShippedCalibrationsAreTheCalibrationsOfTheShippedSet) {
+  const fs::path data = fs::path(VSR_SOURCE_DIR) / "data/calib";
+  const std::vector<std::pair<std::string, std::vector<std::string>>> cases{
+      {"twelve-targets-128x120.yaml", {}},
+      {"twelve-targets-full.yaml", {"--config", (data / "full-resolution-options.yaml").string()}}};
+  for (const auto& [file, extra] : cases) {
+    const fs::path cal = dir_ / file;
+    std::vector<std::string> args{shipped().string(), "-o", cal.string(), "-q"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const ProcessResult r = run(VSR_CALIBRATE, args);
+    ASSERT_EQ(r.status, 0) << file << ": " << r.err;
+    const StereoCalibration made = StereoCalibration::load(cal);
+    const StereoCalibration kept = StereoCalibration::load(data / file);
+    EXPECT_EQ(made.settings.subsample, kept.settings.subsample) << file;
+    EXPECT_EQ(made.settings.templateSize, kept.settings.templateSize) << file;
+    EXPECT_NEAR(made.rollDeg, kept.rollDeg, 1e-6) << file;
+    for (const RangeModelKind k : {RangeModelKind::kInverse, RangeModelKind::kPoly4}) {
+      const std::vector<double> a = made.model(k).params();
+      const std::vector<double> b = kept.model(k).params();
+      ASSERT_EQ(a.size(), b.size()) << file;
+      for (std::size_t i = 0; i < a.size(); ++i)
+        EXPECT_NEAR(a[i], b[i], 1e-6 * (1.0 + std::abs(b[i]))) << file << " parameter " << i;
+    }
+  }
+}
+
 TEST_F(Cli, RangeWithCalibrationAsJson) {
   const fs::path cal = dir_ / "calib.yaml";
   ASSERT_EQ(run(VSR_CALIBRATE, {shipped().string(), "-o", cal.string(), "-q"}).status, 0);
   const CaptureSet set = loadCaptureSet(shipped());
-  const CaptureTarget& t = set.targets[5];  // ~5 m
+  const CaptureTarget& t = set.targets[5];  // t06, 4.5 m
   const ProcessResult r =
       run(VSR_RANGE, {t.left.string(), t.right.string(), std::to_string(t.pixel->x),
                       std::to_string(t.pixel->y), "--calib", cal.string(), "--json"});
@@ -191,7 +225,7 @@ TEST_F(Cli, RangeTextOutputWithoutCalibration) {
                       std::to_string(t.pixel->y), "--subsample", "none", "--template", "48x48",
                       "--dog", "4,8"});
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("disparity 16"), std::string::npos) << r.out;  // ~161 px at 2 m
+  EXPECT_NE(r.out.find("disparity 16"), std::string::npos) << r.out;  // ~160 px at 2 m
   EXPECT_NE(r.out.find("subsample none, DoG 4/8, template 48x48"), std::string::npos) << r.out;
 }
 

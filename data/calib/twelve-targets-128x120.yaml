@@ -9,99 +9,102 @@ settings:
   dog: [10, 14]
   template: [32, 32]
   search: {min_disparity_px: -8, max_disparity_px: 256, vertical_tolerance_px: 8}
-roll_deg: 0.61164259298
+roll_deg: 0.29943130233
 preferred_model: inverse
 models:
   inverse:
-    params: [320.475194343, 0.936496864508]
+    params: [322.547130999, -0.258325394503]
     covariance:
-      - [0.527298674781, -0.114953140359]
-      - [-0.114953140359, 0.0348017193414]
-    disparity_sigma_px: 0.341903361036
-    calibrated_disparity_px: [1, 161.223776224]
+      - [0.188124076921, -0.0414078379085]
+      - [-0.0414078379085, 0.012744536574]
+    disparity_sigma_px: 0.217241300558
+    calibrated_disparity_px: [2.05882352941, 161.25]
     extrapolation_margin: 0.1
-    formula: "inverse: Z = 320.475 / (d - 0.936497)"
+    formula: "inverse: Z = 322.547 / (d + 0.258325)"
   poly4:
-    params: [3.33757965694, -2.02935833006, 1.32941896115, -1.91285615896, 1.27702222528]
+    params: [3.39628895934, -1.97822019581, 1.57900224878, -2.81673564719, 1.81735565186]
     covariance:
-      - [0.000723666055147, 0.000108060935535, -0.00183342667307, -0.000118167738392, 0.000978324120703]
-      - [0.000108060935535, 0.00614749347955, -0.00552428464573, -0.00800832047249, 0.00723150918664]
-      - [-0.00183342667307, -0.00552428464573, 0.0114496487289, 0.00720924919624, -0.00975069262813]
-      - [-0.000118167738392, -0.00800832047249, 0.00720924919624, 0.0123370705831, -0.0108553474904]
-      - [0.000978324120703, 0.00723150918664, -0.00975069262813, -0.0108553474904, 0.011208982254]
-    disparity_sigma_px: 0.986541484524
-    calibrated_disparity_px: [32.5737704918, 161.223776224]
-    normalisation: {centre: 96.8987733578, scale: 64.325002866}
+      - [0.00331161985923, 0.00027478678413, -0.014691702111, -0.000851984646307, 0.01203822257]
+      - [0.00027478678413, 0.0199075981721, -0.0177578632445, -0.0273910475553, 0.0243933109515]
+      - [-0.014691702111, -0.0177578632445, 0.124702828676, 0.0300230121456, -0.123749444539]
+      - [-0.000851984646307, -0.0273910475553, 0.0300230121456, 0.0468255508255, -0.0467633772222]
+      - [0.01203822257, 0.0243933109515, -0.123749444539, -0.0467633772222, 0.137055466036]
+    disparity_sigma_px: 1.78694132362
+    calibrated_disparity_px: [26.8080357143, 161.25]
+    normalisation: {centre: 94.0290178571, scale: 67.2209821429}
     extrapolation_margin: 0.1
-    formula: "poly4: Z = 3.33758 - 2.02936 t + 1.32942 t^2 - 1.91286 t^3 + 1.27702 t^4, t = (d - 96.8988) / 64.325"
+    formula: "poly4: Z = 3.39629 - 1.97822 t + 1.579 t^2 - 2.81674 t^3 + 1.81736 t^4, t = (d - 94.029) / 67.221"
 report:
   roll:
-    deg: 0.61164259
+    deg: 0.2994313
     estimated: true
-    targets: [far]
-    best_score: 0.90726562
-    score_at_zero: 0.88335937
+    targets: [far1]
+    best_score: 0.93574219
+    score_at_zero: 0.91414063
   targets:
-    - {name: t01, distance_m: 2.003, pixel: [398.5, 182], disparity_px: 161.22378, vertical_px: 1.5897436, score: 0.90136719, margin: 0.30175781}
-    - {name: t02, distance_m: 2.499, pixel: [368, 246], disparity_px: 129.34091, vertical_px: 1.3442623, score: 0.92480469, margin: 0.21582031}
-    - {name: t03, distance_m: 2.99, pixel: [365, 276], disparity_px: 107.42, vertical_px: 0.96226415, score: 0.89160156, margin: 0.30566406}
-    - {name: t04, distance_m: 3.499, pixel: [358.5, 193], disparity_px: 92.301587, vertical_px: 1.5128205, score: 0.890625, margin: 0.30273438}
-    - {name: t05, distance_m: 3.981, pixel: [371.5, 226.5], disparity_px: 81.413352, vertical_px: 1.625, score: 0.86914062, margin: 0.18847656}
-    - {name: t06, distance_m: 5.007, pixel: [333.5, 213.5], disparity_px: 65.456349, vertical_px: 1.4142857, score: 0.94140625, margin: 0.37890625}
-    - {name: t07, distance_m: 6.008, pixel: [347, 299.5], disparity_px: 54.155844, vertical_px: 1.4942529, score: 0.90917969, margin: 0.33203125}
-    - {name: t08, distance_m: 7.002, pixel: [345, 267], disparity_px: 46.786704, vertical_px: 1.4716981, score: 0.82128906, margin: 0.18554688}
-    - {name: t09, distance_m: 7.994, pixel: [327.5, 181], disparity_px: 41.074766, vertical_px: 1.4842767, score: 0.91992188, margin: 0.31445312}
-    - {name: t10, distance_m: 8.991, pixel: [348.5, 269.5], disparity_px: 36.868812, vertical_px: 1.6315789, score: 0.88476562, margin: 0.29492188}
-    - {name: t11, distance_m: 10.01, pixel: [326, 295], disparity_px: 32.57377, vertical_px: 1.75, score: 0.80859375, margin: 0.109375}
-    - {name: far, distance_m: .inf, pixel: [322.51066, 243.03211], disparity_px: 1, vertical_px: 1.4022989, score: 0.95117188, margin: 0.34277344}
+    - {name: t01, distance_m: 1.9996, pixel: [314.686, 300.023], disparity_px: 161.25, vertical_px: 0.77669903, score: 0.93652344, margin: 0.35546875}
+    - {name: t02, distance_m: 2.3556, pixel: [337.863, 252.277], disparity_px: 136.74107, vertical_px: 0.52631579, score: 0.953125, margin: 0.24804688}
+    - {name: t03, distance_m: 2.7715, pixel: [332.175, 279.096], disparity_px: 115.94406, vertical_px: 0.79411765, score: 0.93652344, margin: 0.32617188}
+    - {name: t04, distance_m: 3.2656, pixel: [374.282, 246.762], disparity_px: 98.38843, vertical_px: 1.2335329, score: 0.92773438, margin: 0.28417969}
+    - {name: t05, distance_m: 3.8382, pixel: [331.679, 198.443], disparity_px: 83.65, vertical_px: 0.55299539, score: 0.9375, margin: 0.30664062}
+    - {name: t06, distance_m: 4.5122, pixel: [281.524, 200.571], disparity_px: 71.597938, vertical_px: 1.0555556, score: 0.94433594, margin: 0.20019531}
+    - {name: t07, distance_m: 5.3119, pixel: [290.791, 215.387], disparity_px: 60.231092, vertical_px: 0.25165563, score: 0.9296875, margin: 0.25976562}
+    - {name: t08, distance_m: 6.2519, pixel: [288.471, 281.111], disparity_px: 50.961538, vertical_px: 0.20833333, score: 0.93554688, margin: 0.26855469}
+    - {name: t09, distance_m: 7.3634, pixel: [340.218, 278.319], disparity_px: 43.65, vertical_px: 1.1851852, score: 0.90527344, margin: 0.19433594}
+    - {name: t10, distance_m: 8.662, pixel: [301.979, 292.938], disparity_px: 37, vertical_px: 0.5, score: 0.94433594, margin: 0.25976562}
+    - {name: t11, distance_m: 10.1923, pixel: [278.174, 205.931], disparity_px: 31.303419, vertical_px: 1.0057803, score: 0.90429688, margin: 0.27050781}
+    - {name: t12, distance_m: 11.9962, pixel: [280.335, 223.3], disparity_px: 26.808036, vertical_px: 1.0218978, score: 0.92285156, margin: 0.31933594}
+    - {name: far1, distance_m: 150.0031, pixel: [351.136, 275.353], disparity_px: 2.0588235, vertical_px: 0.73684211, score: 0.91015625, margin: 0.29394531}
   models:
     inverse:
+      targets_used: 13
+      loss: none
+      rms_error_m: 0.029529864
+      max_error_m: 0.079299546
+      rms_relative: 0.0036436652
+      max_relative: 0.0072626741
+      loo_targets: 12
+      loo_rms_error_m: 0.033987397
+      loo_max_error_m: 0.09331171
+      loo_rms_relative: 0.0041164823
+      loo_max_relative: 0.0080011041
+      disparity_sigma_px: 0.2172413
+      residuals:
+        - {name: t01, fitted_m: 1.9970929, error_m: -0.0025070934, loo_error_m: -0.0041075154}
+        - {name: t02, fitted_m: 2.354369, error_m: -0.0012310139, loo_error_m: -0.001627326}
+        - {name: t03, fitted_m: 2.775736, error_m: 0.0042359813, loo_error_m: 0.0050175788}
+        - {name: t04, fitted_m: 3.2697186, error_m: 0.0041186088, loo_error_m: 0.0046094429}
+        - {name: t05, fitted_m: 3.844042, error_m: 0.0058420481, loo_error_m: 0.006374315}
+        - {name: t06, fitted_m: 4.4887824, error_m: -0.023417601, loo_error_m: -0.025358541}
+        - {name: t07, fitted_m: 5.3322902, error_m: 0.020390218, loo_error_m: 0.022196334}
+        - {name: t08, fitted_m: 6.2973055, error_m: 0.045405512, loo_error_m: 0.050022103}
+        - {name: t09, fitted_m: 7.3459219, error_m: -0.017478057, loo_error_m: -0.019526252}
+        - {name: t10, fitted_m: 8.6570485, error_m: -0.0049514724, loo_error_m: -0.0056298231}
+        - {name: t11, fitted_m: 10.21956, error_m: 0.027259761, loo_error_m: 0.03157776}
+        - {name: t12, fitted_m: 11.9169, error_m: -0.079299546, loo_error_m: -0.09331171}
+    poly4:
       targets_used: 12
       loss: none
-      rms_error_m: 0.044763584
-      max_error_m: 0.11967167
-      rms_relative: 0.0055175417
-      max_relative: 0.011955212
-      loo_targets: 11
-      loo_rms_error_m: 0.052060382
-      loo_max_error_m: 0.1405647
-      loo_rms_relative: 0.0064005504
-      loo_max_relative: 0.014042428
-      disparity_sigma_px: 0.34190336
+      rms_error_m: 0.15690047
+      max_error_m: 0.4085973
+      rms_relative: 0.020434726
+      max_relative: 0.034060561
+      loo_targets: 12
+      loo_rms_error_m: 0.27720142
+      loo_max_error_m: 0.83399102
+      loo_rms_relative: 0.032710507
+      loo_max_relative: 0.069521266
+      disparity_sigma_px: 1.7869413
       residuals:
-        - {name: t01, fitted_m: 1.9993801, error_m: -0.0036199143, loo_error_m: -0.0064697242}
-        - {name: t02, fitted_m: 2.495827, error_m: -0.0031730359, loo_error_m: -0.0041376238}
-        - {name: t03, fitted_m: 3.0096229, error_m: 0.019622945, loo_error_m: 0.022931809}
-        - {name: t04, fitted_m: 3.5076329, error_m: 0.0086328695, loo_error_m: 0.0096360269}
-        - {name: t05, fitted_m: 3.9822032, error_m: 0.0012032399, loo_error_m: 0.0013198013}
-        - {name: t06, fitted_m: 4.9670789, error_m: -0.039921144, loo_error_m: -0.043583626}
-        - {name: t07, fitted_m: 6.0217799, error_m: 0.013779872, loo_error_m: 0.015237017}
-        - {name: t08, fitted_m: 6.9896129, error_m: -0.012387146, loo_error_m: -0.013895584}
-        - {name: t09, fitted_m: 7.9842803, error_m: -0.0097197007, loo_error_m: -0.011071019}
-        - {name: t10, fitted_m: 8.9188574, error_m: -0.072142582, loo_error_m: -0.083233933}
-        - {name: t11, fitted_m: 10.129672, error_m: 0.11967167, loo_error_m: 0.1405647}
-    poly4:
-      targets_used: 11
-      loss: none
-      rms_error_m: 0.068482348
-      max_error_m: 0.12376467
-      rms_relative: 0.010527554
-      max_relative: 0.014635536
-      loo_targets: 11
-      loo_rms_error_m: 0.10239556
-      loo_max_error_m: 0.21960231
-      loo_rms_relative: 0.016087493
-      loo_max_relative: 0.027547331
-      disparity_sigma_px: 0.98654148
-      residuals:
-        - {name: t01, fitted_m: 2.0018064, error_m: -0.0011936456, loo_error_m: -0.013057485}
-        - {name: t02, fitted_m: 2.4894655, error_m: -0.0095344782, loo_error_m: -0.016662337}
-        - {name: t03, fitted_m: 3.0337603, error_m: 0.043760254, loo_error_m: 0.082366519}
-        - {name: t04, fitted_m: 3.4901359, error_m: -0.0088641102, loo_error_m: -0.012509289}
-        - {name: t05, fitted_m: 3.9341443, error_m: -0.046855725, loo_error_m: -0.066185669}
-        - {name: t06, fitted_m: 4.9434874, error_m: -0.063512567, loo_error_m: -0.0941415}
-        - {name: t07, fitted_m: 6.0832329, error_m: 0.075232941, loo_error_m: 0.099470005}
-        - {name: t08, fitted_m: 7.1001793, error_m: 0.098179261, loo_error_m: 0.12053326}
-        - {name: t09, fitted_m: 8.0746488, error_m: 0.080648773, loo_error_m: 0.10159823}
-        - {name: t10, fitted_m: 8.9125659, error_m: -0.078434065, loo_error_m: -0.10831167}
-        - {name: t11, fitted_m: 9.8862353, error_m: -0.12376467, loo_error_m: -0.21960231}
+        - {name: t01, fitted_m: 1.997691, error_m: -0.001908983, loo_error_m: -0.035251181}
+        - {name: t02, fitted_m: 2.3504738, error_m: -0.0051261598, loo_error_m: 0.040360571}
+        - {name: t03, fitted_m: 2.8421133, error_m: 0.07061327, loo_error_m: 0.12624461}
+        - {name: t04, fitted_m: 3.2739023, error_m: 0.0083023217, loo_error_m: 0.012667111}
+        - {name: t05, fitted_m: 3.7507732, error_m: -0.08742684, loo_error_m: -0.086811244}
+        - {name: t06, fitted_m: 4.35942, error_m: -0.15277999, loo_error_m: -0.2091205}
+        - {name: t07, fitted_m: 5.2642357, error_m: -0.047664335, loo_error_m: -0.075646033}
+        - {name: t08, fitted_m: 6.3588231, error_m: 0.10692307, loo_error_m: 0.1602062}
+        - {name: t09, fitted_m: 7.5248341, error_m: 0.16143414, loo_error_m: 0.19497587}
+        - {name: t10, fitted_m: 8.8724899, error_m: 0.21048991, loo_error_m: 0.26276616}
+        - {name: t11, fitted_m: 10.283512, error_m: 0.091212111, loo_error_m: 0.13363811}
+        - {name: t12, fitted_m: 11.587603, error_m: -0.4085973, loo_error_m: -0.83399102}

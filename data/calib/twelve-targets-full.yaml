@@ -9,99 +9,102 @@ settings:
   dog: [4, 8]
   template: [48, 48]
   search: {min_disparity_px: -8, max_disparity_px: 256, vertical_tolerance_px: 8}
-roll_deg: 0.577018932945
+roll_deg: 0.283382532529
 preferred_model: inverse
 models:
   inverse:
-    params: [320.70070108, 1.04370603114]
+    params: [321.307696781, 0.00341300251131]
     covariance:
-      - [0.130546679523, -0.0284596785321]
-      - [-0.0284596785321, 0.00861608253353]
-    disparity_sigma_px: 0.170121007142
-    calibrated_disparity_px: [1.08823529412, 161.387596899]
+      - [0.0385360296932, -0.00848213422378]
+      - [-0.00848213422378, 0.00261063787198]
+    disparity_sigma_px: 0.0983226753406
+    calibrated_disparity_px: [2.09032258065, 160.676470588]
     extrapolation_margin: 0.1
-    formula: "inverse: Z = 320.701 / (d - 1.04371)"
+    formula: "inverse: Z = 321.308 / (d - 0.003413)"
   poly4:
-    params: [3.33558837787, -1.99672517568, 1.28329611608, -1.92007976674, 1.2973430685]
+    params: [3.4074301594, -2.00890853731, 1.5971733535, -2.80209330665, 1.8049604543]
     covariance:
-      - [0.000648571754455, 8.51621317108e-05, -0.00163397861354, -9.21550779244e-05, 0.000864815276303]
-      - [8.51621317108e-05, 0.00540097279532, -0.00483942362953, -0.00699337309141, 0.00631449831533]
-      - [-0.00163397861354, -0.00483942362953, 0.01014665413, 0.00629737312138, -0.00858650325834]
-      - [-9.21550779244e-05, -0.00699337309141, 0.00629737312138, 0.0107166032986, -0.00943779580753]
-      - [0.000864815276303, 0.00631449831533, -0.00858650325834, -0.00943779580753, 0.00979297623456]
-    disparity_sigma_px: 0.86632965674
-    calibrated_disparity_px: [33.0025380711, 161.387596899]
-    normalisation: {centre: 97.1950674851, scale: 64.1925294141}
+      - [0.00228954994026, 0.000242478732513, -0.0058985136211, -0.000152840843007, 0.00300326851813]
+      - [0.000242478732513, 0.0180209486084, -0.0161208722871, -0.0248718409284, 0.0222090796933]
+      - [-0.0058985136211, -0.0161208722871, 0.0352501896283, 0.0208813750567, -0.0292559159979]
+      - [-0.000152840843007, -0.0248718409284, 0.0208813750567, 0.0421550146229, -0.0358389889291]
+      - [0.00300326851813, 0.0222090796933, -0.0292559159979, -0.0358389889291, 0.0359549382796]
+    disparity_sigma_px: 1.69140817639
+    calibrated_disparity_px: [26.8091872792, 160.676470588]
+    normalisation: {centre: 93.7428289337, scale: 66.9336416545}
     extrapolation_margin: 0.1
-    formula: "poly4: Z = 3.33559 - 1.99673 t + 1.2833 t^2 - 1.92008 t^3 + 1.29734 t^4, t = (d - 97.1951) / 64.1925"
+    formula: "poly4: Z = 3.40743 - 2.00891 t + 1.59717 t^2 - 2.80209 t^3 + 1.80496 t^4, t = (d - 93.7428) / 66.9336"
 report:
   roll:
-    deg: 0.57701893
+    deg: 0.28338253
     estimated: true
-    targets: [far]
-    best_score: 0.82496094
-    score_at_zero: 0.79429688
+    targets: [far1]
+    best_score: 0.90460938
+    score_at_zero: 0.87601562
   targets:
-    - {name: t01, distance_m: 2.003, pixel: [398.5, 182], disparity_px: 161.3876, vertical_px: 1.6138462, score: 0.90104167, margin: 0.296875}
-    - {name: t02, distance_m: 2.499, pixel: [368, 246], disparity_px: 129.37376, vertical_px: 1.4448052, score: 0.81336806, margin: 0.14192708}
-    - {name: t03, distance_m: 2.99, pixel: [365, 276], disparity_px: 107.95951, vertical_px: 1.4924623, score: 0.90625, margin: 0.32552083}
-    - {name: t04, distance_m: 3.499, pixel: [358.5, 193], disparity_px: 92.740157, vertical_px: 1.4421875, score: 0.92057292, margin: 0.34375}
-    - {name: t05, distance_m: 3.981, pixel: [371.5, 226.5], disparity_px: 81.345361, vertical_px: 1.5608696, score: 0.79166667, margin: 0.12934028}
-    - {name: t06, distance_m: 5.007, pixel: [333.5, 213.5], disparity_px: 65.266949, vertical_px: 1.5292479, score: 0.90494792, margin: 0.33506944}
-    - {name: t07, distance_m: 6.008, pixel: [347, 299.5], disparity_px: 54.467188, vertical_px: 1.5448029, score: 0.89279514, margin: 0.31076389}
-    - {name: t08, distance_m: 7.002, pixel: [345, 267], disparity_px: 46.842975, vertical_px: 1.6173469, score: 0.81293403, margin: 0.15885417}
-    - {name: t09, distance_m: 7.994, pixel: [327.5, 181], disparity_px: 41.239316, vertical_px: 1.5134831, score: 0.89149306, margin: 0.29991319}
-    - {name: t10, distance_m: 8.991, pixel: [348.5, 269.5], disparity_px: 36.778723, vertical_px: 1.5412979, score: 0.90451389, margin: 0.32508681}
-    - {name: t11, distance_m: 10.01, pixel: [326, 295], disparity_px: 33.002538, vertical_px: 1.5055249, score: 0.86762153, margin: 0.20529514}
-    - {name: far, distance_m: .inf, pixel: [322.51066, 243.03211], disparity_px: 1.0882353, vertical_px: 1.4150198, score: 0.86935764, margin: 0.28211806}
+    - {name: t01, distance_m: 1.9996, pixel: [314.686, 300.023], disparity_px: 160.67647, vertical_px: 0.75451807, score: 0.91623264, margin: 0.32682292}
+    - {name: t02, distance_m: 2.3556, pixel: [337.863, 252.277], disparity_px: 136.44444, vertical_px: 0.59756098, score: 0.69140625, margin: 0.10243056}
+    - {name: t03, distance_m: 2.7715, pixel: [332.175, 279.096], disparity_px: 115.81804, vertical_px: 0.86917563, score: 0.93315972, margin: 0.34331597}
+    - {name: t04, distance_m: 3.2656, pixel: [374.282, 246.762], disparity_px: 98.393258, vertical_px: 0.90248963, score: 0.93532986, margin: 0.34548611}
+    - {name: t05, distance_m: 3.8382, pixel: [331.679, 198.443], disparity_px: 83.751825, vertical_px: 0.86363636, score: 0.94184028, margin: 0.32074653}
+    - {name: t06, distance_m: 4.5122, pixel: [281.524, 200.571], disparity_px: 71.412281, vertical_px: 0.85514019, score: 0.77864583, margin: 0.20833333}
+    - {name: t07, distance_m: 5.3119, pixel: [290.791, 215.387], disparity_px: 60.479275, vertical_px: 0.80102041, score: 0.890625, margin: 0.31510417}
+    - {name: t08, distance_m: 6.2519, pixel: [288.471, 281.111], disparity_px: 51.278157, vertical_px: 0.9347079, score: 0.94921875, margin: 0.36284722}
+    - {name: t09, distance_m: 7.3634, pixel: [340.218, 278.319], disparity_px: 43.508475, vertical_px: 0.83240997, score: 0.91276042, margin: 0.34027778}
+    - {name: t10, distance_m: 8.662, pixel: [301.979, 292.938], disparity_px: 37.210714, vertical_px: 0.78440367, score: 0.76258681, margin: 0.17925347}
+    - {name: t11, distance_m: 10.1923, pixel: [278.174, 205.931], disparity_px: 31.56801, vertical_px: 0.81748466, score: 0.90407986, margin: 0.32465278}
+    - {name: t12, distance_m: 11.9962, pixel: [280.335, 223.3], disparity_px: 26.809187, vertical_px: 0.87011173, score: 0.96310764, margin: 0.36545139}
+    - {name: far1, distance_m: 150.0031, pixel: [351.136, 275.353], disparity_px: 2.0903226, vertical_px: 0.8824228, score: 0.95789931, margin: 0.37847222}
   models:
     inverse:
+      targets_used: 13
+      loss: none
+      rms_error_m: 0.012347268
+      max_error_m: 0.026391243
+      rms_relative: 0.0017116815
+      max_relative: 0.003046784
+      loo_targets: 12
+      loo_rms_error_m: 0.01391905
+      loo_max_error_m: 0.029992594
+      loo_rms_relative: 0.0019139657
+      loo_max_relative: 0.0034625484
+      disparity_sigma_px: 0.098322675
+      residuals:
+        - {name: t01, fitted_m: 1.9997609, error_m: 0.0001608909, loo_error_m: 0.00026349962}
+        - {name: t02, fitted_m: 2.3549199, error_m: -0.00068012446, loo_error_m: -0.00089905498}
+        - {name: t03, fitted_m: 2.7743274, error_m: 0.0028273653, loo_error_m: 0.0033491473}
+        - {name: t04, fitted_m: 3.2656591, error_m: 5.9127678e-05, loo_error_m: 6.6174078e-05}
+        - {name: t05, fitted_m: 3.8365826, error_m: -0.001617433, loo_error_m: -0.0017646417}
+        - {name: t06, fitted_m: 4.499549, error_m: -0.012651035, loo_error_m: -0.013702276}
+        - {name: t07, fitted_m: 5.3129908, error_m: 0.0010908071, loo_error_m: 0.0011869358}
+        - {name: t08, fitted_m: 6.266393, error_m: 0.014492999, loo_error_m: 0.015955297}
+        - {name: t09, fitted_m: 7.3855245, error_m: 0.022124469, loo_error_m: 0.024739591}
+        - {name: t10, fitted_m: 8.6356088, error_m: -0.026391243, loo_error_m: -0.029992594}
+        - {name: t11, fitted_m: 10.17937, error_m: -0.012930498, loo_error_m: -0.014966138}
+        - {name: t12, fitted_m: 11.986511, error_m: -0.0096894271, loo_error_m: -0.011416891}
+    poly4:
       targets_used: 12
       loss: none
-      rms_error_m: 0.012065018
-      max_error_m: 0.024806675
-      rms_relative: 0.0019994255
-      max_relative: 0.0031983242
-      loo_targets: 11
-      loo_rms_error_m: 0.013885287
-      loo_max_error_m: 0.029073026
-      loo_rms_relative: 0.0023472191
-      loo_max_relative: 0.0037380907
-      disparity_sigma_px: 0.17012101
+      rms_error_m: 0.14756559
+      max_error_m: 0.37563419
+      rms_relative: 0.01938857
+      max_relative: 0.031312765
+      loo_targets: 12
+      loo_rms_error_m: 0.25771436
+      loo_max_error_m: 0.77245277
+      loo_rms_relative: 0.029971579
+      loo_max_relative: 0.064391455
+      disparity_sigma_px: 1.6914082
       residuals:
-        - {name: t01, fitted_m: 2.0000806, error_m: -0.0029194273, loo_error_m: -0.0052171424}
-        - {name: t02, fitted_m: 2.4990303, error_m: 3.0314592e-05, loo_error_m: 3.9523757e-05}
-        - {name: t03, fitted_m: 2.999563, error_m: 0.0095629894, loo_error_m: 0.011176891}
-        - {name: t04, fitted_m: 3.4974167, error_m: -0.0015832951, loo_error_m: -0.0017671813}
-        - {name: t05, fitted_m: 3.9936998, error_m: 0.01269978, loo_error_m: 0.013932283}
-        - {name: t06, fitted_m: 4.9935302, error_m: -0.013469847, loo_error_m: -0.014714207}
-        - {name: t07, fitted_m: 6.0029914, error_m: -0.0050085763, loo_error_m: -0.0055356398}
-        - {name: t08, fitted_m: 7.0023104, error_m: 0.00031044847, loo_error_m: 0.0003483646}
-        - {name: t09, fitted_m: 7.9785006, error_m: -0.015499377, loo_error_m: -0.017651697}
-        - {name: t10, fitted_m: 8.9744101, error_m: -0.016589893, loo_error_m: -0.01916619}
-        - {name: t11, fitted_m: 10.034807, error_m: 0.024806675, loo_error_m: 0.029073026}
-    poly4:
-      targets_used: 11
-      loss: none
-      rms_error_m: 0.071954822
-      max_error_m: 0.1769675
-      rms_relative: 0.0099510652
-      max_relative: 0.01767907
-      loo_targets: 11
-      loo_rms_error_m: 0.11276454
-      loo_max_error_m: 0.29701708
-      loo_rms_relative: 0.01684095
-      loo_max_relative: 0.029672036
-      disparity_sigma_px: 0.86632966
-      residuals:
-        - {name: t01, fitted_m: 1.9994226, error_m: -0.00357738, loo_error_m: -0.039879381}
-        - {name: t02, fitted_m: 2.497192, error_m: -0.0018079818, loo_error_m: -0.011028751}
-        - {name: t03, fitted_m: 3.0288155, error_m: 0.038815543, loo_error_m: 0.071361887}
-        - {name: t04, fitted_m: 3.481012, error_m: -0.017987957, loo_error_m: -0.025426451}
-        - {name: t05, fitted_m: 3.9405563, error_m: -0.040443717, loo_error_m: -0.057508557}
-        - {name: t06, fitted_m: 4.9618478, error_m: -0.045152205, loo_error_m: -0.097074173}
-        - {name: t07, fitted_m: 6.0541157, error_m: 0.046115692, loo_error_m: 0.060858902}
-        - {name: t08, fitted_m: 7.1091523, error_m: 0.10715227, loo_error_m: 0.13147716}
-        - {name: t09, fitted_m: 8.0719714, error_m: 0.077971421, loo_error_m: 0.098210845}
-        - {name: t10, fitted_m: 8.970349, error_m: -0.020650959, loo_error_m: -0.028948792}
-        - {name: t11, fitted_m: 9.8330325, error_m: -0.1769675, loo_error_m: -0.29701708}
+        - {name: t01, fitted_m: 1.9985621, error_m: -0.0010378767, loo_error_m: -0.029107661}
+        - {name: t02, fitted_m: 2.3472803, error_m: -0.0083196985, loo_error_m: -0.012562343}
+        - {name: t03, fitted_m: 2.8394392, error_m: 0.067939245, loo_error_m: 0.11204458}
+        - {name: t04, fitted_m: 3.274667, error_m: 0.0090669776, loo_error_m: 0.014069669}
+        - {name: t05, fitted_m: 3.7530959, error_m: -0.085104103, loo_error_m: -0.087600291}
+        - {name: t06, fitted_m: 4.3818301, error_m: -0.13036989, loo_error_m: -0.1797429}
+        - {name: t07, fitted_m: 5.2542539, error_m: -0.057646148, loo_error_m: -0.091906977}
+        - {name: t08, fitted_m: 6.3327579, error_m: 0.080857879, loo_error_m: 0.12348477}
+        - {name: t09, fitted_m: 7.571968, error_m: 0.20856805, loo_error_m: 0.25134378}
+        - {name: t10, fitted_m: 8.850219, error_m: 0.18821901, loo_error_m: 0.23410954}
+        - {name: t11, fitted_m: 10.2414, error_m: 0.049100209, loo_error_m: 0.070016718}
+        - {name: t12, fitted_m: 11.620566, error_m: -0.37563419, loo_error_m: -0.77245277}
