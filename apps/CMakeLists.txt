@@ -16,6 +16,7 @@ add_subdirectory(vsr-world)       # the simulated world in its own process
 add_subdirectory(vsr-servo)       # the vision-based controller as a DDS process
 add_subdirectory(vsr-launch)      # starts the set on loopback for a scenario
 add_subdirectory(vsr-dds)         # DDS command-line tool
+add_subdirectory(vsr-operator)    # the operator console (web page on 127.0.0.1) and the link delay
 if(VSR_BUILD_BENCHMARKS)
   add_subdirectory(vsr-bench)
 endif()

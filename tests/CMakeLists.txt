@@ -15,3 +15,4 @@ add_subdirectory(dds)    # multi-process DDS suites: fail-safe, ROS 2 compatibil
 add_subdirectory(track)  # tracker sequence suite and vsr-track CLI tests
 add_subdirectory(servo)  # vsr-servo and vsr-launch: node rules, multi-process arrival and faults
 add_subdirectory(closedloop)  # the controller on the simulated rover (closedloop label)
+add_subdirectory(operator)    # the operator console: link, sequences, headless Chromium

@@ -363,6 +363,9 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
   std::vector<std::string> servoArgs{"--calib", calib.string(), "--preset", options.preset,
                                      "--use-sim-time", "--namespace", options.ns};
   if (!options.config.empty()) servoArgs.insert(servoArgs.end(), {"--config", options.config.string()});
+  if (options.maxDesignationAge >= 0.0) {
+    servoArgs.insert(servoArgs.end(), {"--max-designation-age", fmt(options.maxDesignationAge, 3)});
+  }
 
   bool ok = true;
   children.start("vsr-world", worldArgs);

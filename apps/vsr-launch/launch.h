@@ -41,6 +41,9 @@ struct LaunchOptions {
   double goalRange = 2.0;          ///< Reached: arrived and the true range below this (m).
   bool designate = true;           ///< false: start the set and wait for a signal (operator designates).
   bool keepRunning = false;        ///< After the end, keep the set running until a signal.
+  /// vsr-servo --max-designation-age (s; < 0: not given, the servo's default). vsr-operator
+  /// raises it for delayed operation, where a click is on an image minutes old.
+  double maxDesignationAge = -1.0;
   int domain = -1;                 ///< --domain for every process (-1: ROS_DOMAIN_ID or 0).
   std::string ns;                  ///< Controller's namespace; the world's is ns + "/sim".
   std::string logLevel = "info";   ///< --log-level of the processes.

@@ -49,6 +49,8 @@ int main(int argc, char** argv) {
   app.add_option("--goal-range", o.goalRange, "reached: arrived with the true range below this (m, default 2)");
   app.add_flag("--no-designate", noDesignate, "start the set and wait for Ctrl-C (designate with another tool)");
   app.add_flag("--keep-running", o.keepRunning, "after the end, keep the set running until Ctrl-C");
+  app.add_option("--max-designation-age", o.maxDesignationAge,
+                 "vsr-servo's limit on a designation's age (s; default: the servo's 5 s)");
   app.add_option("--domain", o.domain, "DDS domain id of every process (default: ROS_DOMAIN_ID or 0)");
   app.add_option("--namespace", o.ns, "controller's ROS 2 namespace (default: none; the world's is NS/sim)");
   app.add_option("--log-level", o.logLevel, "log level of the processes (default info)");

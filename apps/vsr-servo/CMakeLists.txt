@@ -3,9 +3,10 @@
 # vsr_servo_node is the node logic without DDS (designation rules, parameters, status), shared
 # with the tests, and the calibration of a simulated scenario's cameras (vsr-launch, tests); not
 # installed.
-add_library(vsr_servo_node STATIC src/servo_node.cpp src/sim_calibration.cpp)
+add_library(vsr_servo_node STATIC src/servo_node.cpp src/sim_calibration.cpp src/sequence.cpp src/fresh_camera.cpp
+                                  src/sequence_channel.cpp)
 target_include_directories(vsr_servo_node PUBLIC include)
 target_link_libraries(vsr_servo_node PUBLIC vsrover::control vsrover::transport vsrover::sim
                                             vsrover::stereo
-                                     PRIVATE yaml-cpp vsr_warnings)
+                                     PRIVATE yaml-cpp spdlog::spdlog vsr_warnings)
 vsr_add_executable(vsr-servo SOURCES main.cpp LIBS vsr_servo_node vsr_dds_app)

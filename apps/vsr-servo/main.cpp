@@ -31,6 +31,7 @@
 #include "vsrover_app/cli.h"
 #include "vsrover_dds_app/device_app.h"
 #include "vsrover_servo/servo_node.h"
+#include "vsrover_servo/sequence_channel.h"
 
 namespace {
 
@@ -128,6 +129,7 @@ int main(int argc, char** argv) {
       }
     };
 
+    vsr::servoapp::SequenceChannel sequences(participant, common.ns, node, rover.devices());
     std::optional<tr::Designation> pending;
     long cycles = 0;
     long framesLost = 0;
@@ -139,6 +141,9 @@ int main(int argc, char** argv) {
         const tr::Designation d = tr::fromMessage(m);
         if (!pending || d.id > pending->id) pending = d;
       });
+      if (std::optional<tr::Designation> d = sequences.process(); d && (!pending || d->id > pending->id)) {
+        pending = d;
+      }
       if (pending && node.haveFrame()) {
         const vsr::servoapp::DesignationOutcome o = node.handle(*pending);
         pending.reset();
@@ -153,6 +158,7 @@ int main(int argc, char** argv) {
       const vsr::control::CycleRecord& r = node.cycle();
       ++cycles;
       if (!r.frame) ++framesLost;
+      sequences.afterCycle(r);
       publish();
       logMessage();
       if (since(lastReport) >= 10.0) {

@@ -226,6 +226,12 @@ void ServoNode::stop(const std::string& why) {
   }
 }
 
+void ServoNode::release(const std::string& why) {
+  stop(why);
+  rebuild(options_);
+  message_ = why;
+}
+
 transport::ServoStatus ServoNode::status() const {
   transport::ServoStatus s;
   const control::CycleRecord& r = servo_->last();

@@ -86,6 +86,10 @@ class ServoNode {
   /// Stops the base and holds the head (at shutdown); the supervisor aborts with \p why when a
   /// designation is served.
   void stop(const std::string& why);
+  /// Ends the designation served or finished (aborting it with \p why when still active): the
+  /// node is idle afterwards and commands neither the base nor the head until the next
+  /// designation (on-board sequences take pictures with the head, sequence.h).
+  void release(const std::string& why);
 
   /// The status after the last cycle or designation. time is the capture time of the latest
   /// frame (the ROS convention for data derived from a sensor message), so the simulated world

@@ -1,0 +1,21 @@
+# vsr-operator: the operator console (issue 8). A web page served by cpp-httplib on 127.0.0.1
+# only; its HTML, CSS and plain JavaScript (web/) are compiled in. It talks to the rover over
+# DDS through a link with configurable uplink and downlink delays (simulated time), and with
+# --launch starts the simulated rover itself (vsr-launch --no-designate).
+set(_web ${CMAKE_CURRENT_SOURCE_DIR}/web)
+file(GLOB _web_files CONFIGURE_DEPENDS ${_web}/*.html ${_web}/*.js ${_web}/*.css)
+set(_assets ${CMAKE_CURRENT_BINARY_DIR}/web_assets.cpp)
+add_custom_command(OUTPUT ${_assets}
+  COMMAND ${CMAKE_COMMAND} -DWEB_DIR=${_web} -DOUTPUT=${_assets}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake
+  DEPENDS ${_web_files} ${CMAKE_CURRENT_SOURCE_DIR}/embed_web.cmake
+  COMMENT "Embedding the operator console's web page")
+add_library(vsr_operator_console STATIC console.cpp ${_assets})
+target_include_directories(vsr_operator_console PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vsr_operator_console PUBLIC vsrover::transport nlohmann_json::nlohmann_json
+                                           PRIVATE yaml-cpp opencv_core opencv_imgcodecs vsr_warnings)
+find_package(Threads REQUIRED)
+vsr_add_executable(vsr-operator SOURCES main.cpp
+  LIBS vsr_operator_console vsrover::report CLI11::CLI11 spdlog::spdlog vsr_app_common
+       Threads::Threads)
+add_dependencies(vsr-operator vsr-launch)
