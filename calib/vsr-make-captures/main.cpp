@@ -2,10 +2,12 @@
 // vsr-make-captures DIR [--seed N] [--roll DEG] [--noise SIGMA] [--distances 2,3,...,inf]
 //                       [--png] [--regions]
 //
-// The interim capture-set generator: writes a twelve-target calibration capture set (stereo
-// pairs of real-texture boards at known distances, by the pinhole stereo relation, with noise,
-// a small relative roll and one distant target) and its manifest.yaml into DIR. The simulator's
-// `vsr-sim capture-calibration` will replace it. docs/calibration.md describes the format.
+// The interim (real-texture) capture-set generator: writes a twelve-target calibration capture
+// set (stereo pairs of real-texture boards at known distances, by the pinhole stereo relation,
+// with noise, a small relative roll and one distant target) and its manifest.yaml into DIR. It
+// made the shipped set before the simulator existed; the shipped set data/calib/twelve-targets
+// is now rendered by `vsr-sim capture-calibration`, and this tool remains for sets with exactly
+// known disparities. docs/calibration.md describes the format.
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -59,7 +61,9 @@ int mainImpl(int argc, char** argv) {
       "distant target. Made by vsr-make-captures.";
   bool jpg = false;
   bool regions = false;
-  CLI::App cli{"Write a synthetic twelve-target stereo calibration capture set"};
+  CLI::App cli{
+      "Write a synthetic twelve-target stereo calibration capture set (interim generator: "
+      "real-texture boards by the pinhole stereo relation; the shipped set is the simulator's)"};
   cli.add_option("DIR", dir, "output folder (created)")->required();
   cli.add_option("--seed", o.seed, "random seed")->capture_default_str();
   cli.add_option("--roll", o.camera.rollDeg, "relative roll of the right camera, degrees")

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// The interim twelve-target capture-set generator (until `vsr-sim capture-calibration` makes
-/// capture sets with the simulator's stereo cameras).
+/// The interim (real-texture) twelve-target capture-set generator, vsr-make-captures. It made
+/// the shipped set before the simulator existed; the shipped set (data/calib/twelve-targets) is
+/// now rendered by `vsr-sim capture-calibration` with the simulator's stereo cameras, and this
+/// generator remains for capture sets with exactly known disparities (and region manifests).
 ///
 /// Each target is a fronto-parallel board covered with a real texture (Debian-packaged imagery:
 /// gravel, brick, grass, moon), placed so that its left-image point is at `pixel` and its right
