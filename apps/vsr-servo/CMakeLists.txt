@@ -3,7 +3,7 @@
 # vsr_servo_node is the node logic without DDS (designation rules, parameters, status), shared
 # with the tests, and the calibration of a simulated scenario's cameras (vsr-launch, tests); not
 # installed.
-add_library(vsr_servo_node STATIC src/servo_node.cpp src/sim_calibration.cpp src/sequence.cpp src/fresh_camera.cpp
+add_library(vsr_servo_node STATIC src/servo_node.cpp src/sim_calibration.cpp src/sequence.cpp
                                   src/sequence_channel.cpp)
 target_include_directories(vsr_servo_node PUBLIC include)
 target_link_libraries(vsr_servo_node PUBLIC vsrover::control vsrover::transport vsrover::sim
