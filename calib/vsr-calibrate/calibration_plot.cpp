@@ -76,6 +76,7 @@ void saveCalibrationPlot(const CalibrationResult& result, const std::filesystem:
     res.points(n + " leave-one-out", lz, lr);
   }
   res.hline(0.0);
+  if (zMax > 0.0) res.xrange(0.0, 1.08 * zMax);  // the farthest target clear of the frame
 
   report::Plot& roll = fig.at(1, 0);
   roll.title("roll search on distant targets")
