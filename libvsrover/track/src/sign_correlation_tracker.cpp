@@ -96,6 +96,7 @@ struct vsrSignCorrelationTracker::Impl {
   std::optional<double> referenceDepth;  // depth at scale 1
   std::optional<double> rollHint;
   std::optional<double> scaleHint;
+  bool scaleHinted = false;  // the last cycle used a scale hint
   Point2d motionHint;
 
   bool initialised = false;
@@ -594,6 +595,7 @@ struct vsrSignCorrelationTracker::Impl {
     searchCycles = 0;
     lastSeen = p;
     motionHint = {};
+    scaleHinted = true;  // the designation's scale is exact: a first hint is not a takeover
     initialised = true;
   }
 
@@ -679,9 +681,15 @@ struct vsrSignCorrelationTracker::Impl {
   // position (and, when roll/scale are on, the pose) against the designation. Returns the
   // (possibly corrected) position; with `requireAnchor`, nothing is refreshed unless the anchor
   // confirms the position (returns std::nullopt).
+  // `fovealPosition`: `pos` is the foveal level's result. The foveal anchor is then searched
+  // around it, and the coarse anchor does not move it while the foveal anchor is usable: a
+  // coarse template of a feature that is small in the image holds mostly the ground around and
+  // behind it, at other depths, and as the rover approaches that parallax biases the coarse
+  // peaks (the coarse anchor, rebuilt for the feature's scale, by up to its whole allowed shift)
+  // while the foveal window sits on the feature itself.
   std::optional<Point2d> refresh(const vsr::GrayView& img, Point2d pos, Point2d coarsePos,
-                                 double& s, double& r, long cycleNumber, bool requireAnchor,
-                                 bool& anchoredOut, bool thoroughRoll = false) {
+                                 bool fovealPosition, double& s, double& r, long cycleNumber,
+                                 bool requireAnchor, bool& anchoredOut, bool thoroughRoll = false) {
     anchoredOut = false;
     Point2d at = pos;
     if (options.refresh.anchored) {
@@ -709,9 +717,10 @@ struct vsrSignCorrelationTracker::Impl {
         noteScale(s, cycleNumber);
       }
       bool fovealOk = false;
-      if (foveal.active && fovealAnchorUsable(s)) {
+      const bool fovealAnchor = foveal.active && fovealAnchorUsable(s);
+      if (fovealAnchor) {
         const int frad = options.foveal.radius;
-        const Point2d c = coarseOk ? coarseAnchor : pos;
+        const Point2d c = fovealPosition || !coarseOk ? pos : coarseAnchor;
         if (prepareFoveal(img, c, frad)) {
           const Sighting f = searchFoveal(anchorTemplate(foveal, s, r), c, frad);
           const bool ftex = vsr::assessTexture(foveal.anchor.texture(), anchorTexture).textured;
@@ -723,8 +732,18 @@ struct vsrSignCorrelationTracker::Impl {
           }
         }
       }
-      if (!fovealOk && coarseOk) at = coarseAnchor;
-      anchoredOut = fovealOk || coarseOk;
+      if (!fovealOk && coarseOk) {
+        if (!fovealPosition || !fovealAnchor) {
+          at = coarseAnchor;
+          anchoredOut = true;
+        } else {
+          // The foveal position stays; the coarse anchor only confirms it when it agrees to
+          // within the levels' tolerance.
+          anchoredOut = dist(coarseAnchor, pos) <= options.foveal.maxDisagreement * px;
+        }
+      } else {
+        anchoredOut = fovealOk;
+      }
     }
     if (requireAnchor && !anchoredOut) return std::nullopt;
     captureSource(coarse, img, at, s, r);
@@ -766,6 +785,19 @@ struct vsrSignCorrelationTracker::Impl {
     double s = prev.scale;
     if (scaleHint) {
       s = *scaleHint;
+      // A hint that takes over from the tracker's own estimate gives the magnification against
+      // the designation; the current templates keep their appearance (their sources are
+      // relabelled by the ratio, so they are rebuilt at the scale they were tracked at) and only
+      // the anchors, rebuilt from the designation, follow the hint at once.
+      const double was = std::clamp(prev.scale * (options.search.predict ? scaleRate : 1.0),
+                                    options.scale.minScale, options.scale.maxScale);
+      const double k = std::clamp(s, options.scale.minScale, options.scale.maxScale) / was;
+      if (!scaleHinted && !lostBefore && std::abs(std::log(k)) > 1e-3) {
+        coarse.sourceScale *= k;
+        coarse.builtScale = kNaN;
+        foveal.sourceScale *= k;
+        foveal.builtScale = kNaN;
+      }
     } else if (options.scale.enabled && options.search.predict && !lostBefore) {
       s *= scaleRate;
     }
@@ -773,6 +805,7 @@ struct vsrSignCorrelationTracker::Impl {
     if (!options.scale.enabled && !scaleHint) s = 1.0;
     double r = rollHint ? *rollHint : (options.roll.enabled ? prev.rollDeg : 0.0);
 
+    scaleHinted = scaleHint.has_value();
     coarse.frontEnd.process(img, coarse.signs);
 
     if (lostBefore) {
@@ -953,8 +986,9 @@ struct vsrSignCorrelationTracker::Impl {
         double rr = r;
         const bool newRoll = out.bankSearched ||
                              std::abs(r - coarse.sourceRoll) > 0.5 * options.refresh.rollChangeDeg;
-        if (const auto at = refresh(img, out.position, cOk ? c.pos : out.position, rs, rr,
-                                    out.cycle, requireAnchor, anchored, newRoll)) {
+        if (const auto at = refresh(img, out.position, cOk ? c.pos : out.position,
+                                    out.level == vsr::TrackLevel::kFoveal, rs, rr, out.cycle,
+                                    requireAnchor, anchored, newRoll)) {
           out.position = *at;
           out.refreshed = true;
           out.anchored = anchored;
@@ -1026,7 +1060,7 @@ struct vsrSignCorrelationTracker::Impl {
       // Restart from the designation at the re-acquired pose.
       const bool saveAnchored = options.refresh.anchored;
       options.refresh.anchored = true;
-      pos = refresh(img, pos, best.pos, s, r, out.cycle, false, anchored).value_or(pos);
+      pos = refresh(img, pos, best.pos, fs > 0.0, s, r, out.cycle, false, anchored).value_or(pos);
       out.scale = s;
       options.refresh.anchored = saveAnchored;
       out.position = pos;
