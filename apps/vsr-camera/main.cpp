@@ -11,25 +11,28 @@
 // camera/{left,right}/camera_info. `files` replays a captured sequence (a folder of
 // NAME_left.png / NAME_right.png, as `vsr-sim render` writes) stamped with the realtime clock;
 // `world` republishes vsr-world's rendered pairs (stamped with simulated time). --drop-every
-// and --delay are fault drills. A real camera pair is an adapter implementing
-// vsr::robot::StereoCamera.
-#include <spdlog/spdlog.h>
-
+// and --delay are fault drills, also set at run time as the parameters of node `camera`
+// (`vsr-dds param camera 'delay: 1.0'`; drop_every, delay, max_queue). A real camera pair is an
+// adapter implementing vsr::robot::StereoCamera.
 #include <chrono>
 #include <memory>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
+#include <spdlog/spdlog.h>
 
 #include "file_camera.h"
+
 #include "vsrover/transport/camera.h"
+#include "vsrover/transport/parameters.h"
 #include "vsrover/transport/process.h"
 #include "vsrover_app/cli.h"
 #include "vsrover_dds_app/device_app.h"
 
 int main(int argc, char** argv) {
-  CLI::App app{"The stereo camera pair as a DDS device: sensor_msgs/Image on "
-               "camera/{left,right}/image_raw, CameraInfo on camera/{left,right}/camera_info."};
+  CLI::App app{
+      "The stereo camera pair as a DDS device: sensor_msgs/Image on "
+      "camera/{left,right}/image_raw, CameraInfo on camera/{left,right}/camera_info."};
   vsr::ddsapp::CommonOptions common;
   vsr::ddsapp::addCommonOptions(app, common);
   std::string backend = "files";
@@ -63,9 +66,11 @@ int main(int argc, char** argv) {
     std::unique_ptr<vsr::robot::StereoCamera> camera;
     vsr::cameraapp::FileStereoCamera* files = nullptr;
     if (backend == "world") {
-      auto world = std::make_unique<tr::DdsStereoCamera>(participant, tr::DdsStereoCameraOptions{worldNs});
+      auto world =
+          std::make_unique<tr::DdsStereoCamera>(participant, tr::DdsStereoCameraOptions{worldNs});
       if (!world->waitForServer(10.0)) {
-        throw tr::DdsError("no world camera on namespace '" + worldNs + "' within 10 s (is vsr-world running?)");
+        throw tr::DdsError("no world camera on namespace '" + worldNs +
+                           "' within 10 s (is vsr-world running?)");
       }
       camera = std::move(world);
     } else {
@@ -80,19 +85,33 @@ int main(int argc, char** argv) {
       const cv::Mat first = vsr::app::loadGray(pairs.front().first);
       const vsr::robot::CameraModel model =
           vsr::cameraapp::modelFromFov(first.cols, first.rows, hfov, vfov, baseline);
-      auto f = std::make_unique<vsr::cameraapp::FileStereoCamera>(std::move(pairs), model, rate, loop);
+      auto f =
+          std::make_unique<vsr::cameraapp::FileStereoCamera>(std::move(pairs), model, rate, loop);
       files = f.get();
       camera = std::move(f);
     }
     const vsr::robot::CameraModel model = camera->model();
     tr::CameraServer server(participant, model, options, common.ns);
-    spdlog::info("camera ready ({} backend): {}x{}, px {:.1f}, baseline {} m{}{}", backend,
-                 model.width, model.height, model.px, model.baseline,
-                 options.dropEvery > 0 ? ", dropping every " + std::to_string(options.dropEvery) + "th frame" : "",
-                 options.delay > 0 ? ", delaying frames by " + std::to_string(options.delay) + " s" : "");
+    spdlog::info(
+        "camera ready ({} backend): {}x{}, px {:.1f}, baseline {} m{}{}", backend, model.width,
+        model.height, model.px, model.baseline,
+        options.dropEvery > 0 ? ", dropping every " + std::to_string(options.dropEvery) + "th frame"
+                              : "",
+        options.delay > 0 ? ", delaying frames by " + std::to_string(options.delay) + " s" : "");
+    tr::ParameterServer params(
+        participant, common.ns, "camera",
+        [&](const vsr::config::Node& root) {
+          tr::CameraServerOptions next = server.options();
+          tr::readCameraRuntimeParameters(root, next);
+          server.setDrills(next);
+          spdlog::info("fault drills: drop_every {}, delay {} s", next.dropEvery, next.delay);
+          return tr::toYaml(server.options());
+        },
+        tr::toYaml(server.options()), vsr::ddsapp::logEvents());
     vsr::robot::StereoFrame frame;
     std::uint64_t lastReport = 0;
     while (!tr::stopRequested()) {
+      params.process();
       const double wait = std::min(0.05, server.process());
       if (files != nullptr && files->finished()) {
         const double next = server.process();

@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "check.h"
+
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
@@ -22,6 +23,22 @@ void CameraServerOptions::validate() const {
   if (leftFrameId.empty() || rightFrameId.empty()) {
     throw InvalidArgument("camera option frame ids must not be empty");
   }
+}
+
+void readCameraRuntimeParameters(const config::Node& n, CameraServerOptions& o) {
+  for (const char* fixed : {"left_frame_id", "right_frame_id"}) {
+    if (n.isMap() && n.has(fixed)) n.child(fixed).fail("cannot change while vsr-camera runs");
+  }
+  n.allowOnly({"drop_every", "delay", "max_queue"});
+  n.read("drop_every", o.dropEvery);
+  n.read("delay", o.delay);
+  n.read("max_queue", o.maxQueue);
+  o.validate();
+}
+
+std::string toYaml(const CameraServerOptions& o) {
+  return "drop_every: " + std::to_string(o.dropEvery) + "\ndelay: " + detail::num(o.delay) +
+         "\nmax_queue: " + std::to_string(o.maxQueue) + "\n";
 }
 
 CameraServer::CameraServer(const Participant& participant, const robot::CameraModel& model,
@@ -52,7 +69,22 @@ CameraServer::CameraServer(const Participant& participant, const robot::CameraMo
   rightInfoWriter_.write(*right);
 }
 
-int CameraServer::subscribers() const { return leftWriter_.matched().current; }
+void CameraServer::setDrills(const CameraServerOptions& options) {
+  CameraServerOptions next = options_;
+  next.dropEvery = options.dropEvery;
+  next.delay = options.delay;
+  next.maxQueue = options.maxQueue;
+  next.validate();
+  options_ = next;
+  while (static_cast<int>(queue_.size()) > options_.maxQueue) {
+    queue_.pop_front();
+    ++dropped_;
+  }
+}
+
+int CameraServer::subscribers() const {
+  return leftWriter_.matched().current;
+}
 
 void CameraServer::publish(const robot::StereoFrame& frame) {
   for (const GrayImage* img : {&frame.left, &frame.right}) {
@@ -146,7 +178,8 @@ robot::CameraModel DdsStereoCamera::model() const {
   const std::lock_guard<std::mutex> lock(infoMutex_);
   pollInfo();
   if (!model_) {
-    if (!modelError_.empty()) throw DdsError("camera_info on " + leftInfoTopic_.name() + ": " + modelError_);
+    if (!modelError_.empty())
+      throw DdsError("camera_info on " + leftInfoTopic_.name() + ": " + modelError_);
     throw DdsError("no camera_info on " + leftInfoTopic_.name() + " and " + rightInfoTopic_.name() +
                    " yet (is vsr-camera running? wait with waitForServer())");
   }
@@ -216,7 +249,8 @@ bool DdsStereoCamera::grab(robot::StereoFrame& frame, double timeoutSeconds) {
   while (true) {
     takeImages();
     if (pair(frame)) return true;
-    const double left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
+    const double left =
+        std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
     if (left <= 0.0) return false;
     waitset_.wait(left);
   }

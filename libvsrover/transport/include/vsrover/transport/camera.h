@@ -22,6 +22,7 @@
 #include <optional>
 #include <string>
 
+#include "vsrover/config/yaml.h"
 #include "vsrover/robot/interfaces.h"
 #include "vsrover/transport/entity.h"
 #include "vsrover/transport/messages.h"
@@ -44,6 +45,13 @@ struct CameraServerOptions {
   void validate() const;
 };
 
+/// Reads the run-time parameters of vsr-camera (node `camera`: `drop_every`, `delay`, the fault
+/// drills) over \p o and validates the result. \throws vsr::ConfigError (unknown key, bad
+/// value), vsr::InvalidArgument (out of range).
+void readCameraRuntimeParameters(const config::Node& n, CameraServerOptions& o);
+/// The run-time parameters of \p o as YAML (`drop_every`, `delay`, `max_queue`).
+[[nodiscard]] std::string toYaml(const CameraServerOptions& o);
+
 /// The device side. Single-threaded.
 class CameraServer {
  public:
@@ -60,6 +68,11 @@ class CameraServer {
   [[nodiscard]] std::uint64_t published() const { return published_; }
   [[nodiscard]] std::uint64_t dropped() const { return dropped_; }
   [[nodiscard]] const robot::CameraModel& model() const { return model_; }
+  [[nodiscard]] const CameraServerOptions& options() const { return options_; }
+  /// Changes the fault drills (dropEvery, delay, maxQueue; the frame ids stay) from the next
+  /// frame on; frames already queued keep their due times. \throws vsr::InvalidArgument (then
+  /// nothing changes).
+  void setDrills(const CameraServerOptions& options);
   /// Readers matched on the left image topic.
   [[nodiscard]] int subscribers() const;
 
@@ -141,7 +154,7 @@ class DdsStereoCamera : public robot::StereoCamera {
   mutable std::string modelError_;
   mutable bool haveLeftInfo_ = false;
   mutable bool haveRightInfo_ = false;
-  mutable CameraInfoMsg leftInfo_{};   // fixed-size fields only (no strings, no sequences)
+  mutable CameraInfoMsg leftInfo_{};  // fixed-size fields only (no strings, no sequences)
   mutable CameraInfoMsg rightInfo_{};
 };
 
