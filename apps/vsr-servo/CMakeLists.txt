@@ -4,7 +4,7 @@
 # with the tests, and the calibration of a simulated scenario's cameras (vsr-launch, tests); not
 # installed.
 add_library(vsr_servo_node STATIC src/servo_node.cpp src/sim_calibration.cpp src/sequence.cpp
-                                  src/sequence_channel.cpp)
+                                  src/sequence_channel.cpp src/fresh_camera.cpp)
 target_include_directories(vsr_servo_node PUBLIC include)
 target_link_libraries(vsr_servo_node PUBLIC vsrover::control vsrover::transport vsrover::sim
                                             vsrover::stereo

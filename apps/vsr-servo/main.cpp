@@ -2,7 +2,7 @@
 // vsr-servo: the vision-based controller as a DDS process.
 //
 //   vsr-servo --calib CALIBRATION.yaml [--preset default|paper] [--config FILE] [--use-sim-time]
-//             [--no-attitude] [--max-designation-age S] [--wait-for-devices S]
+//             [--no-attitude] [--max-designation-age S] [--max-frame-age S] [--wait-for-devices S]
 //             [--domain N] [--namespace NS] [--log-level L]
 //
 // Runs vsr::control::VisualServo, unchanged from `vsr-sim run`, over the DDS clients of the
@@ -14,7 +14,10 @@
 // capture time of the frame the cycle processed (vsr-world --lockstep waits for it). The rules
 // for designations, parameters and restarts are in servo_node.h and docs/topics.md: a
 // restarted vsr-servo is idle, refuses the latched designation from before its start, and
-// commands nothing until a fresh designation arrives.
+// commands nothing until a fresh designation arrives. Frames older than --max-frame-age on the
+// controller's clock are dropped before the controller sees them (fresh_camera.h): stale
+// images never steer the rover; the controller treats them as dropped frames and stops the base
+// after max_dropped_frames of them (grab_timeout 0.25 s here, below the drive's deadline).
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -30,6 +33,7 @@
 #include "vsrover/transport/topics.h"
 #include "vsrover_app/cli.h"
 #include "vsrover_dds_app/device_app.h"
+#include "vsrover_servo/fresh_camera.h"
 #include "vsrover_servo/servo_node.h"
 #include "vsrover_servo/sequence_channel.h"
 
@@ -37,6 +41,9 @@ namespace {
 
 namespace tr = vsr::transport;
 using Clock = std::chrono::steady_clock;
+
+// vsr-servo's grab timeout (s): below vsr-drive's 0.3 s command deadline.
+constexpr double kGrabTimeout = 0.25;
 
 double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
 
@@ -54,6 +61,7 @@ int main(int argc, char** argv) {
   bool noAttitude = false;
   double waitDevices = 60.0;
   vsr::servoapp::ServoNodeOptions nodeOptions;
+  vsr::servoapp::FreshFrameOptions freshOptions;
   app.add_option("--calib", calibFile, "stereo calibration file (vsr-calibrate, vsr-launch)")->required();
   app.add_option("--preset", preset, "controller preset: default or paper")
       ->check(CLI::IsMember({"default", "paper"}));
@@ -62,6 +70,8 @@ int main(int argc, char** argv) {
   app.add_flag("--no-attitude", noAttitude, "do not read the chassis attitude from rt/<ns>/imu");
   app.add_option("--max-designation-age", nodeOptions.maxDesignationAge,
                  "refuse designations stamped further than this from the latest frame (s; default 5)");
+  app.add_option("--max-frame-age", freshOptions.maxAge,
+                 "drop frames captured longer ago than this on the controller's clock (s; default 0.3)");
   app.add_option("--wait-for-devices", waitDevices,
                  "give up when the drive, head and camera are not all there after this many seconds (default 60)");
   CLI11_PARSE(app, argc, argv);
@@ -73,7 +83,13 @@ int main(int argc, char** argv) {
       throw vsr::InvalidArgument("--wait-for-devices " + std::to_string(waitDevices) + " must be in (0, 3600] s");
     }
     nodeOptions.validate();
+    freshOptions.validate();
     vsr::control::ServoOptions options = vsr::control::ServoOptions::preset(preset);
+    // Over DDS a cycle without a frame re-sends the last command (VisualServo) to keep the
+    // drive's watchdog fed; that needs the grab to give up before the drive's command deadline
+    // (0.3 s), else the base would stop, be re-commanded blind and stop again. --config can set
+    // another grab_timeout.
+    options.grabTimeout = kGrabTimeout;
     if (!config.empty()) {
       const vsr::config::Node root = vsr::config::loadFile(config);
       vsr::config::read(root.isMap() && root.has("control") ? root.child("control") : root, options);
@@ -98,11 +114,15 @@ int main(int argc, char** argv) {
       }
       spdlog::info("waiting for {}", missing);
     }
-    vsr::servoapp::ServoNode node(rover.devices(), calibration, options, nodeOptions);
+    vsr::robot::Devices devices = rover.devices();
+    vsr::servoapp::FreshFrameCamera fresh(*devices.camera, *devices.clock, freshOptions);
+    devices.camera = &fresh;
+    vsr::servoapp::ServoNode node(devices, calibration, options, nodeOptions);
     const vsr::robot::CameraModel cam = node.servo().camera();
-    spdlog::info("servo ready: preset {}{}, camera {}x{}, period {} s, {} time, attitude {}", preset,
-                 config.empty() ? "" : " + " + config, cam.width, cam.height, options.period,
-                 useSimTime ? "simulated" : "system", noAttitude ? "off" : "on");
+    spdlog::info("servo ready: preset {}{}, camera {}x{}, period {} s, {} time, attitude {}, "
+                 "max frame age {} s", preset, config.empty() ? "" : " + " + config, cam.width,
+                 cam.height, options.period, useSimTime ? "simulated" : "system",
+                 noAttitude ? "off" : "on", freshOptions.maxAge);
 
     tr::Topic<tr::DesignationMsg> designationTopic(participant, tr::topicName(common.ns, tr::topic::kDesignation));
     tr::Reader<tr::DesignationMsg> designations(participant, designationTopic, tr::latchedQos());
@@ -135,6 +155,8 @@ int main(int argc, char** argv) {
     long framesLost = 0;
     auto lastReport = Clock::now();
     long reportedCycles = 0;
+    std::uint64_t staleLogged = 0;
+    auto lastStaleLog = Clock::now() - std::chrono::seconds(10);
     while (!tr::stopRequested()) {
       if (params.process() > 0 && params.last().accepted) revision = params.last().revision;
       designations.take([&](const tr::DesignationMsg& m, const tr::SampleMeta&) {
@@ -161,12 +183,19 @@ int main(int argc, char** argv) {
       sequences.afterCycle(r);
       publish();
       logMessage();
+      if (fresh.stale() > staleLogged && since(lastStaleLog) >= 1.0) {
+        spdlog::warn("{} stale frame(s) dropped, not used (latest {:.3f} s old; max frame age {} s); "
+                     "{} in all", fresh.stale() - staleLogged, fresh.lastStaleAge(),
+                     freshOptions.maxAge, fresh.stale());
+        staleLogged = fresh.stale();
+        lastStaleLog = Clock::now();
+      }
       if (since(lastReport) >= 10.0) {
         const vsr::transport::ServoStatus s = node.status();
         spdlog::info("t = {:.1f} s: {} cycles ({:.1f}/s wall), state {}, range {:.2f} m, v {:.3f} m/s, "
-                     "{} without a frame", s.time, cycles,
+                     "{} without a frame, {} stale frames dropped", s.time, cycles,
                      static_cast<double>(cycles - reportedCycles) / since(lastReport), s.state,
-                     s.range, s.vCommand, framesLost);
+                     s.range, s.vCommand, framesLost, fresh.stale());
         reportedCycles = cycles;
         lastReport = Clock::now();
       }
@@ -174,7 +203,8 @@ int main(int argc, char** argv) {
     node.stop("vsr-servo stopped (signal " + std::to_string(tr::stopSignal()) + ")");
     publish();
     logMessage();
-    spdlog::info("stopped after {} cycles", cycles);
+    spdlog::info("stopped after {} cycles ({} without a frame, {} stale frames dropped)", cycles,
+                 framesLost, fresh.stale());
     return 0;
   });
 }
