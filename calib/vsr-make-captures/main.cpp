@@ -103,12 +103,6 @@ int mainImpl(int argc, char** argv) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  try {
-    return mainImpl(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "%s: internal error: %s\n", "vsr-make-captures", e.what());
-  } catch (...) {
-    std::fprintf(stderr, "%s: internal error\n", "vsr-make-captures");
-  }
-  return 1;
+  // Also catches what the command-line set-up itself throws.
+  return vsr::app::runMain("vsr-make-captures", [&] { return mainImpl(argc, argv); });
 }
