@@ -15,7 +15,12 @@ target_include_directories(vsr_operator_console PUBLIC ${CMAKE_CURRENT_SOURCE_DI
 target_link_libraries(vsr_operator_console PUBLIC vsrover::transport nlohmann_json::nlohmann_json
                                            PRIVATE yaml-cpp opencv_core opencv_imgcodecs vsr_warnings)
 find_package(Threads REQUIRED)
+# Debian's libcpp-httplib-dev ships httplib.h with the implementation compiled in libcpp-httplib;
+# its pkg-config file gives the feature macros the library was built with (they change the
+# layout of httplib::Request: they must match).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(VSR_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 vsr_add_executable(vsr-operator SOURCES main.cpp
   LIBS vsr_operator_console vsrover::report CLI11::CLI11 spdlog::spdlog vsr_app_common
-       Threads::Threads)
+       PkgConfig::VSR_HTTPLIB Threads::Threads)
 add_dependencies(vsr-operator vsr-launch)

@@ -69,7 +69,7 @@ json servoFields(const std::string& yaml) {
       YAML::Node x = n;
       for (const char* p : path) {
         if (!x.IsMap() || !x[p]) return;
-        x = x[p];
+        x.reset(x[p]);  // (operator= would assign into the document)
       }
       if (x.IsSequence()) {
         json a = json::array();
@@ -87,6 +87,7 @@ json servoFields(const std::string& yaml) {
     get("max_speed", {"limits", "max_speed"});
     get("dog", {"track", "front_end", "dog"});
     get("template_size", {"track", "template_size"});
+    get("subsample", {"track", "front_end", "subsample"});
     get("min_score", {"track", "accept", "min_score"});
     get("refresh_policy", {"track", "refresh", "policy"});
   } catch (const YAML::Exception&) {
@@ -557,9 +558,15 @@ std::string Console::templateJpeg() const {
     const auto a = m.answers.find("servo");
     if (a != m.answers.end()) {
       const json f = servoFields(a->second.effectiveYaml);
+      // The template is in the tracker's subsampled image: scale it to the full image.
       if (f.contains("template_size") && f["template_size"].size() == 2) {
-        w = static_cast<int>(f["template_size"][0].get<double>());
-        h = static_cast<int>(f["template_size"][1].get<double>());
+        double sx = 1.0, sy = 1.0;
+        if (f.contains("subsample") && f["subsample"].is_array() && f["subsample"].size() == 2) {
+          sx = m.image.width / f["subsample"][0].get<double>();
+          sy = m.image.height / f["subsample"][1].get<double>();
+        }
+        w = static_cast<int>(std::lround(f["template_size"][0].get<double>() * sx));
+        h = static_cast<int>(std::lround(f["template_size"][1].get<double>() * sy));
       }
     }
   }

@@ -156,7 +156,7 @@ fs::path findProgram(const fs::path& binDir, const std::string& name) {
     candidates = {dir / name, dir / ".." / name / name};
   }
   for (const fs::path& p : candidates) {
-    if (fs::exists(p)) return fs::weakly_canonical(p);
+    if (fs::is_regular_file(p)) return fs::weakly_canonical(p);
   }
   throw vsr::IoError("program '" + name +
                      "' not found next to vsr-operator; build it or give --bin-dir");

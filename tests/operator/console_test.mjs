@@ -131,9 +131,8 @@ async function main() {
   const ns = 'op' + process.pid;
   const port = await freePort();
   const wdPort = await freePort();
-  const binDir = path.dirname(path.dirname(operatorBin));  // build/apps
   const opArgs = ['--launch', scenario, '--launch-out', path.join(work, 'rover'), '--port', String(port),
-                  '--domain', String(domain), '--namespace', ns, '--bin-dir', binDir];
+                  '--domain', String(domain), '--namespace', ns];
   if (delay > 0) opArgs.push('--delay', String(delay));
   start('vsr-operator', operatorBin, opArgs);
   const url = `http://127.0.0.1:${port}/`;
@@ -171,10 +170,13 @@ async function main() {
   await exec('const f = document.getElementById("params").elements; f.min_score.value = "7";');
   await click('#params button[type=submit]');
   const refused = await waitFor('the refused parameter answer', async () => {
+    const cls = await exec('return document.getElementById("param-answer").className;');
     const t = await text('#param-answer');
-    return /refused|rover: .*min_score/.test(t) && !/in force/.test(t) ? t : false;
+    return /refused/.test(cls) && /^rover: /.test(t) ? t : false;
   }, 60 + 2 * delay);
-  check(/min_score/.test(refused), `the rover refuses min_score 7, naming it: "${refused.slice(0, 160)}"`);
+  check(/minScore = 7 is outside/.test(refused), `the rover refuses min_score 7, naming it: "${refused.slice(0, 200)}"`);
+  const kept = await exec('return window.consoleView.state.parameters.servo.fields.min_score;');
+  check(Math.abs(kept - 0.65) < 1e-9, `the rover keeps min_score ${kept} in force`);
 
   // Click on the feature where the simulator's truth shows it in the image shown.
   const truth = await exec('return window.consoleView.state.truth;');
@@ -235,6 +237,12 @@ try {
 } catch (e) {
   failures++;
   console.error('console_test:', e.message);
+  try {
+    const page = await exec(`const t = (id) => { const e = document.getElementById(id); return e ? e.className + ' | ' + e.textContent : null; };
+      return { state: t('state'), designation: t('designation'), params: t('param-answer'),
+               log: (document.getElementById('log').textContent || '').slice(-2000) };`);
+    console.error('the page:', JSON.stringify(page, null, 1));
+  } catch (e2) { console.error('could not read the page:', e2.message); }
 }
 try { if (session) await call('DELETE', s('')); } catch (e) { /* browser already gone */ }
 await endAll();

@@ -37,8 +37,9 @@ Sequence parseSequence(const config::Node& root) {
   root.allowOnly({"id", "steps", "release"});
   Sequence s;
   if (!root.has("id")) root.fail("a sequence needs an id");
-  s.id = root.child("id").as<std::uint32_t>();
-  check(root.child("id"), s.id > 0, "the id must be > 0");
+  const int id = root.child("id").as<int>();
+  check(root.child("id"), id > 0, "the id must be > 0");
+  s.id = static_cast<std::uint32_t>(id);
   root.read("release", s.release);
   if (s.release) {
     if (root.has("steps")) root.fail("release takes no steps");
