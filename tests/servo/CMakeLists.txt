@@ -1,9 +1,10 @@
 # vsr-servo and vsr-launch (issue 7): the servo node's rules on the simulated rover in this
 # process (closedloop), and the multi-process suites (multiprocess): the paper's 8.5 m scenario
-# across processes to arrival through vsr-launch, the launcher's teardown, and kill -9 of the
-# servo mid-traverse. Each multi-process test starts what it needs with posix_spawn on the
-# loopback interface, in a random domain and its own namespace (tests/dds/harness.h), and ends
-# it by process id.
+# across processes to arrival through vsr-launch, the launcher's teardown, kill -9 of the servo
+# mid-traverse, and the whole loop's faults mid-traverse (camera frames dropped, delayed and
+# stalled; the pan-tilt process restarted; duplicate and late messages). Each multi-process
+# test starts what it needs with posix_spawn on the loopback interface, in a random domain and
+# its own namespace (tests/dds/harness.h, rover_set.h), and ends it by process id.
 vsr_add_test(servo_node_test
   SOURCES servo_node_test.cpp
   LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
@@ -11,7 +12,7 @@ target_compile_definitions(servo_node_test PRIVATE
   VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 
 vsr_add_test(servo_multiprocess_test
-  SOURCES launch_test.cpp fault_test.cpp
+  SOURCES launch_test.cpp fault_test.cpp loop_faults_test.cpp
   LIBS vsr_servo_node vsrover::transport nlohmann_json::nlohmann_json
   LABELS multiprocess TIMEOUT 600)
 target_include_directories(servo_multiprocess_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)

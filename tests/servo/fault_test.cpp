@@ -7,13 +7,15 @@
 //    deadline (measured on the wall clock from the kill to the drive's stopped state), the
 //    simulated base comes to rest, and it does not move while the restarted servo is idle (it
 //    refuses the latched designation from before its start) until a fresh designation.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstdio>
 
+#include <gtest/gtest.h>
+
 #include "harness.h"
+#include "rover_set.h"
 #include "sim_rover.h"
+
 #include "vsrover/transport/parameters.h"
 #include "vsrover/transport/servo_messages.h"
 
@@ -30,80 +32,6 @@ namespace fs = std::filesystem;
 namespace tr = vsr::transport;
 
 constexpr double kDriveDeadline = 0.3;  // vsr-drive's command timeout and requested deadline
-
-// The world's truth, the servo's status and the drive's states as they arrive (wall clock).
-class Watch {
- public:
-  Watch(const tr::Participant& p, const std::string& worldNs)
-      : truthTopic_(p, tr::topicName(worldNs, tr::topic::kTruth)),
-        statusTopic_(p, tr::topicName(ns(), tr::topic::kServoStatus)),
-        driveTopic_(p, tr::topicName(ns(), tr::topic::kDriveState)),
-        designationTopic_(p, tr::topicName(ns(), tr::topic::kDesignation)),
-        truth_(p, truthTopic_, tr::stateQos()),
-        status_(p, statusTopic_, tr::stateQos()),
-        drive_(p, driveTopic_, deep()),
-        designations_(p, designationTopic_, tr::latchedQos()) {}
-
-  void poll() {
-    truth_.take([&](const tr::SimTruthMsg& m, const tr::SampleMeta&) {
-      truth = tr::fromMessage(m);
-      haveTruth = true;
-    });
-    status_.take([&](const tr::ServoStatusMsg& m, const tr::SampleMeta&) {
-      status = tr::fromMessage(m);
-      haveStatus = true;
-    });
-    drive_.take([&](const tr::DriveStateMsg& m, const tr::SampleMeta&) {
-      const tr::DriveReport r = tr::toDriveReport(m);
-      if (haveDrive && !drive.base.stopped && r.base.stopped) {
-        stoppedAt = Clock::now();
-        stopReason = r.base.stopReason;
-      }
-      if (!r.base.stopped) ++movingStates;
-      drive = r;
-      haveDrive = true;
-    });
-  }
-  bool until(const std::function<bool()>& pred, double timeout) {
-    return eventually([&] { poll(); return pred(); }, timeout);
-  }
-  void designate(std::uint32_t id) {
-    poll();
-    tr::Designation d;
-    d.id = id;
-    d.action = tr::DesignationAction::kApproach;
-    d.time = truth.time;
-    d.u = truth.targetU;
-    d.v = truth.targetV;
-    tr::Owned<tr::DesignationMsg> m;
-    tr::toMessage(d, m);
-    designations_.write(*m);
-  }
-  [[nodiscard]] int designationReaders() const { return designations_.matched().current; }
-
-  tr::SimTruth truth;
-  tr::ServoStatus status;
-  tr::DriveReport drive;
-  bool haveTruth = false, haveStatus = false, haveDrive = false;
-  Clock::time_point stoppedAt{};
-  std::string stopReason;
-  long movingStates = 0;
-
- private:
-  static tr::QosProfile deep() {
-    tr::QosProfile q = tr::stateQos();
-    q.depth = 500;
-    return q;
-  }
-  tr::Topic<tr::SimTruthMsg> truthTopic_;
-  tr::Topic<tr::ServoStatusMsg> statusTopic_;
-  tr::Topic<tr::DriveStateMsg> driveTopic_;
-  tr::Topic<tr::DesignationMsg> designationTopic_;
-  tr::Reader<tr::SimTruthMsg> truth_;
-  tr::Reader<tr::ServoStatusMsg> status_;
-  tr::Reader<tr::DriveStateMsg> drive_;
-  tr::Writer<tr::DesignationMsg> designations_;
-};
 
 TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   const sim::Scenario scenario = sim::loadScenario(scenarioFile("ledge_8m.yaml"));
@@ -122,11 +50,12 @@ TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   transport::Participant p(ddstest::domainOptions());
   Watch w(p, worldNs);
   ASSERT_TRUE(w.until([&] { return w.haveTruth; }, 30.0)) << "vsr-world did not start";
-  const std::vector<std::string> backend{"--backend", "world", "--world-namespace", worldNs,
-                                         "--config", devices.string()};
+  const std::vector<std::string> backend{"--backend", "world",    "--world-namespace",
+                                         worldNs,     "--config", devices.string()};
   Process drive("vsr-drive", VSR_DRIVE_EXE, backend);
   Process head("vsr-pantilt", VSR_PANTILT_EXE, backend);
-  Process camera("vsr-camera", VSR_CAMERA_EXE, {"--backend", "world", "--world-namespace", worldNs});
+  Process camera("vsr-camera", VSR_CAMERA_EXE,
+                 {"--backend", "world", "--world-namespace", worldNs});
   const std::vector<std::string> servoArgs{"--calib", calib.string(), "--use-sim-time"};
   auto servo = std::make_unique<Process>("vsr-servo", VSR_SERVO_EXE, servoArgs);
   ASSERT_TRUE(w.until([&] { return w.haveStatus && w.designationReaders() > 0; }, 60.0))
@@ -137,14 +66,15 @@ TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   const std::optional<tr::ParameterAnswer> initial = params.latest(10.0);
   ASSERT_TRUE(initial.has_value());
   EXPECT_TRUE(initial->accepted);
-  EXPECT_NE(initial->effectiveYaml.find("stop_distance: 2"), std::string::npos) << initial->effectiveYaml;
+  EXPECT_NE(initial->effectiveYaml.find("stop_distance: 2"), std::string::npos)
+      << initial->effectiveYaml;
   struct Bad {
     const char* yaml;
     const char* named;
   };
-  for (const Bad& b : {Bad{"drive: [", "revision"}, Bad{"bogus: 1", "bogus"},
-                       Bad{"drive: {stop_distance: -1}", "stop_distance"},
-                       Bad{"period: 100", "period"}}) {
+  for (const Bad& b :
+       {Bad{"drive: [", "revision"}, Bad{"bogus: 1", "bogus"},
+        Bad{"drive: {stop_distance: -1}", "stop_distance"}, Bad{"period: 100", "period"}}) {
     const std::optional<tr::ParameterAnswer> a = params.set(b.yaml, 10.0);
     ASSERT_TRUE(a.has_value()) << b.yaml;
     EXPECT_FALSE(a->accepted) << b.yaml;
@@ -154,15 +84,19 @@ TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   const std::optional<tr::ParameterAnswer> good = params.set("drive: {stop_distance: 2.2}", 10.0);
   ASSERT_TRUE(good.has_value());
   EXPECT_TRUE(good->accepted) << good->message;
-  EXPECT_NE(good->effectiveYaml.find("stop_distance: 2.2"), std::string::npos) << good->effectiveYaml;
+  EXPECT_NE(good->effectiveYaml.find("stop_distance: 2.2"), std::string::npos)
+      << good->effectiveYaml;
   EXPECT_TRUE(w.until([&] { return w.status.parametersRevision == good->revision; }, 10.0));
 
   // Designate the ledge and let the rover get going.
   w.designate(1);
-  ASSERT_TRUE(w.until([&] {
-    return w.status.designationId == 1 && w.status.state == "approaching" && w.truth.v > 0.04 &&
-           w.truth.odometer > 0.3;
-  }, 120.0)) << "state " << w.status.state << ": " << w.status.message;
+  ASSERT_TRUE(w.until(
+      [&] {
+        return w.status.designationId == 1 && w.status.state == "approaching" && w.truth.v > 0.04 &&
+               w.truth.odometer > 0.3;
+      },
+      120.0))
+      << "state " << w.status.state << ": " << w.status.message;
   const std::optional<tr::ParameterAnswer> busy = params.set("drive: {stop_distance: 3}", 10.0);
   ASSERT_TRUE(busy.has_value());
   EXPECT_FALSE(busy->accepted);
@@ -181,10 +115,11 @@ TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   const double restWall = since(killed);
   const double restSim = w.truth.time - simAtKill;
   const double coasted = w.truth.odometer - odoAtKill;
-  std::printf("vsr-servo killed at %.2f m driven: vsr-drive stopped %.3f s later (bound %.1f s, "
-              "reason '%s'); the simulated base was at rest %.2f s later (%.2f simulated s, "
-              "%.3f m further)\n",
-              odoAtKill, stopDelay, 2 * kDriveDeadline, w.stopReason.c_str(), restWall, restSim, coasted);
+  std::printf(
+      "vsr-servo killed at %.2f m driven: vsr-drive stopped %.3f s later (bound %.1f s, "
+      "reason '%s'); the simulated base was at rest %.2f s later (%.2f simulated s, "
+      "%.3f m further)\n",
+      odoAtKill, stopDelay, 2 * kDriveDeadline, w.stopReason.c_str(), restWall, restSim, coasted);
   EXPECT_LT(stopDelay, 2 * kDriveDeadline);
   EXPECT_TRUE(ddstest::silenceStop(w.stopReason)) << w.stopReason;
   EXPECT_LT(coasted, 0.1);
@@ -193,9 +128,12 @@ TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   const double odoAtRest = w.truth.odometer;
   w.haveStatus = false;
   servo = std::make_unique<Process>("vsr-servo", VSR_SERVO_EXE, servoArgs);
-  ASSERT_TRUE(w.until([&] {
-    return w.haveStatus && w.status.message.find("designation 1 refused") != std::string::npos;
-  }, 60.0)) << "restarted vsr-servo: state " << w.status.state << ": " << w.status.message;
+  ASSERT_TRUE(w.until(
+      [&] {
+        return w.haveStatus && w.status.message.find("designation 1 refused") != std::string::npos;
+      },
+      60.0))
+      << "restarted vsr-servo: state " << w.status.state << ": " << w.status.message;
   EXPECT_EQ(w.status.state, "idle");
   EXPECT_NE(w.status.message.find("not resumed"), std::string::npos) << w.status.message;
   const long moving = w.movingStates;
