@@ -142,7 +142,7 @@ async function main() {
   const caps = { capabilities: { alwaysMatch: { browserName: 'chrome', 'goog:chromeOptions': {
     binary: chromiumBin,
     args: ['--headless=new', '--no-sandbox', '--disable-gpu', '--disable-dev-shm-usage',
-           '--window-size=1500,1250', `--user-data-dir=${path.join(work, 'chromium-profile')}`,
+           '--window-size=1500,1700', `--user-data-dir=${path.join(work, 'chromium-profile')}`,
            '--no-first-run', '--no-default-browser-check'] } } } };
   session = (await call('POST', '/session', caps)).sessionId;
   log(`WebDriver session ${session}`);

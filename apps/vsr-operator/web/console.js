@@ -62,8 +62,16 @@ function drawOverlay() {
   const k = c.width / view.imageW;
   const s = view.state && view.state.status;
   if (s && s.tracking) {
+    // The template's size in the full image (it is given in the tracker's subsampled pixels).
+    const f = (view.state.parameters.servo && view.state.parameters.servo.fields) || {};
+    let w = 32, h = 32;
+    if (f.template_size) {
+      const sub = Array.isArray(f.subsample) ? f.subsample : [view.imageW, view.imageH];
+      w = f.template_size[0] * view.imageW / sub[0]; h = f.template_size[1] * view.imageH / sub[1];
+    }
     g.strokeStyle = '#3cf06e'; g.lineWidth = 2;
-    g.strokeRect(s.u * k - 16, s.v * k - 15, 32, 30);
+    g.strokeRect((s.u - w / 2) * k, (s.v - h / 2) * k, w * k, h * k);
+    g.beginPath(); g.arc(s.u * k, s.v * k, 3, 0, 7); g.stroke();
   }
   const d = view.state && view.state.designation;
   if (d && d.u !== undefined && d.outcome === 'pending') {
