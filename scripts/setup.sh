@@ -91,8 +91,15 @@ log "test imagery in $data_dir"
 
 if [ "$do_build" -eq 1 ]; then
   log "configuring $build_dir (sanitizers: $sanitize)"
+  extra=()
+  if [ "$sanitize" = ON ]; then
+    # The sanitizer build is for finding bugs, not for speed: -O1 (the level ASan documents),
+    # line tables only, and no benchmarks (a heavy file compiles in ~55 % of the -O2 -g CPU time).
+    extra=(-DVSR_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
+           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+  fi
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DVSR_SANITIZE="$sanitize" -DVSR_DEBIAN_DATA_DIR="$data_dir" >/dev/null
+    -DVSR_SANITIZE="$sanitize" -DVSR_DEBIAN_DATA_DIR="$data_dir" "${extra[@]}" >/dev/null
   log "building (this takes a few minutes the first time)"
   cmake --build "$build_dir"
 fi
