@@ -316,10 +316,12 @@ void Console::Impl::receive() {
   truthReader.take([&](const tr::SimTruthMsg& m, const tr::SampleMeta&) {
     downlink.push(now, tr::fromMessage(m));
   });
-  for (auto& [node, ch] : params) {
-    ch->reader.take([&, n = node](const tr::ParameterStatusMsg& m, const tr::SampleMeta&) {
+  for (auto& entry : params) {
+    const std::string& n = entry.first;
+    ParamChannel& ch = *entry.second;
+    ch.reader.take([&](const tr::ParameterStatusMsg& m, const tr::SampleMeta&) {
       const tr::ParameterAnswer a = toAnswer(m);
-      ch->seen = std::max(ch->seen, a.revision);
+      ch.seen = std::max(ch.seen, a.revision);
       if (n == "drive" && a.revision == 0) driveStartupYaml = a.effectiveYaml;
       downlink.push(now, DownAnswer{n, a});
     });

@@ -180,7 +180,13 @@ int runScript(op::Console& console, const Script& script, const std::function<bo
   for (;;) {
     if (tr::stopRequested() || failed()) return 1;
     st = console.state(1e300);
-    if (st["image"]["seq"].get<std::uint64_t>() > 0 && !console.truth().is_null()) break;
+    // A frame taken while the servo was running (it refuses clicks on frames from before its
+    // start): the first status that came down says when that was.
+    if (st["image"]["seq"].get<std::uint64_t>() > 0 && !console.truth().is_null() &&
+        !st["status"].is_null() &&
+        st["image"]["stamp"].get<double>() >= st["status"]["time"].get<double>()) {
+      break;
+    }
     sleepFor(0.05);
   }
   const json truth = console.truth();
