@@ -60,8 +60,9 @@ std::string textureYaml(Rand& r, int kind, int seed) {
   switch (kind) {
     case 0: return "{file: gravel.png, contrast: 1.2, seed: " + std::to_string(seed) + "}";
     case 1: return "{file: moon.png, contrast: 1.3}";
-    case 2: return "{procedural: cells, size: 256, scale: " + std::to_string(28 + r.pick(24)) +
-                   ", seed: " + std::to_string(seed) + ", contrast: 1.2}";
+    case 2:
+      return "{procedural: cells, size: 256, scale: " + std::to_string(28 + r.pick(24)) +
+             ", seed: " + std::to_string(seed) + ", contrast: 1.2}";
     default: return "{file: grass.png, contrast: 1.3, seed: " + std::to_string(seed) + "}";
   }
 }
@@ -100,15 +101,15 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
   std::ostringstream y;
   y << "# Monte Carlo scenario (vsr-sim batch), seed " << seed << "\n";
   y << "name: mc-" << seed << "\n";
-  y << "description: \"Generated: target " << fixed(dist, 1) << " m away at " << fixed(bearing / kDeg, 1)
-    << " deg, rocky ground, " << o.jolts << " wheel-side rocks, lighting drift, " << o.distractors
-    << " look-alikes.\"\n";
+  y << "description: \"Generated: target " << fixed(dist, 1) << " m away at "
+    << fixed(bearing / kDeg, 1) << " deg, rocky ground, " << o.jolts
+    << " wheel-side rocks, lighting drift, " << o.distractors << " look-alikes.\"\n";
   y << "seed: " << seed << "\n";
   const double xmax = dist + 8.0;
-  y << "terrain:\n  origin: [-6, " << fixed(-(dist * 0.6 + 8.0), 2) << "]\n  size: [" << fixed(xmax + 6.0, 2)
-    << ", " << fixed(2.0 * (dist * 0.6 + 8.0), 2) << "]\n  spacing: 0.2\n";
-  y << "  rolling: [{amplitude: " << fixed(r.uniform(0.03, 0.12), 3) << ", wavelength: " << fixed(r.uniform(4.0, 8.0), 2)
-    << "}]\n";
+  y << "terrain:\n  origin: [-6, " << fixed(-(dist * 0.6 + 8.0), 2) << "]\n  size: ["
+    << fixed(xmax + 6.0, 2) << ", " << fixed(2.0 * (dist * 0.6 + 8.0), 2) << "]\n  spacing: 0.2\n";
+  y << "  rolling: [{amplitude: " << fixed(r.uniform(0.03, 0.12), 3)
+    << ", wavelength: " << fixed(r.uniform(4.0, 8.0), 2) << "}]\n";
   // Rocks under one side of the wheels on the way: a rock of height h under the middle wheel
   // rolls the mast by atan(h / track) / 2 (rover.h), so h = track * tan(2 roll).
   y << "  rocks: [";
@@ -121,20 +122,22 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
     const double off = side;
     const double px = s * std::cos(bearing) - off * std::sin(bearing);
     const double py = s * std::sin(bearing) + off * std::cos(bearing);
-    y << (k > 0 ? ", " : "") << "{x: " << fixed(px, 3) << ", y: " << fixed(py, 3) << ", height: " << fixed(h, 3)
-      << ", radius: " << fixed(r.uniform(0.25, 0.32), 3) << "}";
+    y << (k > 0 ? ", " : "") << "{x: " << fixed(px, 3) << ", y: " << fixed(py, 3)
+      << ", height: " << fixed(h, 3) << ", radius: " << fixed(r.uniform(0.25, 0.32), 3) << "}";
   }
   y << "]\n";
-  y << "  random_rocks: {density: " << fixed(o.rockDensity, 3) << ", height: [0.02, 0.06], radius: [0.08, 0.2],\n"
-    << "                 keep_clear: [{x: 0, y: 0, radius: 1.5}, {x: " << fixed(tx, 2) << ", y: " << fixed(ty, 2)
-    << ", radius: 2.5}]}\n";
+  y << "  random_rocks: {density: " << fixed(o.rockDensity, 3)
+    << ", height: [0.02, 0.06], radius: [0.08, 0.2],\n"
+    << "                 keep_clear: [{x: 0, y: 0, radius: 1.5}, {x: " << fixed(tx, 2)
+    << ", y: " << fixed(ty, 2) << ", radius: 2.5}]}\n";
   y << "ground: {texture: {file: gravel.png}, texel_m: 0.005}\n";
   y << "features:\n";
   const std::string tex = textureYaml(r, kind, texSeed);
-  const auto feature = [&](const std::string& name, double x, double yy, double yaw, bool distractor,
-                           const std::string& t) {
-    y << "  - name: " << name << "\n    shape: " << (shape == 0 ? "box" : "dome") << "\n    position: [" << fixed(x, 3)
-      << ", " << fixed(yy, 3) << "]\n    yaw_deg: " << fixed(yaw, 1) << "\n    size: [" << fixed(depth, 2) << ", "
+  const auto feature = [&](const std::string& name, double x, double yy, double yaw,
+                           bool distractor, const std::string& t) {
+    y << "  - name: " << name << "\n    shape: " << (shape == 0 ? "box" : "dome")
+      << "\n    position: [" << fixed(x, 3) << ", " << fixed(yy, 3)
+      << "]\n    yaw_deg: " << fixed(yaw, 1) << "\n    size: [" << fixed(depth, 2) << ", "
       << fixed(width, 2) << ", " << fixed(height, 2) << "]\n    relief: 0.05\n    texture: " << t
       << "\n    texel_m: " << fixed(texel, 4) << "\n";
     if (distractor) y << "    distractor: true\n";
@@ -147,7 +150,8 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
   for (int k = 0; k < o.distractors; ++k) {
     // Look-alikes 1.8-3.5 m to the side (alternating), a little nearer or further; the first one
     // has exactly the target's texture, the others the same kind with another seed.
-    const double lateral = (k % 2 == 0 ? 1.0 : -1.0) * r.uniform(1.8 + width * 0.5, 3.5 + width * 0.5);
+    const double lateral =
+        (k % 2 == 0 ? 1.0 : -1.0) * r.uniform(1.8 + width * 0.5, 3.5 + width * 0.5);
     const double along = r.uniform(-1.5, 1.5);
     const double dx = cx + along * std::cos(bearing) - lateral * std::sin(bearing);
     const double dy = cy + along * std::sin(bearing) + lateral * std::cos(bearing);
@@ -157,21 +161,25 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
   y << "target: {feature: target, point: [" << fixed(r.uniform(-0.2, 0.2) * width, 3) << ", "
     << fixed(r.uniform(0.35, 0.65) * height, 3) << "]}\n";
   // Start heading within a few degrees of the target (the rover turns at once, before the rocks).
-  y << "rover:\n  start: {x: 0, y: 0, yaw_deg: " << fixed(bearing / kDeg + r.uniform(-4.0, 4.0), 1) << "}\n";
-  y << "lighting: {gain_drift_per_min: " << fixed(r.uniform(-o.maxGainDriftPerMin, o.maxGainDriftPerMin), 4)
-    << ", offset_drift_per_min: " << fixed(r.uniform(-o.maxOffsetDriftPerMin, o.maxOffsetDriftPerMin), 2)
+  y << "rover:\n  start: {x: 0, y: 0, yaw_deg: " << fixed(bearing / kDeg + r.uniform(-4.0, 4.0), 1)
+    << "}\n";
+  y << "lighting: {gain_drift_per_min: "
+    << fixed(r.uniform(-o.maxGainDriftPerMin, o.maxGainDriftPerMin), 4)
+    << ", offset_drift_per_min: "
+    << fixed(r.uniform(-o.maxOffsetDriftPerMin, o.maxOffsetDriftPerMin), 2)
     << ", gain_jitter: 0.01}\n";
   y << "route: {speed: 0.07, stop_distance: 2.0, max_time_s: 900}\n";
   return y.str();
 }
 
 sim::Scenario makeMonteCarloScenario(std::uint64_t seed, const MonteCarloOptions& options) {
-  return sim::parseScenario(monteCarloScenarioYaml(seed, options), "mc-" + std::to_string(seed) + ".yaml");
+  return sim::parseScenario(monteCarloScenarioYaml(seed, options),
+                            "mc-" + std::to_string(seed) + ".yaml");
 }
 
 std::string BatchResult::markdownTable() const {
   std::ostringstream s;
-  s << "| | " ;
+  s << "| | ";
   for (const std::string& p : options.presets) s << p << " preset | ";
   s << "\n| --- |";
   for (std::size_t i = 0; i < options.presets.size(); ++i) s << " --- |";
@@ -181,39 +189,94 @@ std::string BatchResult::markdownTable() const {
     for (const std::string& p : options.presets) s << " " << cell(totals.at(p)) << " |";
     s << "\n";
   };
-  row("**success** (arrived, true range < 2 m, fixated < 3 px at 128x120)", [](const BatchTotals& t) {
-    return "**" + std::to_string(t.reached) + " / " + std::to_string(t.runs) + " = " + fixed(100.0 * t.rate(), 0) + " %**";
-  });
-  row("arrived (controller stopped at the feature)", [](const BatchTotals& t) { return std::to_string(t.arrived); });
+  row("**success** (arrived, true range < 2 m, fixated < 3 px at 128x120)",
+      [](const BatchTotals& t) {
+        return "**" + std::to_string(t.reached) + " / " + std::to_string(t.runs) + " = " +
+               fixed(100.0 * t.rate(), 0) + " %**";
+      });
+  row("arrived (controller stopped at the feature)",
+      [](const BatchTotals& t) { return std::to_string(t.arrived); });
   row("true range < 2 m", [](const BatchTotals& t) { return std::to_string(t.withinRange); });
-  row("fixated within 3 px (128x120)", [](const BatchTotals& t) { return std::to_string(t.fixated); });
-  row("final true range, mean / max (m, arrived runs)",
-      [](const BatchTotals& t) { return fixed(t.meanFinalRange, 2) + " / " + fixed(t.maxFinalRange, 2); });
-  row("final fixation error, mean / max (px at 128x120)",
-      [](const BatchTotals& t) { return fixed(t.meanFixation128, 2) + " / " + fixed(t.maxFixation128, 2); });
-  row("mean approach speed (cm/s)", [](const BatchTotals& t) { return fixed(t.meanSpeed * 100.0, 1); });
-  row("chassis roll met, mean / max (deg)",
-      [](const BatchTotals& t) { return fixed(t.meanMaxRollDeg, 1) + " / " + fixed(t.maxRollDeg, 1); });
-  row("runs with a target loss", [](const BatchTotals& t) { return std::to_string(t.runsWithLoss); });
-  row("losses / re-acquisitions",
-      [](const BatchTotals& t) { return std::to_string(t.losses) + " / " + std::to_string(t.reacquisitions); });
+  row("fixated within 3 px (128x120)",
+      [](const BatchTotals& t) { return std::to_string(t.fixated); });
+  row("final true range, mean / max (m, arrived runs)", [](const BatchTotals& t) {
+    return fixed(t.meanFinalRange, 2) + " / " + fixed(t.maxFinalRange, 2);
+  });
+  row("final fixation error, mean / max (px at 128x120)", [](const BatchTotals& t) {
+    return fixed(t.meanFixation128, 2) + " / " + fixed(t.maxFixation128, 2);
+  });
+  row("mean approach speed (cm/s)",
+      [](const BatchTotals& t) { return fixed(t.meanSpeed * 100.0, 1); });
+  row("chassis roll met, mean / max (deg)", [](const BatchTotals& t) {
+    return fixed(t.meanMaxRollDeg, 1) + " / " + fixed(t.maxRollDeg, 1);
+  });
+  row("runs with a target loss",
+      [](const BatchTotals& t) { return std::to_string(t.runsWithLoss); });
+  row("losses / re-acquisitions", [](const BatchTotals& t) {
+    return std::to_string(t.losses) + " / " + std::to_string(t.reacquisitions);
+  });
   row("loss causes", [](const BatchTotals& t) {
     std::string c;
-    for (const auto& [k, n] : t.lossCauses) c += (c.empty() ? "" : ", ") + k + " " + std::to_string(n);
+    for (const auto& [k, n] : t.lossCauses)
+      c += (c.empty() ? "" : ", ") + k + " " + std::to_string(n);
     return c.empty() ? std::string("-") : c;
   });
   row("failures", [](const BatchTotals& t) {
     std::string c;
-    for (const auto& [k, n] : t.failures) c += (c.empty() ? "" : "; ") + k + ": " + std::to_string(n);
+    for (const auto& [k, n] : t.failures)
+      c += (c.empty() ? "" : "; ") + k + ": " + std::to_string(n);
     return c.empty() ? std::string("-") : c;
   });
   return s.str();
 }
 
+std::string BatchResult::runsTable() const {
+  std::ostringstream s;
+  const bool paper =
+      std::any_of(runs.begin(), runs.end(), [](const BatchRun& r) { return !r.paper.empty(); });
+  s << "| scenario |" << (paper ? " the paper (field) |" : "");
+  for (const std::string& p : options.presets) {
+    s << " " << p
+      << ": reached | driven (m) | time (min) | speed (cm/s) | final range (m) | fixation (px at "
+         "128x120) | losses |";
+  }
+  s << "\n| --- |" << (paper ? " --- |" : "");
+  for (std::size_t i = 0; i < options.presets.size(); ++i)
+    s << " --- | --- | --- | --- | --- | --- | --- |";
+  s << "\n";
+  const std::size_t np = options.presets.size();
+  for (std::size_t i = 0; i + np <= runs.size(); i += np) {
+    const BatchRun& first = runs[i];
+    s << "| " << first.summary.scenario << " |";
+    if (paper) s << " " << (first.paper.empty() ? "-" : first.paper) << " |";
+    for (std::size_t k = 0; k < np; ++k) {
+      const BatchRun& r = runs[i + k];
+      const RunSummary& m = r.summary;
+      if (!r.error.empty()) {
+        s << " error | | | | | | |";
+        continue;
+      }
+      s << " "
+        << (m.reached
+                ? "**yes**"
+                : "no (" + m.finalState + (m.arrived && !m.withinRange ? ", beyond 2 m" : "") +
+                      (m.arrived && !m.fixated ? ", not fixated" : "") + ")")
+        << " | " << fixed(m.distanceDriven, 2) << " | " << fixed(m.simTime / 60.0, 1) << " | "
+        << fixed(m.meanSpeed * 100.0, 1) << " | " << fixed(m.finalTrueRange, 2) << " | "
+        << fixed(m.fixationError128, 2) << " | " << m.losses << " |";
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
 BatchResult runBatch(const BatchOptions& options) {
   options.scenarios.validate();
-  if (options.seeds < 1) throw InvalidArgument("batch: seeds = " + std::to_string(options.seeds) + " must be >= 1");
-  if (options.jobs < 1) throw InvalidArgument("batch: jobs = " + std::to_string(options.jobs) + " must be >= 1");
+  const bool files = !options.files.empty();
+  if (!files && options.seeds < 1)
+    throw InvalidArgument("batch: seeds = " + std::to_string(options.seeds) + " must be >= 1");
+  if (options.jobs < 1)
+    throw InvalidArgument("batch: jobs = " + std::to_string(options.jobs) + " must be >= 1");
   if (options.presets.empty()) throw InvalidArgument("batch: no presets");
   for (const std::string& p : options.presets) (void)control::ServoOptions::preset(p);
   const auto wall0 = std::chrono::steady_clock::now();
@@ -222,15 +285,17 @@ BatchResult runBatch(const BatchOptions& options) {
   result.options = options;
   // The generated scenarios keep the default cameras: one calibration for every run (per
   // correlator settings; both presets use the paper's 128x120 correlator).
+  // (Scenario files may have other cameras: each of their runs calibrates its own.)
   std::map<std::string, StereoCalibration> calibrations;
-  for (const std::string& p : options.presets) {
+  for (const std::string& p : files ? std::vector<std::string>{} : options.presets) {
     const control::ServoOptions so = control::ServoOptions::preset(p);
     const sim::Scenario s0 = makeMonteCarloScenario(options.firstSeed, options.scenarios);
     calibrations.emplace(p, calibrateSimCameras(s0.sim, s0.dataPath, so.range, 1).calibration);
   }
 
   const std::size_t np = options.presets.size();
-  const std::size_t total = static_cast<std::size_t>(options.seeds) * np;
+  const std::size_t total =
+      (files ? options.files.size() : static_cast<std::size_t>(options.seeds)) * np;
   result.runs.resize(total);
   std::atomic<std::size_t> next{0};
   std::atomic<std::uint64_t> done{0};
@@ -243,22 +308,29 @@ BatchResult runBatch(const BatchOptions& options) {
       const std::size_t i = next++;
       if (i >= total) break;
       BatchRun& run = result.runs[i];
-      run.seed = options.firstSeed + i / np;
+      run.seed = files ? 0 : options.firstSeed + i / np;
       run.preset = options.presets[i % np];
+      if (files) run.file = options.files[i / np].string();
       try {
-        const sim::Scenario s = makeMonteCarloScenario(run.seed, options.scenarios);
+        const sim::Scenario s = files ? sim::loadScenario(options.files[i / np])
+                                      : makeMonteCarloScenario(run.seed, options.scenarios);
+        if (files) run.seed = s.seed;
+        run.paper = s.paper;
         RunOptions ro;
         ro.preset = run.preset;
         ro.servo = control::ServoOptions::preset(run.preset);
-        ro.calibration = calibrations.at(run.preset);
+        if (!files) ro.calibration = calibrations.at(run.preset);
         ro.progress = false;
         if (options.runOutputs) {
-          ro.out = options.out / "runs" / run.preset / ("seed_" + std::to_string(run.seed));
+          ro.out = options.out / "runs" / run.preset /
+                   (files ? std::filesystem::path(run.file).stem().string()
+                          : "seed_" + std::to_string(run.seed));
         }
         run.summary = runClosedLoop(s, ro);
       } catch (const std::exception& e) {
         run.error = e.what();
-        run.summary.scenario = "mc-" + std::to_string(run.seed);
+        run.summary.scenario = files ? std::filesystem::path(run.file).stem().string()
+                                     : "mc-" + std::to_string(run.seed);
         run.summary.preset = run.preset;
         run.summary.finalState = "error";
       }
@@ -330,44 +402,60 @@ BatchResult runBatch(const BatchOptions& options) {
 void writeBatch(const BatchResult& result) {
   const BatchOptions& o = result.options;
   if (o.out.empty()) throw InvalidArgument("batch: no output folder");
-  std::filesystem::create_directories(o.out / "scenarios");
-  for (int k = 0; k < o.seeds; ++k) {
+  std::filesystem::create_directories(o.out);
+  if (o.files.empty()) std::filesystem::create_directories(o.out / "scenarios");
+  for (int k = 0; o.files.empty() && k < o.seeds; ++k) {
     const std::uint64_t seed = o.firstSeed + static_cast<std::uint64_t>(k);
     report::writeTextFile(o.out / "scenarios" / ("seed_" + std::to_string(seed) + ".yaml"),
                           monteCarloScenarioYaml(seed, o.scenarios));
   }
   nlohmann::json runs = nlohmann::json::array();
-  report::CsvWriter csv(o.out / "batch.csv",
-                        {"seed", "preset", "reached", "arrived", "within_range", "fixated", "final_state",
-                         "start_range_m", "final_true_range_m", "final_estimated_range_m",
-                         "fixation_error_px_128x120", "distance_m", "sim_time_s", "mean_speed_mps",
-                         "losses", "reacquisitions", "max_roll_deg", "end_reason"},
-                        report::CsvOptions{.decimals = 4, .flushEachRow = false});
+  report::CsvWriter csv(
+      o.out / "batch.csv",
+      {"seed", "preset", "reached", "arrived", "within_range", "fixated", "final_state",
+       "start_range_m", "final_true_range_m", "final_estimated_range_m",
+       "fixation_error_px_128x120", "distance_m", "sim_time_s", "mean_speed_mps", "losses",
+       "reacquisitions", "max_roll_deg", "end_reason"},
+      report::CsvOptions{.decimals = 4, .flushEachRow = false});
   for (const BatchRun& r : result.runs) {
     const RunSummary& s = r.summary;
     nlohmann::json j = s.toJson();
     j["seed"] = r.seed;
+    if (!r.file.empty()) j["file"] = r.file;
+    if (!r.paper.empty()) j["paper"] = r.paper;
     if (!r.error.empty()) j["error"] = r.error;
     runs.push_back(j);
-    csv.row(static_cast<long>(r.seed), r.preset, s.reached ? 1 : 0, s.arrived ? 1 : 0, s.withinRange ? 1 : 0,
-            s.fixated ? 1 : 0, s.finalState, s.startRange, s.finalTrueRange, s.finalEstimatedRange,
-            s.fixationError128, s.distanceDriven, s.simTime, s.meanSpeed, s.losses, s.reacquisitions,
-            s.maxRollDeg, r.error.empty() ? s.endReason : r.error);
+    csv.row(static_cast<long>(r.seed), r.preset, s.reached ? 1 : 0, s.arrived ? 1 : 0,
+            s.withinRange ? 1 : 0, s.fixated ? 1 : 0, s.finalState, s.startRange, s.finalTrueRange,
+            s.finalEstimatedRange, s.fixationError128, s.distanceDriven, s.simTime, s.meanSpeed,
+            s.losses, s.reacquisitions, s.maxRollDeg, r.error.empty() ? s.endReason : r.error);
   }
   csv.close();
   nlohmann::json totals;
   for (const auto& [p, t] : result.totals) {
-    totals[p] = {{"runs", t.runs},           {"reached", t.reached},
-                 {"success_rate", t.rate()}, {"arrived", t.arrived},
-                 {"within_range", t.withinRange}, {"fixated", t.fixated},
-                 {"losses", t.losses},       {"reacquisitions", t.reacquisitions},
-                 {"runs_with_loss", t.runsWithLoss}, {"mean_final_range_m", t.meanFinalRange},
-                 {"max_final_range_m", t.maxFinalRange}, {"mean_fixation_px_128x120", t.meanFixation128},
-                 {"max_fixation_px_128x120", t.maxFixation128}, {"mean_speed_mps", t.meanSpeed},
-                 {"max_roll_deg", t.maxRollDeg}, {"loss_causes", t.lossCauses}, {"failures", t.failures}};
+    totals[p] = {{"runs", t.runs},
+                 {"reached", t.reached},
+                 {"success_rate", t.rate()},
+                 {"arrived", t.arrived},
+                 {"within_range", t.withinRange},
+                 {"fixated", t.fixated},
+                 {"losses", t.losses},
+                 {"reacquisitions", t.reacquisitions},
+                 {"runs_with_loss", t.runsWithLoss},
+                 {"mean_final_range_m", t.meanFinalRange},
+                 {"max_final_range_m", t.maxFinalRange},
+                 {"mean_fixation_px_128x120", t.meanFixation128},
+                 {"max_fixation_px_128x120", t.maxFixation128},
+                 {"mean_speed_mps", t.meanSpeed},
+                 {"max_roll_deg", t.maxRollDeg},
+                 {"loss_causes", t.lossCauses},
+                 {"failures", t.failures}};
   }
   const MonteCarloOptions& m = o.scenarios;
-  nlohmann::json doc{{"seeds", o.seeds},
+  std::vector<std::string> fileNames;
+  for (const auto& f : o.files) fileNames.push_back(f.string());
+  nlohmann::json doc{{"seeds", o.files.empty() ? o.seeds : 0},
+                     {"files", fileNames},
                      {"first_seed", o.firstSeed},
                      {"presets", o.presets},
                      {"scenarios",
@@ -384,18 +472,27 @@ void writeBatch(const BatchResult& result) {
                      {"runs", runs}};
   report::writeTextFile(o.out / "batch.json", doc.dump(2) + "\n");
   report::writeTextFile(o.out / "table.md", result.markdownTable());
+  report::writeTextFile(o.out / "runs.md", result.runsTable());
 
   // Figures: final range and fixation error per seed, one series per preset.
-  report::Figure fig(1, 2, "vsr-sim batch: " + std::to_string(o.seeds) + " Monte Carlo scenarios");
+  const std::size_t nScenarios =
+      o.files.empty() ? static_cast<std::size_t>(o.seeds) : o.files.size();
+  report::Figure fig(1, 2,
+                     "vsr-sim batch: " + std::to_string(nScenarios) +
+                         (o.files.empty() ? " Monte Carlo scenarios" : " scenario files"));
   report::Plot& a = fig.at(0, 0);
-  a.title("final true range (arrived runs)").xlabel("seed").ylabel("m");
+  const char* xl = o.files.empty() ? "seed" : "scenario (order of runs.md)";
+  a.title("final true range (arrived runs)").xlabel(xl).ylabel("m");
   report::Plot& b = fig.at(0, 1);
-  b.title("final fixation error (arrived runs)").xlabel("seed").ylabel("px at 128x120");
+  b.title("final fixation error (arrived runs)").xlabel(xl).ylabel("px at 128x120");
   for (const std::string& p : o.presets) {
     std::vector<double> sx, range, fix;
     for (const BatchRun& r : result.runs) {
       if (r.preset != p || !r.summary.arrived) continue;
-      sx.push_back(static_cast<double>(r.seed));
+      sx.push_back(o.files.empty() ? static_cast<double>(r.seed)
+                                   : static_cast<double>(&r - result.runs.data()) /
+                                             static_cast<double>(o.presets.size()) +
+                                         1.0);
       range.push_back(r.summary.finalTrueRange);
       fix.push_back(r.summary.fixationError128);
     }

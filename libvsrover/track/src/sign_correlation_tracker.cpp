@@ -681,12 +681,13 @@ struct vsrSignCorrelationTracker::Impl {
   // position (and, when roll/scale are on, the pose) against the designation. Returns the
   // (possibly corrected) position; with `requireAnchor`, nothing is refreshed unless the anchor
   // confirms the position (returns std::nullopt).
-  // `fovealPosition`: `pos` is the foveal level's result. The foveal anchor is then searched
-  // around it, and the coarse anchor does not move it while the foveal anchor is usable: a
-  // coarse template of a feature that is small in the image holds mostly the ground around and
-  // behind it, at other depths, and as the rover approaches that parallax biases the coarse
-  // peaks (the coarse anchor, rebuilt for the feature's scale, by up to its whole allowed shift)
-  // while the foveal window sits on the feature itself.
+  // `fovealPosition`: `pos` is the foveal level's result. Unless a roll jolt was just found
+  // (`thoroughRoll`), the foveal anchor is then searched around it, and the coarse anchor does
+  // not move it while the foveal anchor is usable: a coarse template of a feature that is small
+  // in the image holds mostly the ground around and behind it, at other depths, and as the
+  // rover approaches that parallax biases the coarse peaks (the coarse anchor, rebuilt for the
+  // feature's scale, by up to its whole allowed shift) while the foveal window sits on the
+  // feature itself.
   std::optional<Point2d> refresh(const vsr::GrayView& img, Point2d pos, Point2d coarsePos,
                                  bool fovealPosition, double& s, double& r, long cycleNumber,
                                  bool requireAnchor, bool& anchoredOut, bool thoroughRoll = false) {
@@ -717,10 +718,13 @@ struct vsrSignCorrelationTracker::Impl {
         noteScale(s, cycleNumber);
       }
       bool fovealOk = false;
+      // After a roll jolt (thoroughRoll) the foveal template, rebuilt from its source for the
+      // new roll, is the doubtful one and the coarse anchor's thorough roll refinement leads.
+      const bool fovealLeads = fovealPosition && !thoroughRoll;
       const bool fovealAnchor = foveal.active && fovealAnchorUsable(s);
       if (fovealAnchor) {
         const int frad = options.foveal.radius;
-        const Point2d c = fovealPosition || !coarseOk ? pos : coarseAnchor;
+        const Point2d c = fovealLeads || !coarseOk ? pos : coarseAnchor;
         if (prepareFoveal(img, c, frad)) {
           const Sighting f = searchFoveal(anchorTemplate(foveal, s, r), c, frad);
           const bool ftex = vsr::assessTexture(foveal.anchor.texture(), anchorTexture).textured;
@@ -732,17 +736,15 @@ struct vsrSignCorrelationTracker::Impl {
           }
         }
       }
-      if (!fovealOk && coarseOk) {
-        if (!fovealPosition || !fovealAnchor) {
-          at = coarseAnchor;
-          anchoredOut = true;
-        } else {
-          // The foveal position stays; the coarse anchor only confirms it when it agrees to
-          // within the levels' tolerance.
-          anchoredOut = dist(coarseAnchor, pos) <= options.foveal.maxDisagreement * px;
-        }
-      } else {
-        anchoredOut = fovealOk;
+      if (fovealOk) {
+        anchoredOut = true;
+      } else if (coarseOk && (!fovealLeads || !fovealAnchor)) {
+        at = coarseAnchor;
+        anchoredOut = true;
+      } else if (coarseOk) {
+        // The foveal position stays; the coarse anchor only confirms it when it agrees to
+        // within the levels' tolerance.
+        anchoredOut = dist(coarseAnchor, pos) <= options.foveal.maxDisagreement * px;
       }
     }
     if (requireAnchor && !anchoredOut) return std::nullopt;
