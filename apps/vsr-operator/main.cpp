@@ -22,8 +22,10 @@
 #include <iostream>
 #include <numbers>
 #include <optional>
+#include <random>
 #include <sstream>
 #include <thread>
+#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <httplib.h>
@@ -168,6 +170,7 @@ struct Script {
   double tilt = -10.0;
   fs::path out;
   double rowEvery = 60.0;  // simulated s between table rows
+  bool check = false;      // exit 1 unless the rover arrived and every panorama frame came down
 };
 
 int runScript(op::Console& console, const Script& script, const std::function<bool()>& failed,
@@ -260,6 +263,16 @@ int runScript(op::Console& console, const Script& script, const std::function<bo
             << " s simulated, " << fixed(wall, 1) << " s wall; " << run["distance_driven_m"]
             << " m driven, final state " << run["final_state"] << ", " << run["panorama_images"]
             << " panorama images\ntable: " << (script.out / "table.csv").string() << std::endl;
+  if (script.check) {
+    const std::string report = full["reports"].back().get<std::string>();
+    const bool arrived = report.find("outcome: arrived") != std::string::npos;
+    const bool allImages = full["panorama"].size() == script.pans.size();
+    if (!arrived || !allImages) {
+      spdlog::error("--check: the sequence did not arrive with all {} panorama frames (report: {})",
+                    script.pans.size(), report);
+      return 1;
+    }
+  }
   return 0;
 }
 
@@ -304,8 +317,13 @@ int main(int argc, char** argv) {
                  "--script's output folder (table.csv, run.json, trajectory.png)");
   app.add_option("--pan-deg", script.pans, "--script: panorama pan angles (deg)");
   app.add_option("--tilt-deg", script.tilt, "--script: panorama tilt (deg)");
+  app.add_flag("--check", script.check,
+               "--script: exit 1 unless the rover arrived and every panorama frame came down");
   app.add_option("--row-every", script.rowEvery,
                  "--script: simulated seconds between table rows (default 60)");
+  bool isolate = false;
+  app.add_flag("--isolate", isolate,
+               "with --launch: a random DDS domain and a namespace of this process's own (tests)");
   app.add_option("--domain", domain, "DDS domain id (default: ROS_DOMAIN_ID or 0)");
   app.add_option("--namespace", options.ns, "the rover's ROS 2 namespace (default: none)");
   app.add_option("--log-level", logLevel, "log level (default info)");
@@ -318,6 +336,12 @@ int main(int argc, char** argv) {
     spdlog::set_level(spdlog::level::from_str(logLevel));
     tr::installStopSignals();
     if (delay >= 0.0) options.link.uplink = options.link.downlink = delay;
+    if (isolate) {
+      std::random_device rd;
+      domain = 1 + static_cast<int>(rd() % 230U);
+      options.ns = (options.ns.empty() ? "op" : options.ns + "/op") + std::to_string(::getpid());
+      spdlog::info("isolated: domain {}, namespace '{}'", domain, options.ns);
+    }
     options.validate();
     if (port < 0 || port > 65535)
       throw vsr::InvalidArgument("--port " + std::to_string(port) + " is outside 0 .. 65535");

@@ -29,3 +29,12 @@ add_test(NAME operator.browser_delayed
           --operator $<TARGET_FILE:vsr-operator>
           --scenario ${PROJECT_SOURCE_DIR}/data/scenarios/operator_short.yaml --delay 20)
 set_tests_properties(operator.browser_delayed PROPERTIES LABELS multiprocess TIMEOUT 900)
+
+# The scripted operator of a delayed run (the Table 1 mode, short): one sequence uploaded through
+# a 15 s delay each way; --check: the rover arrived and all three panorama frames came down.
+add_test(NAME operator.sequence_delayed
+  COMMAND vsr-operator --launch ${PROJECT_SOURCE_DIR}/data/scenarios/operator_short.yaml
+          --launch-out ${CMAKE_CURRENT_BINARY_DIR}/sequence_delayed/rover --delay 15
+          --script sequence --check --pan-deg -40 0 40 --row-every 10 --isolate
+          --out ${CMAKE_CURRENT_BINARY_DIR}/sequence_delayed)
+set_tests_properties(operator.sequence_delayed PROPERTIES LABELS multiprocess TIMEOUT 600)
