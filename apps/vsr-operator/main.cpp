@@ -14,6 +14,7 @@
 // to come down, uploads one command sequence (approach the scenario's target where the truth
 // shows it in that image, a panorama, a report), waits for the report to come down, and
 // writes OUT/table.csv, OUT/run.json and OUT/trajectory.png; no browser needed.
+#include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -255,7 +256,13 @@ int runScript(op::Console& console, const Script& script, const std::function<bo
   vsr::report::writeTextFile(script.out / "run.json", run.dump(2) + "\n");
   if (!xs.empty()) {
     vsr::report::Plot plot("Delayed run: trajectory (ground truth, top down)");
-    plot.xlabel("x (m)").ylabel("y (m)").line("rover", xs, ys);
+    // The same scale on both axes as far as the plot's shape allows: a straight drive looks
+    // straight, not like the wiggles of a centimetre-scale y axis.
+    const auto [xlo, xhi] = std::minmax_element(xs.begin(), xs.end());
+    const auto [ylo, yhi] = std::minmax_element(ys.begin(), ys.end());
+    const double half = std::max({1.0, 0.3 * (*xhi - *xlo), 0.6 * (*yhi - *ylo)});
+    const double yc = 0.5 * (*ylo + *yhi);
+    plot.xlabel("x (m)").ylabel("y (m)").yrange(yc - half, yc + half).line("rover", xs, ys);
     plot.save(script.out / "trajectory.png");
   }
   std::cout << "delayed run: uplink " << uplink << " s, downlink " << downlink
