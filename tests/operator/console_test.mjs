@@ -178,6 +178,21 @@ async function main() {
   const kept = await exec('return window.consoleView.state.parameters.servo.fields.min_score;');
   check(Math.abs(kept - 0.65) < 1e-9, `the rover keeps min_score ${kept} in force`);
 
+  // Look around: the head pans left 10 degrees and back (pan is positive to the left).
+  const pan0 = (await exec('return window.consoleView.state.head.pan_deg;'));
+  await click('#pan-left');
+  await waitFor('the head 10 deg to the left', async () => {
+    const h = await exec('return window.consoleView.state.head;');
+    return h && Math.abs(h.pan_deg - (pan0 + 10)) < 0.5;
+  }, 60 + 2 * delay);
+  check(true, `look around: the head panned from ${pan0.toFixed(1)} to ${(pan0 + 10).toFixed(1)} deg and the page shows it`);
+  await click('#pan-right');
+  await waitFor('the head back', async () => {
+    const h = await exec('return window.consoleView.state.head;');
+    return h && Math.abs(h.pan_deg - pan0) < 0.5;
+  }, 60 + 2 * delay);
+  await sleep(500);
+
   // Click on the feature where the simulator's truth shows it in the image shown.
   const truth = await exec('return window.consoleView.state.truth;');
   check(truth && truth.target_in_image, 'the scenario\'s target is in the image');
@@ -229,6 +244,19 @@ async function main() {
   const tmpl = await exec('const t = document.getElementById("template"); return t.complete && t.naturalWidth > 0;');
   check(tmpl, 'the tracked template is shown');
   await screenshot('console-arrived');
+
+  // Emergency stop: the drive's limits go to 0 (its parameters echo it), reset restores them.
+  await click('#estop');
+  await waitFor('the drive\'s answer to the emergency stop', async () =>
+    /drive parameters revision 1: accepted/.test(await text('#log')), 60 + 2 * delay);
+  const limit = await exec('return window.consoleView.state.parameters.drive.yaml;');
+  check(/max_speed: 0(\.0+)?\n/.test(limit), 'emergency stop: vsr-drive reports max_speed 0');
+  check(await exec('return !document.getElementById("estop-reset").hidden;'), 'the reset button shows');
+  await click('#estop-reset');
+  await waitFor('the drive\'s answer to the reset', async () =>
+    /drive parameters revision 2: accepted/.test(await text('#log')), 60 + 2 * delay);
+  const restored = await exec('return window.consoleView.state.parameters.drive.yaml;');
+  check(/max_speed: 0\.09/.test(restored), 'reset: vsr-drive\'s max_speed is back to 0.09');
 }
 
 let code = 0;
