@@ -11,3 +11,6 @@ endif()
 # vsr-bench dds (issue 7): latency across processes over loopback.
 target_sources(vsr-bench PRIVATE bench_dds.cpp)
 target_link_libraries(vsr-bench PRIVATE vsrover::transport opencv_imgcodecs)
+# It starts these programs (found next to vsr-bench): latency, and the loop's rate across
+# processes against vsr-sim run.
+add_dependencies(vsr-bench vsr-drive vsr-camera vsr-launch vsr-world vsr-pantilt vsr-servo vsr-sim)
