@@ -8,11 +8,11 @@
 // distance. Prints the outcome and where the report is (report.md, summary.json,
 // telemetry.csv and the figures in DIR). Exit status 0 when the goals are met (true range
 // < 2 m, fixated within 3 px at 128x120), 1 otherwise.
-#include <CLI/CLI.hpp>
-
 #include <filesystem>
 #include <iostream>
 #include <string>
+
+#include <CLI/CLI.hpp>
 
 #include "vsrover/core/data_path.h"
 #include "vsrover/sim/scenario.h"
@@ -45,21 +45,26 @@ int run(const Args& a) {
   const std::filesystem::path out = std::filesystem::absolute(a.out);
   std::cout << s.briefReport() << "\n\n"
             << "report:    " << (out / "report.md").string() << "\n"
-            << "numbers:   " << (out / "summary.json").string() << ", " << (out / "telemetry.csv").string()
-            << "\n"
-            << "figures:   " << (out / "trajectory.png").string() << " (path over the map), correlation.png,"
+            << "numbers:   " << (out / "summary.json").string() << ", "
+            << (out / "telemetry.csv").string() << "\n"
+            << "figures:   " << (out / "trajectory.png").string()
+            << " (path over the map), correlation.png,"
             << " range.png, image_track.png, commands.png\n"
-            << "repeat it: vsr-sim run " << file.string() << " --preset " << a.preset << " --out DIR\n";
+            << "repeat it: vsr-sim run " << file.string() << " --preset " << a.preset
+            << " --out DIR\n";
   return s.reached ? 0 : 1;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"vsr-demo: the simulated Marsokhod drives itself to a designated rock ledge (vision-based control)"};
+  CLI::App cli{
+      "vsr-demo: the simulated Marsokhod drives itself to a designated rock ledge (vision-based "
+      "control)"};
   Args args;
   cli.add_option("-o,--out", args.out, "report folder")->capture_default_str();
-  cli.add_option("--scenario", args.scenario, "scenario file (a path, or a name under data/)")->capture_default_str();
+  cli.add_option("--scenario", args.scenario, "scenario file (a path, or a name under data/)")
+      ->capture_default_str();
   cli.add_option("--preset", args.preset, "controller preset: default or paper")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();

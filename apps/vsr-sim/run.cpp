@@ -9,6 +9,7 @@
 #include <memory>
 
 #include "commands.h"
+
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover_closedloop/closed_loop.h"
@@ -56,16 +57,20 @@ int runRun(const RunArgs& a) {
 
 void addRunCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<RunArgs>();
-  CLI::App* sub = app.add_subcommand("run", "drive to a scenario's target with the vision-based controller (closed loop)");
+  CLI::App* sub = app.add_subcommand(
+      "run", "drive to a scenario's target with the vision-based controller (closed loop)");
   sub->add_option("scenario", args->scenario, "scenario file (data/scenarios/*.yaml)")->required();
   sub->add_option("--preset", args->preset, "controller preset: default or paper")
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
-  sub->add_option("--config", args->config, "controller options YAML (docs/control.md), over the preset");
+  sub->add_option("--config", args->config,
+                  "controller options YAML (docs/control.md), over the preset");
   sub->add_option("-o,--out", args->out, "output folder (summary.json, telemetry.csv, figures)");
-  sub->add_option("--calib", args->calib, "stereo calibration file (default: calibrate the scenario's cameras first)");
+  sub->add_option("--calib", args->calib,
+                  "stereo calibration file (default: calibrate the scenario's cameras first)");
   sub->add_flag("--no-attitude", args->noAttitude, "no chassis attitude sensor");
-  sub->add_option("--max-time", args->maxTime, "give up after this many simulated seconds (0: the scenario's)")
+  sub->add_option("--max-time", args->maxTime,
+                  "give up after this many simulated seconds (0: the scenario's)")
       ->capture_default_str();
   sub->add_flag("--no-plots", args->noPlots, "write no PNG figures");
   sub->add_flag("--check", args->check, "exit with status 1 when the goals are not met");

@@ -2,7 +2,7 @@
 // The controller on the simulated rover, in one process: short approaches to the end, the
 // roll jolt, and a loss with search and re-acquisition. Every assertion compares with the
 // simulator's ground truth.
-#include <gtest/gtest.h>
+#include "vsrover_closedloop/closed_loop.h"
 
 #include <algorithm>
 #include <cmath>
@@ -11,9 +11,11 @@
 
 #include <nlohmann/json.hpp>
 
+#include <gtest/gtest.h>
+
 #include "short_scenario.h"
+
 #include "vsrover/sim/scenario.h"
-#include "vsrover_closedloop/closed_loop.h"
 
 namespace vsr::closedloop {
 namespace {
@@ -94,9 +96,9 @@ TEST(ClosedLoop, DefaultPresetReachesAShortLedge) {
   }
   EXPECT_LT(worst, 15.0);
   // Outputs.
-  for (const char* f : {"summary.json", "telemetry.csv", "report.md", "options.yaml",
-                        "calibration.yaml", "trajectory.png", "correlation.png", "range.png",
-                        "image_track.png", "commands.png"}) {
+  for (const char* f :
+       {"summary.json", "telemetry.csv", "report.md", "options.yaml", "calibration.yaml",
+        "trajectory.png", "correlation.png", "range.png", "image_track.png", "commands.png"}) {
     EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
   }
   std::ifstream in(out / "summary.json");

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The Monte Carlo scenario generator of vsr-sim batch: valid, reproducible, within its ranges.
-#include <gtest/gtest.h>
-
 #include <cmath>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
 #include "vsrover_closedloop/batch.h"

@@ -8,11 +8,14 @@ namespace vsr::closedloop::test {
 
 inline std::string shortScenarioYaml(double distance = 5.5, const std::string& extraRocks = "") {
   return "name: short-ledge\n"
-         "description: \"A ledge a few metres ahead on gently rolling gravel (closed-loop test).\"\n"
+         "description: \"A ledge a few metres ahead on gently rolling gravel (closed-loop "
+         "test).\"\n"
          "seed: 11\n"
          "terrain:\n"
          "  origin: [-4, -8]\n"
-         "  size: [" + std::to_string(distance + 10.0) + ", 16]\n"
+         "  size: [" +
+         std::to_string(distance + 10.0) +
+         ", 16]\n"
          "  spacing: 0.25\n"
          "  rolling: [{amplitude: 0.04, wavelength: 5}]\n" +
          (extraRocks.empty() ? std::string() : "  rocks: [" + extraRocks + "]\n") +
@@ -20,7 +23,9 @@ inline std::string shortScenarioYaml(double distance = 5.5, const std::string& e
          "features:\n"
          "  - name: ledge\n"
          "    shape: box\n"
-         "    position: [" + std::to_string(distance + 0.6) + ", 0.2]\n"
+         "    position: [" +
+         std::to_string(distance + 0.6) +
+         ", 0.2]\n"
          "    yaw_deg: 180\n"
          "    size: [1.2, 2.4, 0.8]\n"
          "    relief: 0.04\n"

@@ -1,13 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The robot/ interfaces over the simulator: time, frames, head, base and attitude follow the
 // simulator's truth.
-#include <gtest/gtest.h>
+#include "vsrover_closedloop/sim_devices.h"
 
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "short_scenario.h"
+
 #include "vsrover/sim/scenario.h"
-#include "vsrover_closedloop/sim_devices.h"
 
 namespace vsr::closedloop {
 namespace {

@@ -13,6 +13,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "plots.h"
+
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/core/error.h"
 #include "vsrover/report/csv_writer.h"
@@ -30,7 +31,9 @@ constexpr double kRad = 180.0 / std::numbers::pi;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // JSON has no NaN: null instead.
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 std::string fmt(double v, int decimals = 2) {
   if (!std::isfinite(v)) return "n/a";
@@ -75,15 +78,17 @@ std::string markdownReport(const RunSummary& s, const sim::Scenario& scenario,
   if (!scenario.description.empty()) m << scenario.description << "\n\n";
   if (!scenario.paper.empty()) m << "The paper: " << scenario.paper << ".\n\n";
   m << "**" << (s.reached ? "Reached" : "Not reached") << "**: " << s.finalState << " after "
-    << fmt(s.simTime, 1) << " s of simulated time (" << fmt(s.wallTime, 1) << " s of computing).\n\n";
+    << fmt(s.simTime, 1) << " s of simulated time (" << fmt(s.wallTime, 1)
+    << " s of computing).\n\n";
   m << "| measure | value | goal |\n| --- | --- | --- |\n";
-  m << "| final true range (cameras to the designated point) | " << fmt(s.finalTrueRange) << " m | < "
-    << fmt(o.goalRange, 1) << " m |\n";
+  m << "| final true range (cameras to the designated point) | " << fmt(s.finalTrueRange)
+    << " m | < " << fmt(o.goalRange, 1) << " m |\n";
   m << "| final estimated range | " << fmt(s.finalEstimatedRange) << " m | |\n";
   m << "| final fixation error (designated point vs image centre) | " << fmt(s.fixationErrorPx, 1)
     << " px = " << fmt(s.fixationError128) << " px at 128x120 | < " << fmt(o.goalFixationPx, 0)
     << " px at 128x120 |\n";
-  m << "| tracker error at the end (tracked vs true pixel) | " << fmt(s.trackingErrorPx, 1) << " px | |\n";
+  m << "| tracker error at the end (tracked vs true pixel) | " << fmt(s.trackingErrorPx, 1)
+    << " px | |\n";
   m << "| range at designation: true / estimated | " << fmt(s.startRange) << " / "
     << fmt(s.designationRange) << " m | |\n";
   m << "| distance driven | " << fmt(s.distanceDriven) << " m | |\n";
@@ -112,7 +117,8 @@ std::string markdownReport(const RunSummary& s, const sim::Scenario& scenario,
       << "Path over the scene map (the paper's Figure 9):\n\n![trajectory](trajectory.png)\n\n"
       << "Correlation peak per iteration (Figure 8):\n\n![correlation](correlation.png)\n\n"
       << "Estimated vs true range (Figure 7):\n\n![range](range.png)\n\n"
-      << "Peak location in the image during the motion (Figure 10):\n\n![image track](image_track.png)\n\n"
+      << "Peak location in the image during the motion (Figure 10):\n\n![image "
+         "track](image_track.png)\n\n"
       << "Commands and head angles:\n\n![commands](commands.png)\n";
   }
   m << "\nFiles: `summary.json` (this, as numbers), `telemetry.csv` (every control cycle), "
@@ -214,10 +220,10 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
   sim::Simulator sim(scenario);
   SimRobot robot(sim, options.attitudeSensor);
   const StereoCalibration calibration =
-      options.calibration ? *options.calibration
-                          : calibrateSimCameras(scenario.sim, scenario.dataPath,
-                                                options.servo.range, scenario.seed)
-                                .calibration;
+      options.calibration
+          ? *options.calibration
+          : calibrateSimCameras(scenario.sim, scenario.dataPath, options.servo.range, scenario.seed)
+                .calibration;
   control::VisualServo servo(robot.devices(), calibration, options.servo);
   const double period = options.servo.period;
 
@@ -255,7 +261,8 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
     robot.step(period);
     const double now = sim.time();
     if (options.hideTargetFor > 0.0) {
-      const bool hide = now >= options.hideTargetAt && now < options.hideTargetAt + options.hideTargetFor;
+      const bool hide =
+          now >= options.hideTargetAt && now < options.hideTargetAt + options.hideTargetFor;
       if (hide != hidden) {
         sim.world().setFeatureVisible(target, !hide);
         hidden = hide;
@@ -360,9 +367,9 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
         prevState != control::SupervisorState::kReacquired && !sum.lossEvents.empty()) {
       sum.lossEvents.back().reacquired = true;
     }
-    recent.push_back(Sample{t.time, r.rollDeg, r.pitchDeg, r.trackErrorPx,
-                            rec.track.state == TrackState::kTracking ||
-                                rec.track.state == TrackState::kWeak});
+    recent.push_back(
+        Sample{t.time, r.rollDeg, r.pitchDeg, r.trackErrorPx,
+               rec.track.state == TrackState::kTracking || rec.track.state == TrackState::kWeak});
     while (!recent.empty() && recent.front().time < t.time - 2.0) recent.pop_front();
     prevState = rec.state;
     rows.push_back(std::move(r));
@@ -419,24 +426,61 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
     const std::filesystem::path& out = options.out;
     std::filesystem::create_directories(out);
     report::writeTextFile(out / "summary.json", sum.toJson().dump(2) + "\n");
-    report::CsvWriter csv(
-        out / "telemetry.csv",
-        {"t_s", "cycle", "state", "x_m", "y_m", "z_m", "yaw_deg", "pitch_deg", "roll_deg", "pan_deg",
-         "tilt_deg", "track_state", "track_level", "score", "refreshed", "anchored", "bank_search",
-         "whole_image_search", "scale", "track_roll_deg", "roll_hint_deg", "hint_u", "hint_v",
-         "track_u", "track_v", "true_u", "true_v", "visible", "track_error_px",
-         "fixation_error_px", "range_measured", "range_status", "range_measured_m",
-         "range_used_m", "range_sigma_m", "tilt_range_m", "true_range_m", "v_cmd", "w_cmd",
-         "pan_rate_cmd", "tilt_rate_cmd", "v", "w", "odometer_m", "limited"},
-        report::CsvOptions{.decimals = 5, .flushEachRow = false});
+    report::CsvWriter csv(out / "telemetry.csv",
+                          {"t_s",
+                           "cycle",
+                           "state",
+                           "x_m",
+                           "y_m",
+                           "z_m",
+                           "yaw_deg",
+                           "pitch_deg",
+                           "roll_deg",
+                           "pan_deg",
+                           "tilt_deg",
+                           "track_state",
+                           "track_level",
+                           "score",
+                           "refreshed",
+                           "anchored",
+                           "bank_search",
+                           "whole_image_search",
+                           "scale",
+                           "track_roll_deg",
+                           "roll_hint_deg",
+                           "hint_u",
+                           "hint_v",
+                           "track_u",
+                           "track_v",
+                           "true_u",
+                           "true_v",
+                           "visible",
+                           "track_error_px",
+                           "fixation_error_px",
+                           "range_measured",
+                           "range_status",
+                           "range_measured_m",
+                           "range_used_m",
+                           "range_sigma_m",
+                           "tilt_range_m",
+                           "true_range_m",
+                           "v_cmd",
+                           "w_cmd",
+                           "pan_rate_cmd",
+                           "tilt_rate_cmd",
+                           "v",
+                           "w",
+                           "odometer_m",
+                           "limited"},
+                          report::CsvOptions{.decimals = 5, .flushEachRow = false});
     for (const TelemetryRow& r : rows) {
       csv.row(r.time, r.cycle, r.state, r.x, r.y, r.z, r.yawDeg, r.pitchDeg, r.rollDeg, r.panDeg,
               r.tiltDeg, r.trackState, r.trackLevel, r.score, r.refreshed ? 1 : 0,
               r.anchored ? 1 : 0, r.bankSearched ? 1 : 0, r.wholeImageSearched ? 1 : 0, r.scale,
-              r.trackRollDeg, r.rollHintDeg, r.hintU, r.hintV, r.trackU, r.trackV, r.trueU,
-              r.trueV, r.visible ? 1 : 0, r.trackErrorPx, r.fixationErrorPx,
-              r.rangeMeasured ? 1 : 0, r.rangeStatus, r.rangeMeasuredM, r.rangeUsed, r.rangeSigma, r.tiltRange, r.trueRange, r.vCmd, r.wCmd,
-              r.panRateCmd, r.tiltRateCmd, r.v, r.w, r.odometer, r.limited);
+              r.trackRollDeg, r.rollHintDeg, r.hintU, r.hintV, r.trackU, r.trackV, r.trueU, r.trueV,
+              r.visible ? 1 : 0, r.trackErrorPx, r.fixationErrorPx, r.rangeMeasured ? 1 : 0,
+              r.rangeStatus, r.rangeMeasuredM, r.rangeUsed, r.rangeSigma, r.tiltRange, r.trueRange,
+              r.vCmd, r.wCmd, r.panRateCmd, r.tiltRateCmd, r.v, r.w, r.odometer, r.limited);
     }
     csv.close();
     YAML::Emitter yo;
@@ -447,9 +491,12 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
     report::writeTextFile(out / "report.md", markdownReport(sum, scenario, options));
     if (options.plots) {
       const sim::ChassisState end = sim.truth().chassis;
-      PlotContext ctx{scenario.name + " (" + options.preset + ")", desired,
-                      robot.camera.model().width, robot.camera.model().height,
-                      options.servo.track.accept.minScore, options.servo.track.accept.weakScore,
+      PlotContext ctx{scenario.name + " (" + options.preset + ")",
+                      desired,
+                      robot.camera.model().width,
+                      robot.camera.model().height,
+                      options.servo.track.accept.minScore,
+                      options.servo.track.accept.weakScore,
                       options.servo.drive.stopDistance};
       writePlots(out, ctx, rows,
                  sim::renderMap(sim.world(), path, start, end, sim.base().options(), sim.target(),

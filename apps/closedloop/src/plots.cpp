@@ -124,11 +124,23 @@ void writePlots(const std::filesystem::path& dir, const PlotContext& c,
   {
     rep::Figure fig(2, 2, c.title + ": commands");
     fig.at(0, 0).title("forward speed").xlabel("time [s]").ylabel("m/s");
-    fig.at(0, 0).step("commanded", t, vc, small(rep::colors::kOrange)).line("executed", t, v, small(rep::colors::kBlue));
+    fig.at(0, 0)
+        .step("commanded", t, vc, small(rep::colors::kOrange))
+        .line("executed", t, v, small(rep::colors::kBlue));
     fig.at(0, 1).title("turn rate").xlabel("time [s]").ylabel("rad/s");
-    fig.at(0, 1).step("commanded", t, wc, small(rep::colors::kOrange)).line("executed", t, w, small(rep::colors::kBlue));
-    fig.at(1, 0).title("pan").xlabel("time [s]").ylabel("deg").line("pan", t, pan, small(rep::colors::kBlue));
-    fig.at(1, 1).title("tilt").xlabel("time [s]").ylabel("deg").line("tilt", t, tilt, small(rep::colors::kBlue));
+    fig.at(0, 1)
+        .step("commanded", t, wc, small(rep::colors::kOrange))
+        .line("executed", t, w, small(rep::colors::kBlue));
+    fig.at(1, 0)
+        .title("pan")
+        .xlabel("time [s]")
+        .ylabel("deg")
+        .line("pan", t, pan, small(rep::colors::kBlue));
+    fig.at(1, 1)
+        .title("tilt")
+        .xlabel("time [s]")
+        .ylabel("deg")
+        .line("tilt", t, tilt, small(rep::colors::kBlue));
     fig.save(dir / "commands.png", Size{700, 420});
   }
 }

@@ -9,9 +9,13 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }
 
-double SimClock::now() const { return sim_.time(); }
+double SimClock::now() const {
+  return sim_.time();
+}
 
-robot::CameraModel SimStereoCamera::model() const { return cameraModel(sim_); }
+robot::CameraModel SimStereoCamera::model() const {
+  return cameraModel(sim_);
+}
 
 bool SimStereoCamera::grab(robot::StereoFrame& frame, double /*timeoutSeconds*/) {
   if (drop_ > 0) {
@@ -33,7 +37,9 @@ robot::HeadLimits SimPanTilt::limits() const {
                            o.tiltMaxDeg * kDeg, o.maxRateDegS * kDeg};
 }
 
-void SimPanTilt::commandAngles(double pan, double tilt) { sim_.setHeadAngles(pan, tilt); }
+void SimPanTilt::commandAngles(double pan, double tilt) {
+  sim_.setHeadAngles(pan, tilt);
+}
 
 void SimPanTilt::commandRates(double panRate, double tiltRate) {
   sim_.setHeadRates(panRate, tiltRate);
@@ -75,7 +81,9 @@ SimAttitudeSensor::SimAttitudeSensor(const sim::Simulator& sim) : sim_(sim) {
   yaw_ = t.chassis.yaw;
 }
 
-std::optional<robot::Attitude> SimAttitudeSensor::attitude() const { return last_; }
+std::optional<robot::Attitude> SimAttitudeSensor::attitude() const {
+  return last_;
+}
 
 void SimAttitudeSensor::update() {
   const sim::Truth t = sim_.truth();
@@ -97,7 +105,12 @@ void SimAttitudeSensor::update() {
 }
 
 SimRobot::SimRobot(sim::Simulator& sim, bool withAttitude)
-    : clock(sim), camera(sim), head(sim), base(sim), attitude(sim), sim_(sim),
+    : clock(sim),
+      camera(sim),
+      head(sim),
+      base(sim),
+      attitude(sim),
+      sim_(sim),
       withAttitude_(withAttitude) {}
 
 robot::Devices SimRobot::devices() {
@@ -111,8 +124,8 @@ void SimRobot::step(double dt) {
 
 robot::CameraModel cameraModel(const sim::Simulator& sim) {
   const sim::CameraIntrinsics& k = sim.rig().intrinsics();
-  return robot::CameraModel{k.width, k.height, k.px, k.py, k.u0, k.v0,
-                            sim.rig().options().baseline};
+  return robot::CameraModel{
+      k.width, k.height, k.px, k.py, k.u0, k.v0, sim.rig().options().baseline};
 }
 
 }  // namespace vsr::closedloop

@@ -56,9 +56,10 @@ void read(const Node& n, control::GazeOptions& o) {
 
 void read(const Node& n, control::DriveLawOptions& o) {
   if (n.isNull()) return;
-  n.allowOnly({"pan_offset_deg", "bearing_from_body_centre", "steer_gain", "turn_in_place_deg", "turn_in_place_rate", "bands",
-               "no_range_speed", "stop_distance", "stop_sigmas", "stop_margin", "tilt_cue", "range_period",
-               "range_median", "predict_range", "weak_speed_factor"});
+  n.allowOnly({"pan_offset_deg", "bearing_from_body_centre", "steer_gain", "turn_in_place_deg",
+               "turn_in_place_rate", "bands", "no_range_speed", "stop_distance", "stop_sigmas",
+               "stop_margin", "tilt_cue", "range_period", "range_median", "predict_range",
+               "weak_speed_factor"});
   n.read("pan_offset_deg", o.panOffsetDeg);
   n.read("bearing_from_body_centre", o.bearingFromBodyCentre);
   n.read("steer_gain", o.steerGain);
@@ -143,8 +144,8 @@ void read(const Node& n, control::HeadGeometry& o) {
 void read(const Node& n, control::ServoOptions& o) {
   if (n.isNull()) return;
   n.allowOnly({"preset", "period", "motion_hints", "roll_from_attitude", "scale_from_range",
-               "scale_hint_max_rel_sigma", "feed_forward_lead", "max_dropped_frames", "grab_timeout", "track", "range", "gaze", "drive",
-               "supervisor", "limits", "head"});
+               "scale_hint_max_rel_sigma", "feed_forward_lead", "max_dropped_frames",
+               "grab_timeout", "track", "range", "gaze", "drive", "supervisor", "limits", "head"});
   if (n.has("preset")) {
     const Node p = n.child("preset");
     validated(p, [&] { o = control::ServoOptions::preset(p.as<std::string>()); });

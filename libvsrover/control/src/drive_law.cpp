@@ -36,7 +36,8 @@ void DriveLawOptions::validate() const {
   detail::inRange(c, "steer_gain", steerGain, 1e-3, 20.0);
   detail::inRange(c, "turn_in_place_deg", turnInPlaceDeg, 1.0, 90.0);
   detail::inRange(c, "turn_in_place_rate", turnInPlaceRate, 1e-3, 5.0);
-  if (bands.empty()) throw InvalidArgument("drive option bands is empty (need one with min_range 0)");
+  if (bands.empty())
+    throw InvalidArgument("drive option bands is empty (need one with min_range 0)");
   bool zero = false;
   for (std::size_t i = 0; i < bands.size(); ++i) {
     const std::string b = "bands[" + std::to_string(i) + "]";
@@ -76,7 +77,9 @@ RangeKeeper::RangeKeeper(const DriveLawOptions& options) : options_(options), dr
   options_.validate();
 }
 
-bool RangeKeeper::due(double time) const { return time - lastAttempt_ >= options_.rangePeriod - 1e-9; }
+bool RangeKeeper::due(double time) const {
+  return time - lastAttempt_ >= options_.rangePeriod - 1e-9;
+}
 
 void RangeKeeper::add(const RangeSample& s) {
   lastAttempt_ = s.time;
@@ -110,7 +113,9 @@ double RangeKeeper::measured() const {
   return n % 2 == 1 ? r[n / 2] : 0.5 * (r[n / 2 - 1] + r[n / 2]);
 }
 
-double RangeKeeper::sigma() const { return samples_.empty() ? kNaN : samples_.back().sigma; }
+double RangeKeeper::sigma() const {
+  return samples_.empty() ? kNaN : samples_.back().sigma;
+}
 
 double RangeKeeper::current(double progress) const {
   const double m = measured();
@@ -125,7 +130,9 @@ double RangeKeeper::tiltRange(double elevation) const {
   return drop_ / s;
 }
 
-DriveLaw::DriveLaw(const DriveLawOptions& options) : options_(options) { options_.validate(); }
+DriveLaw::DriveLaw(const DriveLawOptions& options) : options_(options) {
+  options_.validate();
+}
 
 DriveDecision DriveLaw::decide(const DriveInput& in) const {
   DriveDecision d;
@@ -141,16 +148,18 @@ DriveDecision DriveLaw::decide(const DriveInput& in) const {
       if (!options_.tiltCue.enabled || !std::isfinite(in.tiltRange) ||
           (in.tiltRange <= limit && !std::isinf(in.tiltRange))) {
         d.stop = true;
-        d.reason = "range " + detail::num(in.range) + " m (sigma " + detail::num(in.sigma) +
-                   ") under the stopping distance " + detail::num(options_.stopDistance) +
-                   " m less its margin" +
-                   (std::isfinite(in.tiltRange)
-                        ? ", tilt cue " + detail::num(in.tiltRange) + " m agrees"
-                        : "");
+        d.reason =
+            "range " + detail::num(in.range) + " m (sigma " + detail::num(in.sigma) +
+            ") under the stopping distance " + detail::num(options_.stopDistance) +
+            " m less its margin" +
+            (std::isfinite(in.tiltRange) ? ", tilt cue " + detail::num(in.tiltRange) + " m agrees"
+                                         : "");
         return d;
       }
-      d.reason = "range " + detail::num(in.range) + " m under the stopping distance but the tilt "
-                 "cue says " + detail::num(in.tiltRange) + " m: not stopping";
+      d.reason = "range " + detail::num(in.range) +
+                 " m under the stopping distance but the tilt "
+                 "cue says " +
+                 detail::num(in.tiltRange) + " m: not stopping";
     }
   }
 

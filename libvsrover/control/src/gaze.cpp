@@ -57,7 +57,9 @@ GazeController::GazeController(const GazeOptions& options, const HeadGeometry& g
   task_.addFeature(s_, sd_);
 }
 
-GazeController::~GazeController() { task_.kill(); }
+GazeController::~GazeController() {
+  task_.kill();
+}
 
 Point2d GazeController::desired() const {
   return Point2d{camera_.u0 + options_.offset.x, camera_.v0 + options_.offset.y};
@@ -131,8 +133,8 @@ Point2d predictImageMotion(const HeadGeometry& geometry, const robot::CameraMode
   db[4] = -body.pitch;
   db[5] = body.yaw;
   const vpHomogeneousMatrix cMb = geometry.bMc(pan, tilt).inverse();
-  const vpColVector dc = vpMatrix(geometry.cVe()) * (HeadGeometry::eJe(tilt) * dq) +
-                         vpVelocityTwistMatrix(cMb) * db;
+  const vpColVector dc =
+      vpMatrix(geometry.cVe()) * (HeadGeometry::eJe(tilt) * dq) + vpVelocityTwistMatrix(cMb) * db;
   const vpColVector ds = L * dc;
   return Point2d{camera.px * ds[0], camera.py * ds[1]};
 }

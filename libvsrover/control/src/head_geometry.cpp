@@ -9,6 +9,7 @@
 #include <visp3/core/vpTranslationVector.h>
 
 #include "num.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr::control {
@@ -45,7 +46,9 @@ vpRotationMatrix rotZ(double a) {
 }
 
 // Rotation of the body relative to a level, heading-aligned frame: Ry(-pitch) Rx(roll).
-vpRotationMatrix attitude(double roll, double pitch) { return rotY(-pitch) * rotX(roll); }
+vpRotationMatrix attitude(double roll, double pitch) {
+  return rotY(-pitch) * rotX(roll);
+}
 
 void checkOffset(const char* field, double v) {
   detail::inRange("head geometry", field, v, -5.0, 5.0);
@@ -84,7 +87,9 @@ vpHomogeneousMatrix HeadGeometry::bMc(double pan, double tilt) const {
   return bMh(pan, tilt) * hMc();
 }
 
-vpVelocityTwistMatrix HeadGeometry::cVe() const { return vpVelocityTwistMatrix(hMc().inverse()); }
+vpVelocityTwistMatrix HeadGeometry::cVe() const {
+  return vpVelocityTwistMatrix(hMc().inverse());
+}
 
 vpMatrix HeadGeometry::eJe(double tilt) {
   // Both axes pass through the head origin: no linear part. Angular velocity in the head frame:

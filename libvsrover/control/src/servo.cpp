@@ -8,6 +8,7 @@
 #include <visp3/core/vpCameraParameters.h>
 
 #include "num.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/track/sign_correlation_tracker.h"
 
@@ -16,8 +17,12 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-bool isTracked(TrackState s) { return s == TrackState::kTracking || s == TrackState::kWeak; }
-bool isLost(TrackState s) { return s == TrackState::kLost || s == TrackState::kSearching; }
+bool isTracked(TrackState s) {
+  return s == TrackState::kTracking || s == TrackState::kWeak;
+}
+bool isLost(TrackState s) {
+  return s == TrackState::kLost || s == TrackState::kSearching;
+}
 
 }  // namespace
 
@@ -213,19 +218,39 @@ VisualServo::VisualServo(const robot::Devices& devices, const StereoCalibration&
 
 VisualServo::~VisualServo() = default;
 
-const ServoOptions& VisualServo::options() const { return impl_->options; }
-const robot::CameraModel& VisualServo::camera() const { return impl_->camera; }
-SupervisorState VisualServo::state() const { return impl_->supervisor.state(); }
-bool VisualServo::finished() const { return impl_->supervisor.finished(); }
+const ServoOptions& VisualServo::options() const {
+  return impl_->options;
+}
+const robot::CameraModel& VisualServo::camera() const {
+  return impl_->camera;
+}
+SupervisorState VisualServo::state() const {
+  return impl_->supervisor.state();
+}
+bool VisualServo::finished() const {
+  return impl_->supervisor.finished();
+}
 const std::vector<Transition>& VisualServo::transitions() const {
   return impl_->supervisor.transitions();
 }
-int VisualServo::losses() const { return impl_->supervisor.losses(); }
-int VisualServo::reacquisitions() const { return impl_->supervisor.reacquisitions(); }
-const CycleRecord& VisualServo::last() const { return impl_->record; }
-const robot::StereoFrame& VisualServo::frame() const { return impl_->frame; }
-Point2d VisualServo::desiredPixel() const { return impl_->gaze.desired(); }
-double VisualServo::designationRange() const { return impl_->range0; }
+int VisualServo::losses() const {
+  return impl_->supervisor.losses();
+}
+int VisualServo::reacquisitions() const {
+  return impl_->supervisor.reacquisitions();
+}
+const CycleRecord& VisualServo::last() const {
+  return impl_->record;
+}
+const robot::StereoFrame& VisualServo::frame() const {
+  return impl_->frame;
+}
+Point2d VisualServo::desiredPixel() const {
+  return impl_->gaze.desired();
+}
+double VisualServo::designationRange() const {
+  return impl_->range0;
+}
 const DesignationReport& VisualServo::designationReport() const {
   return impl_->tracker.getDesignation();
 }
@@ -263,10 +288,10 @@ bool VisualServo::designate(Point2d pixel) {
   m.roll0 = att ? imageRollDeg(m.options.head, att->roll, att->pitch, h.pan, h.tilt) : 0.0;
   m.designated = true;
   m.havePrev = false;
-  m.supervisor.designate(t, m.cycles,
-                         "feature designated at (" + detail::num(pixel.x) + ", " +
-                             detail::num(pixel.y) + "), range " +
-                             (r.valid ? detail::num(r.estimate.range) + " m" : "unknown (" + r.status + ")"));
+  m.supervisor.designate(
+      t, m.cycles,
+      "feature designated at (" + detail::num(pixel.x) + ", " + detail::num(pixel.y) + "), range " +
+          (r.valid ? detail::num(r.estimate.range) + " m" : "unknown (" + r.status + ")"));
   return true;
 }
 
@@ -282,7 +307,9 @@ void VisualServo::abort(const std::string& why) {
   m.supervisor.abort(m.devices.clock->now(), m.cycles, why);
 }
 
-const CycleRecord& VisualServo::cycle() { return impl_->runCycle(); }
+const CycleRecord& VisualServo::cycle() {
+  return impl_->runCycle();
+}
 
 const CycleRecord& VisualServo::Impl::runCycle() {
   using S = SupervisorState;
@@ -337,9 +364,9 @@ const CycleRecord& VisualServo::Impl::runCycle() {
       b.pitch = att->pitch - prevAttitude->pitch;
     }
     const Point2d from = tracker.getResult().position;
-    record.motionHint = predictImageMotion(options.head, camera, from, keeper.measured(),
-                                           prevHead.pan, prevHead.tilt, head.pan - prevHead.pan,
-                                           head.tilt - prevHead.tilt, b);
+    record.motionHint =
+        predictImageMotion(options.head, camera, from, keeper.measured(), prevHead.pan,
+                           prevHead.tilt, head.pan - prevHead.pan, head.tilt - prevHead.tilt, b);
     tracker.setMotionHint(record.motionHint.x, record.motionHint.y);
   }
   if (options.rollFromAttitude && att) {
@@ -454,8 +481,8 @@ const CycleRecord& VisualServo::Impl::runCycle() {
   if (now == S::kSearching) {
     const vpImagePoint target = tracker.getSearchTarget();
     const Point2d want2 = gaze.desired();
-    auto [pan, tilt] = anglesToBring(options.head, camera, target.get_j(), target.get_i(),
-                                     want2.x, want2.y, head.pan, head.tilt);
+    auto [pan, tilt] = anglesToBring(options.head, camera, target.get_j(), target.get_i(), want2.x,
+                                     want2.y, head.pan, head.tilt);
     const robot::HeadLimits lim = devices.head->limits();
     pan = std::clamp(pan, lim.panMin, lim.panMax);
     tilt = std::clamp(tilt, lim.tiltMin, lim.tiltMax);

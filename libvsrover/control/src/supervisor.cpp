@@ -56,7 +56,9 @@ void Supervisor::refuse(double time, long cycle, const std::string& why) {
   go(SupervisorState::kAborted, time, cycle, "designation refused: " + why);
 }
 
-void Supervisor::approach(double /*time*/, long /*cycle*/) { approachCommanded_ = true; }
+void Supervisor::approach(double /*time*/, long /*cycle*/) {
+  approachCommanded_ = true;
+}
 
 void Supervisor::abort(double time, long cycle, const std::string& why) {
   if (finished()) return;
@@ -68,32 +70,30 @@ SupervisorState Supervisor::update(const SupervisorInput& in) {
   if (state_ == S::kIdle || finished()) return state_;
   const double t = in.time;
   if (t - designatedAt_ > options_.maxTime) {
-    go(S::kAborted, t, in.cycle, "time limit: " + detail::num(options_.maxTime) +
-                                     " s since the designation");
+    go(S::kAborted, t, in.cycle,
+       "time limit: " + detail::num(options_.maxTime) + " s since the designation");
     return state_;
   }
   const bool approach = approachCommanded_ || options_.autoApproach;
   const auto centred = [&] {
-    centredCycles_ = in.tracking && in.gazeErrorPx <= options_.fixateTolerancePx
-                         ? centredCycles_ + 1
-                         : 0;
+    centredCycles_ =
+        in.tracking && in.gazeErrorPx <= options_.fixateTolerancePx ? centredCycles_ + 1 : 0;
     return centredCycles_ >= options_.fixateCycles;
   };
   const auto loseTarget = [&](const char* during) {
     ++losses_;
     if (losses_ > options_.maxLosses) {
-      go(S::kAborted, t, in.cycle, "lost the target " + std::to_string(losses_) +
-                                       " times (limit " + std::to_string(options_.maxLosses) + ")");
+      go(S::kAborted, t, in.cycle,
+         "lost the target " + std::to_string(losses_) + " times (limit " +
+             std::to_string(options_.maxLosses) + ")");
     } else {
-      go(S::kLost, t, in.cycle, std::string("tracker lost the target while ") + during +
-                                    ": base stopped");
+      go(S::kLost, t, in.cycle,
+         std::string("tracker lost the target while ") + during + ": base stopped");
     }
   };
 
   switch (state_) {
-    case S::kDesignated:
-      go(S::kFixating, t, in.cycle, "centring the designated feature");
-      break;
+    case S::kDesignated: go(S::kFixating, t, in.cycle, "centring the designated feature"); break;
     case S::kFixating:
       if (in.lost) {
         loseTarget("fixating");
@@ -148,8 +148,7 @@ SupervisorState Supervisor::update(const SupervisorInput& in) {
       break;
     case S::kIdle:
     case S::kArrived:
-    case S::kAborted:
-      break;
+    case S::kAborted: break;
   }
   return state_;
 }

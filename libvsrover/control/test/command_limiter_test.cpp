@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/control/command_limiter.h"
+
 #include <gtest/gtest.h>
 
-#include "vsrover/control/command_limiter.h"
 #include "vsrover/core/error.h"
 
 namespace vsr::control {

@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/control/control_yaml.h"
 
 #include <string>
 
 #include <yaml-cpp/yaml.h>
 
-#include "vsrover/control/control_yaml.h"
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 
 namespace vsr::config {

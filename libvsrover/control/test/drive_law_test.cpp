@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/control/drive_law.h"
 
 #include <cmath>
 #include <limits>
 #include <numbers>
 
-#include "vsrover/control/drive_law.h"
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 
 namespace vsr::control {

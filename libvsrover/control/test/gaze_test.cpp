@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/control/gaze.h"
 
 #include <cmath>
 #include <numbers>
@@ -7,7 +7,8 @@
 #include <visp3/core/vpThetaUVector.h>
 #include <visp3/core/vpTranslationVector.h>
 
-#include "vsrover/control/gaze.h"
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 
 namespace vsr::control {

@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/control/head_geometry.h"
 
 #include <cmath>
 #include <numbers>
 
 #include <visp3/core/vpThetaUVector.h>
 
-#include "vsrover/control/head_geometry.h"
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 
 namespace vsr::control {

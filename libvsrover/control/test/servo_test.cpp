@@ -2,14 +2,15 @@
 // The servo's wiring on fake devices (a static stereo pair of a real texture with a known
 // disparity): designation, range, state machine, commands, loss and dropped frames. The closed
 // loop against the simulator is in tests/closedloop.
-#include <gtest/gtest.h>
+#include "vsrover/control/servo.h"
 
 #include <cmath>
 #include <numbers>
 
 #include <opencv2/imgproc.hpp>
 
-#include "vsrover/control/servo.h"
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 #include "vsrover_test/data.h"
 #include "vsrover_test/warp.h"
@@ -92,8 +93,8 @@ StereoCalibration calibration(const RangeCorrelatorOptions& o) {
   StereoCalibration c;
   c.settings = CalibrationSettings::of(o, Size{640, 480});
   Eigen::MatrixXd cov = Eigen::MatrixXd::Identity(2, 2) * 1e-4;
-  c.inverse = RangeModel(RangeModelKind::kInverse, {320.0, 0.0}, cov, 0.3, 1.0, 200.0, 0.0, 1.0,
-                         0.1);
+  c.inverse =
+      RangeModel(RangeModelKind::kInverse, {320.0, 0.0}, cov, 0.3, 1.0, 200.0, 0.0, 1.0, 0.1);
   c.preferred = RangeModelKind::kInverse;
   return c;
 }

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/control/supervisor.h"
+
 #include <gtest/gtest.h>
 
-#include "vsrover/control/supervisor.h"
 #include "vsrover/core/error.h"
 
 namespace vsr::control {
@@ -39,7 +40,7 @@ TEST(Supervisor, NominalApproach) {
   EXPECT_EQ(d.step(true, 20.0), S::kFixating);
   EXPECT_EQ(d.step(true, 3.0), S::kFixating);
   EXPECT_EQ(d.step(true, 3.0), S::kFixating);
-  EXPECT_EQ(d.step(true, 3.0), S::kApproaching);  // three centred cycles
+  EXPECT_EQ(d.step(true, 3.0), S::kApproaching);   // three centred cycles
   EXPECT_EQ(d.step(true, 30.0), S::kApproaching);  // errors while driving do not matter
   EXPECT_EQ(d.step(true, 1.0, true, true), S::kArrived);
   EXPECT_TRUE(d.sup.finished());
@@ -114,7 +115,7 @@ TEST(Supervisor, TooManyLossesAbort) {
   for (int k = 0; k < 3; ++k) {
     d.step(false, 0.0);  // lost (or aborted the third time)
     if (d.sup.state() == S::kAborted) break;
-    d.step(true, 0.0);   // re-acquired at once
+    d.step(true, 0.0);  // re-acquired at once
     for (int i = 0; i < 3; ++i) d.step(true, 0.0);
   }
   EXPECT_EQ(d.sup.state(), S::kAborted);

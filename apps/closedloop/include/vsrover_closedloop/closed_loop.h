@@ -63,9 +63,10 @@ struct RunOptions {
 struct LossEvent {
   double time = 0.0;
   double trueRange = 0.0;
-  /// The first that applies: "target hidden (drill)" (RunOptions::hideTargetAt), "false match" (the tracker had already left the target, by more
-  /// than 16 px), "out of view", "occluded", "chassis jolt" (roll changed by > 1 deg or pitch
-  /// by > 1.5 deg in the 2 s before), or "correlation decay" (none of those).
+  /// The first that applies: "target hidden (drill)" (RunOptions::hideTargetAt), "false match" (the
+  /// tracker had already left the target, by more than 16 px), "out of view", "occluded", "chassis
+  /// jolt" (roll changed by > 1 deg or pitch by > 1.5 deg in the 2 s before), or "correlation
+  /// decay" (none of those).
   std::string cause;
   double rollChangeDeg = 0.0;   ///< Chassis roll change over the 2 s before the loss.
   double pitchChangeDeg = 0.0;  ///< Chassis pitch change over the 2 s before.
@@ -77,27 +78,27 @@ struct LossEvent {
 struct RunSummary {
   std::string scenario;
   std::string preset;
-  bool reached = false;         ///< arrived && withinRange && fixated.
-  bool arrived = false;         ///< The supervisor ended in `arrived`.
-  bool withinRange = false;     ///< Final true range < goalRange.
-  bool fixated = false;         ///< Final fixation error < goalFixationPx at 128x120.
+  bool reached = false;      ///< arrived && withinRange && fixated.
+  bool arrived = false;      ///< The supervisor ended in `arrived`.
+  bool withinRange = false;  ///< Final true range < goalRange.
+  bool fixated = false;      ///< Final fixation error < goalFixationPx at 128x120.
   std::string finalState;
-  std::string endReason;        ///< Reason of the last transition, or the time limit.
-  double startRange = 0.0;      ///< True range at designation (m).
+  std::string endReason;          ///< Reason of the last transition, or the time limit.
+  double startRange = 0.0;        ///< True range at designation (m).
   double designationRange = 0.0;  ///< Estimated range at designation (m; NaN when none).
-  double finalTrueRange = 0.0;  ///< m (midpoint of the optical centres to the point).
+  double finalTrueRange = 0.0;    ///< m (midpoint of the optical centres to the point).
   double finalEstimatedRange = 0.0;
   double finalGroundDistance = 0.0;  ///< Body origin to the point, horizontally (m).
   double fixationErrorPx = 0.0;      ///< Designated point vs desired pixel, full resolution.
   double fixationError128 = 0.0;     ///< The same in 128x120 pixels.
   double trackingErrorPx = 0.0;      ///< Tracker position vs the designated point at the end.
   double maxTrackingErrorPx = 0.0;   ///< Largest while tracking (false matches show here).
-  double distanceDriven = 0.0;  ///< Odometer (m).
-  double simTime = 0.0;         ///< Simulated seconds from designation to the end.
-  double driveTime = 0.0;       ///< Seconds spent approaching.
-  double meanSpeed = 0.0;       ///< distanceDriven / driveTime (m/s).
-  double wallTime = 0.0;        ///< Seconds the run took.
-  double maxRollDeg = 0.0;      ///< Largest chassis roll and pitch met (deg).
+  double distanceDriven = 0.0;       ///< Odometer (m).
+  double simTime = 0.0;              ///< Simulated seconds from designation to the end.
+  double driveTime = 0.0;            ///< Seconds spent approaching.
+  double meanSpeed = 0.0;            ///< distanceDriven / driveTime (m/s).
+  double wallTime = 0.0;             ///< Seconds the run took.
+  double maxRollDeg = 0.0;           ///< Largest chassis roll and pitch met (deg).
   double maxPitchDeg = 0.0;
   long cycles = 0;
   int losses = 0;
@@ -120,30 +121,30 @@ struct TelemetryRow {
   double x = 0.0, y = 0.0, z = 0.0, yawDeg = 0.0, pitchDeg = 0.0, rollDeg = 0.0;
   double panDeg = 0.0, tiltDeg = 0.0;
   std::string trackState;
-  std::string trackLevel;             ///< coarse, foveal or none.
+  std::string trackLevel;  ///< coarse, foveal or none.
   double score = 0.0;
-  bool refreshed = false;             ///< The template was refreshed (anchored or not).
+  bool refreshed = false;  ///< The template was refreshed (anchored or not).
   bool anchored = false;
   bool bankSearched = false;
   bool wholeImageSearched = false;
-  double scale = 1.0;                 ///< Tracker's scale and roll (deg) estimates.
+  double scale = 1.0;  ///< Tracker's scale and roll (deg) estimates.
   double trackRollDeg = 0.0;
-  double rollHintDeg = 0.0;           ///< Hints given to the tracker.
+  double rollHintDeg = 0.0;  ///< Hints given to the tracker.
   double hintU = 0.0, hintV = 0.0;
   double trackU = 0.0, trackV = 0.0;  ///< Tracker position (px).
   double trueU = 0.0, trueV = 0.0;    ///< True pixel of the designated point (px).
   bool visible = false;
   double trackErrorPx = 0.0;
-  double fixationErrorPx = 0.0;       ///< True pixel minus desired pixel, length.
+  double fixationErrorPx = 0.0;  ///< True pixel minus desired pixel, length.
   bool rangeMeasured = false;
-  std::string rangeStatus;            ///< Why a measurement failed ("" when valid or none).
-  double rangeMeasuredM = 0.0;        ///< NaN when none this cycle.
-  double rangeUsed = 0.0;             ///< NaN when unknown.
+  std::string rangeStatus;      ///< Why a measurement failed ("" when valid or none).
+  double rangeMeasuredM = 0.0;  ///< NaN when none this cycle.
+  double rangeUsed = 0.0;       ///< NaN when unknown.
   double rangeSigma = 0.0;
   double tiltRange = 0.0;
   double trueRange = 0.0;
   double vCmd = 0.0, wCmd = 0.0, panRateCmd = 0.0, tiltRateCmd = 0.0;
-  double v = 0.0, w = 0.0;            ///< Executed by the base.
+  double v = 0.0, w = 0.0;  ///< Executed by the base.
   double odometer = 0.0;
   std::string limited;
 };

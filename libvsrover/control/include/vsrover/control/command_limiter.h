@@ -12,12 +12,12 @@ namespace vsr::control {
 /// The limits. Defaults suit the Marsokhod (paper: 7-10 cm/s; the simulator's base allows
 /// 9 cm/s and 0.25 rad/s).
 struct CommandLimits {
-  double maxSpeed = 0.09;      ///< |v| bound (m/s, > 0). Default 0.09.
-  double maxTurnRate = 0.25;   ///< |w| bound (rad/s, > 0). Default 0.25.
-  double maxAccel = 0.1;       ///< |dv/dt| bound (m/s^2, > 0). Default 0.1.
-  double maxTurnAccel = 0.5;   ///< |dw/dt| bound (rad/s^2, > 0). Default 0.5.
-  double maxHeadRate = 1.0;    ///< |pan rate|, |tilt rate| bound (rad/s, > 0). Default 1.
-  double maxHeadAccel = 8.0;   ///< Head rate change bound (rad/s^2, > 0). Default 8.
+  double maxSpeed = 0.09;     ///< |v| bound (m/s, > 0). Default 0.09.
+  double maxTurnRate = 0.25;  ///< |w| bound (rad/s, > 0). Default 0.25.
+  double maxAccel = 0.1;      ///< |dv/dt| bound (m/s^2, > 0). Default 0.1.
+  double maxTurnAccel = 0.5;  ///< |dw/dt| bound (rad/s^2, > 0). Default 0.5.
+  double maxHeadRate = 1.0;   ///< |pan rate|, |tilt rate| bound (rad/s, > 0). Default 1.
+  double maxHeadAccel = 8.0;  ///< Head rate change bound (rad/s^2, > 0). Default 8.
 
   /// \throws vsr::InvalidArgument naming the field and its range.
   void validate() const;
@@ -33,10 +33,10 @@ struct Commands {
 
 /// Which limits acted on a command.
 struct LimitReport {
-  bool speed = false;      ///< v clipped to maxSpeed.
-  bool turn = false;       ///< w clipped to maxTurnRate.
-  bool accel = false;      ///< v or w slew-limited.
-  bool head = false;       ///< A head rate clipped or slew-limited.
+  bool speed = false;  ///< v clipped to maxSpeed.
+  bool turn = false;   ///< w clipped to maxTurnRate.
+  bool accel = false;  ///< v or w slew-limited.
+  bool head = false;   ///< A head rate clipped or slew-limited.
   [[nodiscard]] bool any() const { return speed || turn || accel || head; }
   /// "speed,turn,accel,head" of those that acted ("" when none).
   [[nodiscard]] std::string describe() const;

@@ -18,7 +18,8 @@
 ///   range: {...}                   # the `correlator` map of vsrover/stereo/stereo_yaml.h
 ///   gaze: {lambda_near: 4, lambda_far: 2, lambda_slope: 30, deadband_px: 1.5, max_rate: 0.5,
 ///          offset: [0, 0], feed_forward: true, feed_forward_attitude: true, default_depth: 10}
-///   drive: {pan_offset_deg: 0, bearing_from_body_centre: true, steer_gain: 0.8, turn_in_place_deg: 25, turn_in_place_rate: 0.15,
+///   drive: {pan_offset_deg: 0, bearing_from_body_centre: true, steer_gain: 0.8, turn_in_place_deg:
+///   25, turn_in_place_rate: 0.15,
 ///           bands: [{min_range: 6, speed: 0.08, max_turn_rate: 0.2},
 ///                   {min_range: 3.5, speed: 0.06, max_turn_rate: 0.15},
 ///                   {min_range: 0, speed: 0.04, max_turn_rate: 0.1}],

@@ -107,14 +107,14 @@ struct DriveLawOptions {
 
 /// A stereo range measurement as the drive law uses it.
 struct RangeSample {
-  double time = 0.0;    ///< s
-  double range = 0.0;   ///< m
-  double sigma = 0.0;   ///< m
+  double time = 0.0;   ///< s
+  double range = 0.0;  ///< m
+  double sigma = 0.0;  ///< m
   /// The rover's own progress toward the feature when it was taken (m): the distance driven
   /// projected on the line of sight, summed since designation (see VisualServo). Measurements
   /// taken at different places are compared through it.
   double progress = 0.0;
-  double elevation = 0.0; ///< Line-of-sight elevation at the measurement (rad).
+  double elevation = 0.0;  ///< Line-of-sight elevation at the measurement (rad).
 };
 
 /// Keeps the range: filtered measurements, prediction from odometry, the tilt cue. Not
@@ -159,9 +159,9 @@ class RangeKeeper {
 
 /// What the drive law needs in one cycle.
 struct DriveInput {
-  double bearing = 0.0;  ///< Feature bearing from the heading (rad, positive left).
-  double range = 0.0;    ///< Current range (m), NaN when unknown.
-  double sigma = 0.0;    ///< Its sigma (m).
+  double bearing = 0.0;     ///< Feature bearing from the heading (rad, positive left).
+  double range = 0.0;       ///< Current range (m), NaN when unknown.
+  double sigma = 0.0;       ///< Its sigma (m).
   bool rangeFresh = false;  ///< A measurement was taken this cycle.
   double tiltRange = 0.0;   ///< Range from the tilt cue (m), NaN when unknown/uninformative.
   bool weak = false;        ///< Weak sighting this cycle.
@@ -169,11 +169,11 @@ struct DriveInput {
 
 /// The drive law's decision.
 struct DriveDecision {
-  double v = 0.0;           ///< m/s
-  double w = 0.0;           ///< rad/s
-  double panError = 0.0;    ///< bearing - panOffset (rad)
+  double v = 0.0;         ///< m/s
+  double w = 0.0;         ///< rad/s
+  double panError = 0.0;  ///< bearing - panOffset (rad)
   bool turnInPlace = false;
-  bool stop = false;        ///< Within stopping distance (and the tilt cue agrees).
+  bool stop = false;  ///< Within stopping distance (and the tilt cue agrees).
   /// Why it stops, or why it does not although the range says so (tilt cue disagrees).
   std::string reason;
 };

@@ -62,28 +62,28 @@ struct GazeOptions {
 
 /// What the servo is given each cycle.
 struct GazeInput {
-  Point2d feature;        ///< Tracked feature, left image, full-resolution pixels.
-  double depth = 0.0;     ///< Depth Z of the feature (m); <= 0: GazeOptions::defaultDepth.
-  double pan = 0.0;       ///< Head angles now (rad).
+  Point2d feature;     ///< Tracked feature, left image, full-resolution pixels.
+  double depth = 0.0;  ///< Depth Z of the feature (m); <= 0: GazeOptions::defaultDepth.
+  double pan = 0.0;    ///< Head angles now (rad).
   double tilt = 0.0;
-  double v = 0.0;         ///< Base forward speed (m/s).
-  double w = 0.0;         ///< Base yaw rate (rad/s, counter-clockwise).
+  double v = 0.0;                  ///< Base forward speed (m/s).
+  double w = 0.0;                  ///< Base yaw rate (rad/s, counter-clockwise).
   bool haveAttitudeRates = false;  ///< rollRate and pitchRate are measured.
-  double rollRate = 0.0;  ///< Chassis roll rate (rad/s, left side up positive).
-  double pitchRate = 0.0; ///< Chassis pitch rate (rad/s, nose up positive).
-  bool feedback = true;   ///< Use the image error (false: feed-forward only, e.g. no sighting).
+  double rollRate = 0.0;           ///< Chassis roll rate (rad/s, left side up positive).
+  double pitchRate = 0.0;          ///< Chassis pitch rate (rad/s, nose up positive).
+  bool feedback = true;  ///< Use the image error (false: feed-forward only, e.g. no sighting).
 };
 
 /// The servo's output.
 struct GazeCommand {
-  double panRate = 0.0;   ///< rad/s, after saturation.
+  double panRate = 0.0;  ///< rad/s, after saturation.
   double tiltRate = 0.0;
-  Point2d errorPx;        ///< Feature minus desired position (full-resolution pixels).
-  double errorNorm = 0.0; ///< Length of errorPx.
-  bool inDeadband = false;  ///< The feedback term was zeroed.
-  bool saturated = false;   ///< The rates were scaled down to maxRate.
-  double lambda = 0.0;      ///< Gain used.
-  double feedForwardPan = 0.0;   ///< The feed-forward part of the rates (before saturation).
+  Point2d errorPx;              ///< Feature minus desired position (full-resolution pixels).
+  double errorNorm = 0.0;       ///< Length of errorPx.
+  bool inDeadband = false;      ///< The feedback term was zeroed.
+  bool saturated = false;       ///< The rates were scaled down to maxRate.
+  double lambda = 0.0;          ///< Gain used.
+  double feedForwardPan = 0.0;  ///< The feed-forward part of the rates (before saturation).
   double feedForwardTilt = 0.0;
 };
 

@@ -27,12 +27,12 @@ namespace vsr::control {
 /// centre axle, 0.3 m left of centre) with the simulator's stereo head (optical centres 5 cm
 /// ahead of the tilt axis, left camera half the 25 cm baseline to the left).
 struct HeadGeometry {
-  double mastX = 0.0;          ///< Pan axis in the body frame (m). Default 0.
-  double mastY = 0.3;          ///< Default 0.3 (left of centre).
-  double mastZ = 1.3;          ///< Default 1.3 (above the centre axle).
-  double cameraForward = 0.05; ///< Left optical centre ahead of the tilt axis (m). Default 0.05.
-  double cameraLeft = 0.125;   ///< Left optical centre left of the pan axis (m). Default 0.125.
-  double cameraUp = 0.0;       ///< Left optical centre above the tilt axis (m). Default 0.
+  double mastX = 0.0;           ///< Pan axis in the body frame (m). Default 0.
+  double mastY = 0.3;           ///< Default 0.3 (left of centre).
+  double mastZ = 1.3;           ///< Default 1.3 (above the centre axle).
+  double cameraForward = 0.05;  ///< Left optical centre ahead of the tilt axis (m). Default 0.05.
+  double cameraLeft = 0.125;    ///< Left optical centre left of the pan axis (m). Default 0.125.
+  double cameraUp = 0.0;        ///< Left optical centre above the tilt axis (m). Default 0.
 
   /// \throws vsr::InvalidArgument naming the field (each within +-5 m, finite).
   void validate() const;

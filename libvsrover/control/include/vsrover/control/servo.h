@@ -53,12 +53,12 @@ struct ServoOptions {
   /// while still bounding the drift: measured in docs/control.md); TrackerOptions::paper() in
   /// the paper preset.
   TrackerOptions track = servoTracker();
-  RangeCorrelatorOptions range;   ///< Stereo range correlator (settings must match the calibration).
-  GazeOptions gaze;               ///< Gaze fixation servo.
-  DriveLawOptions drive;          ///< Steering, speed and stop.
-  SupervisorOptions supervisor;   ///< State machine thresholds.
-  CommandLimits limits;           ///< Bounds and slew limits of the commands.
-  HeadGeometry head;              ///< Where the camera is on the mast.
+  RangeCorrelatorOptions range;  ///< Stereo range correlator (settings must match the calibration).
+  GazeOptions gaze;              ///< Gaze fixation servo.
+  DriveLawOptions drive;         ///< Steering, speed and stop.
+  SupervisorOptions supervisor;  ///< State machine thresholds.
+  CommandLimits limits;          ///< Bounds and slew limits of the commands.
+  HeadGeometry head;             ///< Where the camera is on the mast.
   /// Control period (s, 0.01 .. 10): the time a frame's commands hold. Default 0.1 (10 Hz;
   /// paper: 0.5, its 2 Hz tracking loop).
   double period = 0.1;
@@ -100,35 +100,35 @@ struct ServoOptions {
 
 /// What happened in one cycle (telemetry).
 struct CycleRecord {
-  long cycle = 0;            ///< 0 = first cycle.
-  double time = 0.0;         ///< Clock time at the start of the cycle (s).
-  double frameTime = 0.0;    ///< Capture time of the frame (s).
-  bool frame = false;        ///< A frame arrived.
+  long cycle = 0;                                  ///< 0 = first cycle.
+  double time = 0.0;                               ///< Clock time at the start of the cycle (s).
+  double frameTime = 0.0;                          ///< Capture time of the frame (s).
+  bool frame = false;                              ///< A frame arrived.
   SupervisorState state = SupervisorState::kIdle;  ///< State after the cycle.
-  robot::HeadState head;     ///< Head at the frame.
-  robot::BaseState base;     ///< Base at the frame.
+  robot::HeadState head;                           ///< Head at the frame.
+  robot::BaseState base;                           ///< Base at the frame.
   std::optional<robot::Attitude> attitude;
-  TrackResult track;         ///< Tracker result (state kIdle before designation).
-  Point2d motionHint;        ///< Hint given to the tracker (px).
-  double rollHintDeg = 0.0;  ///< Roll hint given (deg; 0 when none).
-  bool rangeMeasured = false;  ///< A stereo measurement was attempted this cycle.
-  bool rangeValid = false;     ///< ... and gave a valid range.
-  std::string rangeStatus;     ///< Why not ("" when valid or not attempted).
-  double disparity = 0.0;      ///< Disparity of this cycle's measurement (px; NaN when none).
-  double rangeMeasuredM = 0.0; ///< Its range (m; NaN when none).
-  double range = 0.0;          ///< Range the drive law used (m; NaN when unknown).
-  double rangeSigma = 0.0;     ///< Its sigma (m).
-  double tiltRange = 0.0;      ///< Range from the tilt cue (m; NaN when unknown).
-  double bearing = 0.0;        ///< Feature bearing from the heading (rad; from the body centre
-                               ///< with drive.bearingFromBodyCentre and a known range).
-  GazeCommand gaze;            ///< Gaze servo output (before limiting).
-  DriveDecision drive;         ///< Drive law output (before limiting).
-  Commands sent;               ///< What was sent (after limiting; zero when stopped).
-  bool baseStopped = false;    ///< stop() was sent to the base this cycle.
-  bool headAngles = false;     ///< The head got an angle command (search) instead of rates.
-  double headPanTarget = 0.0;  ///< Angle command (rad), when headAngles.
+  TrackResult track;            ///< Tracker result (state kIdle before designation).
+  Point2d motionHint;           ///< Hint given to the tracker (px).
+  double rollHintDeg = 0.0;     ///< Roll hint given (deg; 0 when none).
+  bool rangeMeasured = false;   ///< A stereo measurement was attempted this cycle.
+  bool rangeValid = false;      ///< ... and gave a valid range.
+  std::string rangeStatus;      ///< Why not ("" when valid or not attempted).
+  double disparity = 0.0;       ///< Disparity of this cycle's measurement (px; NaN when none).
+  double rangeMeasuredM = 0.0;  ///< Its range (m; NaN when none).
+  double range = 0.0;           ///< Range the drive law used (m; NaN when unknown).
+  double rangeSigma = 0.0;      ///< Its sigma (m).
+  double tiltRange = 0.0;       ///< Range from the tilt cue (m; NaN when unknown).
+  double bearing = 0.0;         ///< Feature bearing from the heading (rad; from the body centre
+                                ///< with drive.bearingFromBodyCentre and a known range).
+  GazeCommand gaze;             ///< Gaze servo output (before limiting).
+  DriveDecision drive;          ///< Drive law output (before limiting).
+  Commands sent;                ///< What was sent (after limiting; zero when stopped).
+  bool baseStopped = false;     ///< stop() was sent to the base this cycle.
+  bool headAngles = false;      ///< The head got an angle command (search) instead of rates.
+  double headPanTarget = 0.0;   ///< Angle command (rad), when headAngles.
   double headTiltTarget = 0.0;
-  LimitReport limited;         ///< Limits that acted.
+  LimitReport limited;  ///< Limits that acted.
 };
 
 /// The controller. Not thread-safe; call cycle() from one thread at the frame rate.

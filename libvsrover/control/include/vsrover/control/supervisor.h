@@ -25,15 +25,15 @@ namespace vsr::control {
 
 /// States of the supervisor.
 enum class SupervisorState {
-  kIdle,        ///< Nothing designated.
-  kDesignated,  ///< The operator designated a feature (this cycle).
-  kFixating,    ///< Centring the feature; waits for range and the approach command.
-  kApproaching, ///< Driving to it.
-  kArrived,     ///< Within stopping distance, base stopped (final).
-  kLost,        ///< The tracker lost the target this cycle: the base stops.
-  kSearching,   ///< Expanding search pattern with the head.
-  kReacquired,  ///< Found again; re-centring before driving on.
-  kAborted,     ///< Gave up (final); the reason is in the transition log.
+  kIdle,         ///< Nothing designated.
+  kDesignated,   ///< The operator designated a feature (this cycle).
+  kFixating,     ///< Centring the feature; waits for range and the approach command.
+  kApproaching,  ///< Driving to it.
+  kArrived,      ///< Within stopping distance, base stopped (final).
+  kLost,         ///< The tracker lost the target this cycle: the base stops.
+  kSearching,    ///< Expanding search pattern with the head.
+  kReacquired,   ///< Found again; re-centring before driving on.
+  kAborted,      ///< Gave up (final); the reason is in the transition log.
 };
 
 /// "idle", "designated", "fixating", "approaching", "arrived", "lost", "searching",
@@ -77,12 +77,12 @@ struct SupervisorOptions {
 struct SupervisorInput {
   double time = 0.0;
   long cycle = 0;
-  bool tracking = false;   ///< The tracker has the target (tracking or weak).
-  bool lost = false;       ///< The tracker is lost or searching.
+  bool tracking = false;     ///< The tracker has the target (tracking or weak).
+  bool lost = false;         ///< The tracker is lost or searching.
   double gazeErrorPx = 0.0;  ///< Fixation error (full-resolution pixels).
-  bool haveRange = false;  ///< A range is known.
-  bool stop = false;       ///< The drive law says: within stopping distance.
-  std::string stopReason;  ///< Its reason.
+  bool haveRange = false;    ///< A range is known.
+  bool stop = false;         ///< The drive law says: within stopping distance.
+  std::string stopReason;    ///< Its reason.
 };
 
 /// The state machine. Not thread-safe.
