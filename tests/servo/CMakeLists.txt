@@ -6,7 +6,7 @@
 # test starts what it needs with posix_spawn on the loopback interface, in a random domain and
 # its own namespace (tests/dds/harness.h, rover_set.h), and ends it by process id.
 vsr_add_test(servo_node_test
-  SOURCES servo_node_test.cpp
+  SOURCES servo_node_test.cpp fresh_camera_test.cpp
   LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
 target_compile_definitions(servo_node_test PRIVATE
   VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")

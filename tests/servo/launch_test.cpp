@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-launch as a user runs it: the paper's 8.5 m scenario (ledge_8m) across five processes to
 // arrival, in lockstep time; and the teardown, by pid, when a process fails and on SIGINT.
-#include <gtest/gtest.h>
+#include <cerrno>
 #include <signal.h>
 
-#include <cerrno>
 #include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
 
 #include "harness.h"
 #include "sim_rover.h"
@@ -25,7 +26,9 @@ fs::path outDir(const std::string& name) {
   return p;
 }
 
-bool alive(int pid) { return ::kill(pid, 0) == 0 || errno != ESRCH; }
+bool alive(int pid) {
+  return ::kill(pid, 0) == 0 || errno != ESRCH;
+}
 
 // "started vsr-world (pid 123)" lines of the launcher's log.
 std::map<std::string, int> startedPids(const std::string& log) {
@@ -57,10 +60,12 @@ const std::vector<std::string> kPrograms{"vsr-world", "vsr-drive", "vsr-pantilt"
 
 TEST(Launch, PaperScenarioArrivesAcrossProcesses) {
   const fs::path out = outDir("launch_arrival");
-  // vsr-launch calibrates the scenario's cameras itself here, as a user's run does.
+  // vsr-launch calibrates the scenario's cameras itself here, as a user's run does. The world
+  // waits up to 2 s for each answer (default 0.2 s), so that a loaded machine or a sanitizer
+  // build slows the loop down instead of skipping cycles.
   ddstest::Process launch("vsr-launch", VSR_LAUNCH_EXE,
                           {scenarioFile("ledge_8m.yaml"), "-o", out.string(), "-q", "--check",
-                           "--timeout", "400"});
+                           "--timeout", "400", "--lockstep-timeout", "2"});
   const std::optional<int> code = launch.wait(480.0);
   ASSERT_TRUE(code.has_value()) << "vsr-launch did not finish in 480 s";
   EXPECT_EQ(*code, 0) << launch.stdoutText();
@@ -94,7 +99,8 @@ TEST(Launch, PaperScenarioArrivesAcrossProcesses) {
     EXPECT_NE(slurp(log).find("[" + name + "]"), std::string::npos) << log;
     EXPECT_FALSE(alive(p["pid"].get<int>())) << name;
   }
-  EXPECT_NE(slurp(out / "logs" / "vsr-servo.log").find("approaching -> arrived"), std::string::npos);
+  EXPECT_NE(slurp(out / "logs" / "vsr-servo.log").find("approaching -> arrived"),
+            std::string::npos);
 }
 
 // Starts vsr-launch without a designation and waits until vsr-servo is up; the pids by name.
@@ -122,7 +128,8 @@ TEST(Launch, TearsEverythingDownWhenAProcessFails) {
   const auto killed = Clock::now();
   const std::optional<int> code = launch.wait(30.0);
   ASSERT_TRUE(code.has_value()) << "vsr-launch did not end after vsr-pantilt was killed";
-  std::printf("vsr-pantilt killed: vsr-launch tore the set down and exited in %.2f s\n", since(killed));
+  std::printf("vsr-pantilt killed: vsr-launch tore the set down and exited in %.2f s\n",
+              since(killed));
   EXPECT_EQ(*code, 1);
   for (const auto& [name, pid] : pids) EXPECT_FALSE(alive(pid)) << name << " pid " << pid;
   const nlohmann::json s = nlohmann::json::parse(slurp(out / "summary.json"));
