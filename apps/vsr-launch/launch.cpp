@@ -384,7 +384,8 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
   double t0 = 0.0;            // simulated time of the designation
   double odometer0 = 0.0;
   auto wallDesignated = Clock::now();
-  const std::uint32_t id = 1;
+  std::uint32_t id = 1;
+  int redesignations = 0;
   if (ok && options.designate) {
     obs.poll();
     if (!obs.truth.targetInImage) {
@@ -445,8 +446,25 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
           done = true;
         }
       } else if (s.message.find("designation " + std::to_string(id) + " refused") != std::string::npos) {
-        sum.endReason = "designation refused: " + s.message;
-        done = true;
+        if (s.message.find("before this servo's first frame") != std::string::npos &&
+            redesignations < 5 && obs.truth.targetInImage) {
+          // The servo got its first frame after the one clicked on (it came up as the world
+          // stepped): click again on the current image, as an operator would.
+          ++redesignations;
+          ++id;
+          tr::Designation d;
+          d.id = id;
+          d.action = tr::DesignationAction::kApproach;
+          d.time = obs.truth.time;
+          d.u = obs.truth.targetU;
+          d.v = obs.truth.targetV;
+          obs.designate(d);
+          spdlog::info("designation {} came before vsr-servo's first frame; designated again as {} "
+                       "in the frame of t = {:.2f} s", id - 1, id, d.time);
+        } else {
+          sum.endReason = "designation refused: " + s.message;
+          done = true;
+        }
       }
       if (!done && elapsed >= maxTime) {
         tr::Designation c;

@@ -162,6 +162,11 @@ class RoverSet {
     ASSERT_TRUE(
         watch.until([&] { return watch.haveStatus && watch.designationReaders() > 0; }, 90.0))
         << "vsr-servo did not come up";
+    // A few frames answered, so that a designation stamped now is not older than the servo's
+    // first frame (it would be refused: restart policy).
+    const long answers = watch.answers;
+    ASSERT_TRUE(watch.until([&] { return watch.answers >= answers + 3; }, 60.0))
+        << "vsr-servo answers no frames";
   }
   void startHead() {
     head = std::make_unique<ddstest::Process>("vsr-pantilt", VSR_PANTILT_EXE, deviceArgs_);
