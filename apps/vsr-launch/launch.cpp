@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "launch.h"
 
-#include <spdlog/spdlog.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +9,8 @@
 #include <optional>
 #include <sstream>
 #include <thread>
+
+#include <spdlog/spdlog.h>
 
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/core/error.h"
@@ -31,8 +31,12 @@ namespace fs = std::filesystem;
 namespace tr = vsr::transport;
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
-void sleepFor(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+void sleepFor(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
 
 std::string fmt(double v, int decimals = 2) {
   if (!std::isfinite(v)) return "n/a";
@@ -43,7 +47,9 @@ std::string fmt(double v, int decimals = 2) {
   return s.str();
 }
 
-nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 std::string joinNs(const std::string& ns, const std::string& child) {
   return ns.empty() ? child : ns + "/" + child;
@@ -216,10 +222,14 @@ void LaunchOptions::validate() const {
     throw InvalidArgument("vsr-launch: lockstep timeout " + fmt(lockstepTimeout, 3) +
                           " s must be in 0.01 .. 10 s");
   }
-  if (!(maxTime >= 0.0)) throw InvalidArgument("vsr-launch: max time " + fmt(maxTime) + " s must be >= 0");
-  if (!(timeout > 0.0)) throw InvalidArgument("vsr-launch: timeout " + fmt(timeout) + " s must be > 0");
-  if (!(settleTime >= 0.0)) throw InvalidArgument("vsr-launch: settle time " + fmt(settleTime) + " s must be >= 0");
-  if (!(goalRange > 0.0)) throw InvalidArgument("vsr-launch: goal range " + fmt(goalRange) + " m must be > 0");
+  if (!(maxTime >= 0.0))
+    throw InvalidArgument("vsr-launch: max time " + fmt(maxTime) + " s must be >= 0");
+  if (!(timeout > 0.0))
+    throw InvalidArgument("vsr-launch: timeout " + fmt(timeout) + " s must be > 0");
+  if (!(settleTime >= 0.0))
+    throw InvalidArgument("vsr-launch: settle time " + fmt(settleTime) + " s must be >= 0");
+  if (!(goalRange > 0.0))
+    throw InvalidArgument("vsr-launch: goal range " + fmt(goalRange) + " m must be > 0");
   if (domain < -1 || domain > 232) {
     throw InvalidArgument("vsr-launch: domain " + std::to_string(domain) + " is outside 0 .. 232");
   }
@@ -229,8 +239,11 @@ void LaunchOptions::validate() const {
 nlohmann::json LaunchSummary::toJson() const {
   nlohmann::json procs = nlohmann::json::array();
   for (const ProcessRecord& p : processes) {
-    procs.push_back({{"name", p.name}, {"pid", p.pid}, {"log", p.log.string()},
-                     {"stdout", p.out.string()}, {"exit_code", p.exitCode}});
+    procs.push_back({{"name", p.name},
+                     {"pid", p.pid},
+                     {"log", p.log.string()},
+                     {"stdout", p.out.string()},
+                     {"exit_code", p.exitCode}});
   }
   return {{"scenario", scenario},
           {"preset", preset},
@@ -260,9 +273,9 @@ nlohmann::json LaunchSummary::toJson() const {
 
 std::string LaunchSummary::briefReport() const {
   std::ostringstream s;
-  s << scenario << " (" << preset << ", " << timeMode << ", across processes): "
-    << (reached ? "REACHED" : "NOT REACHED") << ", " << finalState << " after " << fmt(simTime, 1)
-    << " s simulated, " << fmt(distanceDriven) << " m driven\n"
+  s << scenario << " (" << preset << ", " << timeMode
+    << ", across processes): " << (reached ? "REACHED" : "NOT REACHED") << ", " << finalState
+    << " after " << fmt(simTime, 1) << " s simulated, " << fmt(distanceDriven) << " m driven\n"
     << "  final range " << fmt(finalTrueRange) << " m true, " << fmt(finalEstimatedRange)
     << " m estimated; fixation error " << fmt(fixationErrorPx, 1) << " px, tracker error "
     << fmt(trackingErrorPx, 1) << " px\n"
@@ -271,7 +284,8 @@ std::string LaunchSummary::briefReport() const {
     << fmt(setupTime, 1) << " s)\n"
     << "  end: " << endReason;
   for (const ProcessRecord& p : processes) {
-    s << "\n  " << p.name << " pid " << p.pid << " exit " << p.exitCode << "  log " << p.log.string();
+    s << "\n  " << p.name << " pid " << p.pid << " exit " << p.exitCode << "  log "
+      << p.log.string();
   }
   return s.str();
 }
@@ -290,8 +304,10 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
 
   LaunchSummary sum;
   sum.scenario = scenario.name;
-  sum.preset = options.preset + (options.config.empty() ? "" : "+" + options.config.filename().string());
-  sum.timeMode = options.time == TimeMode::kLockstep ? "lockstep" : "realtime x" + fmt(options.timeScale, 2);
+  sum.preset =
+      options.preset + (options.config.empty() ? "" : "+" + options.config.filename().string());
+  sum.timeMode =
+      options.time == TimeMode::kLockstep ? "lockstep" : "realtime x" + fmt(options.timeScale, 2);
 
   const fs::path out = options.out;
   const fs::path logDir = out / "logs";
@@ -314,8 +330,9 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
     // Lockstep waits for the devices' states to show the new time before each frame: publish
     // them often (lockstep.h in vsr-world).
     const fs::path devices = out / "devices.yaml";
-    report::writeTextFile(devices, "# vsr-launch (lockstep): device state periods\n"
-                                   "drive: {state_period: 0.005}\npantilt: {state_period: 0.005}\n");
+    report::writeTextFile(devices,
+                          "# vsr-launch (lockstep): device state periods\n"
+                          "drive: {state_period: 0.005}\npantilt: {state_period: 0.005}\n");
     deviceConfig = {"--config", devices.string()};
   }
 
@@ -351,18 +368,20 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
   };
 
   std::vector<std::string> worldArgs{options.scenario.string(), "--namespace", worldNs,
-                                     "--public-namespace", options.ns, "--camera-rate",
+                                     "--public-namespace",      options.ns,    "--camera-rate",
                                      fmt(1.0 / period, 6)};
   if (options.time == TimeMode::kLockstep) {
-    worldArgs.insert(worldArgs.end(), {"--lockstep", "--lockstep-timeout", fmt(options.lockstepTimeout, 3)});
+    worldArgs.insert(worldArgs.end(),
+                     {"--lockstep", "--lockstep-timeout", fmt(options.lockstepTimeout, 3)});
   } else {
     worldArgs.insert(worldArgs.end(), {"--time-scale", fmt(options.timeScale, 6)});
   }
-  std::vector<std::string> backend{"--backend", "world", "--world-namespace", worldNs,
-                                   "--namespace", options.ns};
-  std::vector<std::string> servoArgs{"--calib", calib.string(), "--preset", options.preset,
-                                     "--use-sim-time", "--namespace", options.ns};
-  if (!options.config.empty()) servoArgs.insert(servoArgs.end(), {"--config", options.config.string()});
+  std::vector<std::string> backend{"--backend", "world",       "--world-namespace",
+                                   worldNs,     "--namespace", options.ns};
+  std::vector<std::string> servoArgs{"--calib",        calib.string(), "--preset", options.preset,
+                                     "--use-sim-time", "--namespace",  options.ns};
+  if (!options.config.empty())
+    servoArgs.insert(servoArgs.end(), {"--config", options.config.string()});
   if (options.maxDesignationAge >= 0.0) {
     servoArgs.insert(servoArgs.end(), {"--max-designation-age", fmt(options.maxDesignationAge, 3)});
   }
@@ -381,7 +400,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
                  "vsr-servo's first status");
   }
 
-  double t0 = 0.0;            // simulated time of the designation
+  double t0 = 0.0;  // simulated time of the designation
   double odometer0 = 0.0;
   auto wallDesignated = Clock::now();
   std::uint32_t id = 1;
@@ -406,8 +425,10 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
       obs.designate(d);
       wallDesignated = Clock::now();
       sum.setupTime = std::chrono::duration<double>(wallDesignated - wall0).count();
-      spdlog::info("designated the target at ({:.1f}, {:.1f}) in the frame of t = {:.2f} s, true "
-                   "range {:.2f} m", d.u, d.v, d.time, obs.truth.range);
+      spdlog::info(
+          "designated the target at ({:.1f}, {:.1f}) in the frame of t = {:.2f} s, true "
+          "range {:.2f} m",
+          d.u, d.v, d.time, obs.truth.range);
     }
   }
 
@@ -445,7 +466,8 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
           sum.endReason = "aborted: " + s.message;
           done = true;
         }
-      } else if (s.message.find("designation " + std::to_string(id) + " refused") != std::string::npos) {
+      } else if (s.message.find("designation " + std::to_string(id) + " refused") !=
+                 std::string::npos) {
         if (s.message.find("before this servo's first frame") != std::string::npos &&
             redesignations < 5 && obs.truth.targetInImage) {
           // The servo got its first frame after the one clicked on (it came up as the world
@@ -459,8 +481,10 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
           d.u = obs.truth.targetU;
           d.v = obs.truth.targetV;
           obs.designate(d);
-          spdlog::info("designation {} came before vsr-servo's first frame; designated again as {} "
-                       "in the frame of t = {:.2f} s", id - 1, id, d.time);
+          spdlog::info(
+              "designation {} came before vsr-servo's first frame; designated again as {} "
+              "in the frame of t = {:.2f} s",
+              id - 1, id, d.time);
         } else {
           sum.endReason = "designation refused: " + s.message;
           done = true;
@@ -500,7 +524,8 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
       sum.fixationErrorPx = std::hypot(obs.truth.targetU - (obs.u0 + servo.gaze.offset.x),
                                        obs.truth.targetV - (obs.v0 + servo.gaze.offset.y));
     }
-    sum.trackingErrorPx = std::hypot(obs.status.u - obs.truth.targetU, obs.status.v - obs.truth.targetV);
+    sum.trackingErrorPx =
+        std::hypot(obs.status.u - obs.truth.targetU, obs.status.v - obs.truth.targetV);
   }
   sum.finalEstimatedRange = obs.status.range > 0.0 ? obs.status.range : std::nan("");
   sum.cycles = obs.cycles;
