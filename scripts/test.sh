@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
 # The whole test suite: set up what is missing, build, run every test; then the same with
-# AddressSanitizer + UndefinedBehaviorSanitizer (tests labelled "slow" run in the first pass only).
+# AddressSanitizer + UndefinedBehaviorSanitizer (tests labelled "slow" or "scenario", whole
+# simulated traverses, run in the first pass only).
 #
 #   scripts/test.sh [--no-sanitize]
 set -euo pipefail
@@ -19,8 +20,8 @@ echo "[test] ARM64 cross build of the core layers, run under qemu-user" >&2
 
 if [ "$sanitize" -eq 1 ]; then
   "$root/scripts/setup.sh" --sanitize
-  echo "[test] ASan+UBSan build: all tests except those labelled slow" >&2
+  echo "[test] ASan+UBSan build: all tests except those labelled slow or scenario" >&2
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure --timeout 1800 -LE slow
+    ctest --test-dir "$root/build-asan" -j "$jobs" --output-on-failure --timeout 1800 -LE "slow|scenario"
 fi
 echo "[test] all passed" >&2

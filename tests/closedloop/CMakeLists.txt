@@ -18,7 +18,9 @@ foreach(_file IN LISTS _vsr_scenarios)
   get_filename_component(_name ${_file} NAME_WE)
   add_test(NAME closedloop.scenario.${_name}
            COMMAND $<TARGET_FILE:vsr-sim> run ${_file} --check -q --no-plots)
-  set(_labels closedloop)
+  # `scenario`: whole traverses; the sanitizer pass leaves them to the release pass (the
+  # ClosedLoop suite and the multi-process arrival run the same code under ASan, shorter).
+  set(_labels closedloop scenario)
   if(_name IN_LIST _vsr_long_scenarios)
     list(APPEND _labels slow)
   endif()
