@@ -264,10 +264,13 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
         [&] { return set.servo->stderrText().find("designation 1 ignored") != std::string::npos; },
         30.0))
         << "the repeated designation 1 was not reported as ignored";
+    // An image 8 s old (the limit is 5 s) needs a traverse older than that: on a slow (e.g.
+    // sanitizer) build the checks above may come sooner in simulated time.
+    ASSERT_TRUE(w.until([&] { return w.truth.time > 9.5; }, 120.0))
+        << "the traverse did not get 9.5 s old: t = " << w.truth.time;
     tr::Designation late = dup;
     late.id = 3;
-    late.time = w.truth.time - 8.0;  // clicked on an image 8 s old (the limit is 5 s)
-    ASSERT_GT(late.time, 1.0) << "the traverse is too young for this check";
+    late.time = w.truth.time - 8.0;
     w.send(late);
     ASSERT_TRUE(w.until(
         [&] { return w.status.message.find("designation 3 refused") != std::string::npos; }, 30.0))
