@@ -4,13 +4,11 @@
 // with posix_spawn and waited for by process id; exit codes, files written, messages.
 #include <algorithm>
 #include <cmath>
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <spawn.h>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <utility>
 #include <vector>
 
@@ -20,8 +18,7 @@
 
 #include "vsrover/stereo/calibration.h"
 #include "vsrover/stereo/capture_set.h"
-
-extern char** environ;
+#include "vsrover_test/process.h"
 
 namespace vsr {
 namespace {
@@ -31,47 +28,14 @@ fs::path shipped() {
   return fs::path(VSR_SOURCE_DIR) / "data/calib/twelve-targets";
 }
 
-struct ProcessResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using test::ProcessResult;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return test::readFile(p);
 }
 
 ProcessResult run(const std::string& program, const std::vector<std::string>& args) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid());
-  const fs::path out = dir / ("vsr_cli_out_" + tag);
-  const fs::path err = dir / ("vsr_cli_err_" + tag);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> all{program};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  argv.reserve(all.size() + 1);
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ProcessResult r;
-  if (posix_spawn(&pid, program.c_str(), &fa, nullptr, argv.data(), environ) == 0) {
-    int st = 0;
-    waitpid(pid, &st, 0);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  }
-  posix_spawn_file_actions_destroy(&fa);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return test::runProgram(program, args);
 }
 
 class Cli : public ::testing::Test {

@@ -2,13 +2,11 @@
 // vsr-sim as a user runs it (started with posix_spawn, waited for by process id): render and
 // capture-calibration write what they say; bad input gives exit 1 with a message naming it, a
 // bad command line exit 2.
-#include <fcntl.h>
 #include <filesystem>
 #include <fstream>
 #include <spawn.h>
 #include <sstream>
 #include <string>
-#include <sys/wait.h>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -16,52 +14,19 @@
 
 #include <gtest/gtest.h>
 
-extern char** environ;
+#include "vsrover_test/process.h"
 
 namespace {
 namespace fs = std::filesystem;
 
-struct ProcessResult {
-  int status = -1;
-  std::string out;
-  std::string err;
-};
+using vsr::test::ProcessResult;
 
 std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
+  return vsr::test::readFile(p);
 }
 
 ProcessResult run(const std::vector<std::string>& args) {
-  const fs::path dir = fs::temp_directory_path();
-  const std::string tag = std::to_string(::getpid());
-  const fs::path out = dir / ("vsr_sim_cli_out_" + tag);
-  const fs::path err = dir / ("vsr_sim_cli_err_" + tag);
-  posix_spawn_file_actions_t fa;
-  posix_spawn_file_actions_init(&fa);
-  posix_spawn_file_actions_addopen(&fa, 1, out.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&fa, 2, err.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<std::string> all{VSR_SIM};
-  all.insert(all.end(), args.begin(), args.end());
-  std::vector<char*> argv;
-  argv.reserve(all.size() + 1);
-  for (std::string& a : all) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  ProcessResult r;
-  if (posix_spawn(&pid, VSR_SIM, &fa, nullptr, argv.data(), environ) == 0) {
-    int st = 0;
-    waitpid(pid, &st, 0);
-    r.status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
-  }
-  posix_spawn_file_actions_destroy(&fa);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  fs::remove(out);
-  fs::remove(err);
-  return r;
+  return vsr::test::runProgram(VSR_SIM, args);
 }
 
 // Width and height from a PNG's IHDR chunk.
