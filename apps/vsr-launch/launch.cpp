@@ -55,23 +55,6 @@ std::string joinNs(const std::string& ns, const std::string& child) {
   return ns.empty() ? child : ns + "/" + child;
 }
 
-fs::path findProgram(const fs::path& binDir, const std::string& name) {
-  std::vector<fs::path> candidates;
-  if (!binDir.empty()) {
-    candidates = {binDir / name, binDir / name / name};
-  } else {
-    const fs::path dir = tr::executableDir();
-    candidates = {dir / name, dir / ".." / name / name};
-  }
-  for (const fs::path& p : candidates) {
-    if (fs::exists(p)) return fs::weakly_canonical(p);
-  }
-  std::string where;
-  for (const fs::path& p : candidates) where += (where.empty() ? "" : ", ") + p.string();
-  throw IoError("program '" + name + "' not found (looked for " + where +
-                "); build it or give --bin-dir");
-}
-
 // The child processes, ended by pid in reverse start order (the controller first).
 class Children {
  public:
@@ -95,7 +78,7 @@ class Children {
     so.args = std::move(args);
     so.stderrFile = r.log;
     so.stdoutFile = r.out;
-    tr::Subprocess p = tr::Subprocess::spawn(findProgram(options_.binDir, name), so);
+    tr::Subprocess p = tr::Subprocess::spawn(tr::findProgram(options_.binDir, name), so);
     r.pid = p.pid();
     spdlog::info("started {} (pid {}), log {}", name, r.pid, r.log.string());
     records_.push_back(r);

@@ -150,21 +150,6 @@ void routes(httplib::Server& svr, op::Console& console) {
   });
 }
 
-fs::path findProgram(const fs::path& binDir, const std::string& name) {
-  std::vector<fs::path> candidates;
-  if (!binDir.empty()) {
-    candidates = {binDir / name, binDir / name / name};
-  } else {
-    const fs::path dir = tr::executableDir();
-    candidates = {dir / name, dir / ".." / name / name};
-  }
-  for (const fs::path& p : candidates) {
-    if (fs::is_regular_file(p)) return fs::weakly_canonical(p);
-  }
-  throw vsr::IoError("program '" + name +
-                     "' not found next to vsr-operator; build it or give --bin-dir");
-}
-
 // The scripted operator of a delayed run (see the file comment).
 struct Script {
   std::vector<double> pans{-60, -30, 0, 30, 60};
@@ -375,7 +360,7 @@ int main(int argc, char** argv) {
       roverLog = out / "vsr-launch.log";
       so.stderrFile = roverLog;
       so.stdoutFile = out / "vsr-launch.stdout";
-      rover = tr::Subprocess::spawn(findProgram(binDir, "vsr-launch"), so);
+      rover = tr::Subprocess::spawn(tr::findProgram(binDir, "vsr-launch"), so);
       spdlog::info("started vsr-launch (pid {}) for {}: log {}", rover->pid(), launch,
                    roverLog.string());
     }

@@ -1,17 +1,17 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/transport/process.h"
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <atomic>
 #include <cerrno>
 #include <chrono>
 #include <csignal>
 #include <cstring>
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
 #include <thread>
+#include <unistd.h>
+#include <vector>
 
 #include "vsrover/core/error.h"
 
@@ -28,7 +28,9 @@ int decode(int status) {
 
 volatile std::sig_atomic_t gStopSignal = 0;
 
-extern "C" void onStopSignal(int sig) { gStopSignal = sig; }
+extern "C" void onStopSignal(int sig) {
+  gStopSignal = sig;
+}
 
 }  // namespace
 
@@ -72,7 +74,8 @@ Subprocess Subprocess::spawn(const std::filesystem::path& program, const SpawnOp
                                      O_WRONLY | O_CREAT | O_TRUNC, 0644);
   }
   pid_t pid = -1;
-  const int rc = posix_spawn(&pid, argStore[0].c_str(), &actions, nullptr, argv.data(), envp.data());
+  const int rc =
+      posix_spawn(&pid, argStore[0].c_str(), &actions, nullptr, argv.data(), envp.data());
   if (rc != 0) {
     throw IoError("cannot start '" + program.string() + "': " + std::strerror(rc));
   }
@@ -148,14 +151,36 @@ void installStopSignals() {
   (void)installed;
 }
 
-bool stopRequested() { return gStopSignal != 0; }
+bool stopRequested() {
+  return gStopSignal != 0;
+}
 
-int stopSignal() { return static_cast<int>(gStopSignal); }
+int stopSignal() {
+  return static_cast<int>(gStopSignal);
+}
 
 std::filesystem::path executableDir() {
   std::error_code ec;
   const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
   return ec ? std::filesystem::current_path() : exe.parent_path();
+}
+
+std::filesystem::path findProgram(const std::filesystem::path& binDir, const std::string& name) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> candidates;
+  if (!binDir.empty()) {
+    candidates = {binDir / name, binDir / name / name};
+  } else {
+    const fs::path dir = executableDir();
+    candidates = {dir / name, dir / ".." / name / name};
+  }
+  for (const fs::path& p : candidates) {
+    if (fs::is_regular_file(p)) return fs::weakly_canonical(p);
+  }
+  std::string where;
+  for (const fs::path& p : candidates) where += (where.empty() ? "" : ", ") + p.string();
+  throw IoError("program '" + name + "' not found (looked for " + where +
+                "); build it or give --bin-dir");
 }
 
 }  // namespace vsr::transport

@@ -6,11 +6,10 @@
 /// Children are ended by their process id only.
 #pragma once
 
-#include <sys/types.h>
-
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <sys/types.h>
 #include <utility>
 #include <vector>
 
@@ -66,5 +65,11 @@ void installStopSignals();
 
 /// The folder of the running executable (/proc/self/exe).
 [[nodiscard]] std::filesystem::path executableDir();
+
+/// Another vsrover program: `binDir/name` or `binDir/name/name` when \p binDir is given, else
+/// next to this executable or in the build tree's `../name/name`.
+/// \throws vsr::IoError listing the places looked at.
+[[nodiscard]] std::filesystem::path findProgram(const std::filesystem::path& binDir,
+                                                const std::string& name);
 
 }  // namespace vsr::transport
