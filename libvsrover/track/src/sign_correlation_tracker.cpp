@@ -34,6 +34,9 @@ using vsr::Size;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kWhole = -1;  // search radius meaning "the whole image"
+// Foveal sign pixels within which two position estimates (tracked, coarse anchor, foveal
+// anchor) agree: about the foveal peak's spread on the sequences of vsr-track-eval.
+constexpr double kAnchorAgreement = 1.5;
 
 double dist(Point2d a, Point2d b) {
   return std::hypot(a.x - b.x, a.y - b.y);
@@ -683,11 +686,11 @@ struct vsrSignCorrelationTracker::Impl {
   // confirms the position (returns std::nullopt).
   // `fovealPosition`: `pos` is the foveal level's result. Unless a roll jolt was just found
   // (`thoroughRoll`), the foveal anchor is then searched around it, and the coarse anchor does
-  // not move it while the foveal anchor is usable: a coarse template of a feature that is small
-  // in the image holds mostly the ground around and behind it, at other depths, and as the
-  // rover approaches that parallax biases the coarse peaks (the coarse anchor, rebuilt for the
-  // feature's scale, by up to its whole allowed shift) while the foveal window sits on the
-  // feature itself.
+  // not move it while the foveal anchor is usable (sharp and textured): a coarse template of a
+  // feature that is small in the image holds mostly the ground around and behind it, at other
+  // depths, and as the rover approaches that parallax biases the coarse peaks (the coarse anchor,
+  // rebuilt for the feature's scale, by up to its whole allowed shift) while the foveal window sits
+  // on the feature itself.
   std::optional<Point2d> refresh(const vsr::GrayView& img, Point2d pos, Point2d coarsePos,
                                  bool fovealPosition, double& s, double& r, long cycleNumber,
                                  bool requireAnchor, bool& anchoredOut, bool thoroughRoll = false) {
@@ -721,19 +724,29 @@ struct vsrSignCorrelationTracker::Impl {
       // After a roll jolt (thoroughRoll) the foveal template, rebuilt from its source for the
       // new roll, is the doubtful one and the coarse anchor's thorough roll refinement leads.
       const bool fovealLeads = fovealPosition && !thoroughRoll;
-      const bool fovealAnchor = foveal.active && fovealAnchorUsable(s);
+      bool fovealAnchor = foveal.active && fovealAnchorUsable(s);
       if (fovealAnchor) {
         const int frad = options.foveal.radius;
         const Point2d c = fovealLeads || !coarseOk ? pos : coarseAnchor;
         if (prepareFoveal(img, c, frad)) {
           const Sighting f = searchFoveal(anchorTemplate(foveal, s, r), c, frad);
           const bool ftex = vsr::assessTexture(foveal.anchor.texture(), anchorTexture).textured;
+          // Two against one: when the tracked position and the coarse anchor agree and the
+          // foveal anchor's peak is away from both, that peak is the outlier (a neighbouring
+          // period of a regular texture such as brick, not parallax, which moves the coarse
+          // anchor alone).
+          const double agree = kAnchorAgreement * fovealPixel;
+          const bool outvoted = coarseOk && dist(pos, coarseAnchor) <= agree &&
+                                dist(f.pos, pos) > agree && dist(f.pos, coarseAnchor) > agree;
           if (f.searched && ftex && f.score >= options.refresh.anchorMinScore &&
-              dist(f.pos, c) <= options.foveal.maxDisagreement * px) {
+              dist(f.pos, c) <= options.foveal.maxDisagreement * px && !outvoted) {
             const double w = options.refresh.anchorWeight;
             at = Point2d{pos.x + w * (f.pos.x - pos.x), pos.y + w * (f.pos.y - pos.y)};
             fovealOk = true;
           }
+          // A foveal anchor without texture (a smooth feature magnified) measures nothing: the
+          // coarse anchor then leads as when the anchor is too magnified to be built.
+          fovealAnchor = ftex;
         }
       }
       if (fovealOk) {
