@@ -34,6 +34,12 @@ using vsr::Size;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kWhole = -1;  // search radius meaning "the whole image"
+// Score margins (fractions of the template's bits) by which a pose probe must beat the current
+// pose in the refinement on a mild decay. A roll probe needs more: roll changes few bits of a
+// template of a smooth or blob-like feature, and 4 bits in 1000 let noise walk the roll estimate
+// by degrees (vsr-track-eval, goal sets over seeds 1-8: 95.0 % with 16 in 1000, 93.5 % with 4).
+constexpr double kScaleProbeNoise = 0.004;
+constexpr double kRollProbeNoise = 0.016;
 // Foveal sign pixels within which two position estimates (tracked, coarse anchor, foveal
 // anchor) agree: about the foveal peak's spread on the sequences of vsr-track-eval.
 constexpr double kAnchorAgreement = 1.5;
@@ -873,12 +879,11 @@ struct vsrSignCorrelationTracker::Impl {
     // each axis.
     if (cOk && !out.bankSearched && c.score < 0.96 * decayRef) {
       // Small moves only (half a probe step at most): the bank handles large changes.
-      // A probe must beat the current pose by 4 bits in 1000 (more than the scores' noise).
-      auto vertex = [&](double lo, double mid, double hi) {
-        constexpr double kNoise = 0.004;
-        if (lo > mid + kNoise && lo >= hi) return -0.5;
-        if (hi > mid + kNoise) return 0.5;
-        if (lo - 2.0 * mid + hi > -kNoise) return 0.0;  // flat: no evidence
+      // A probe must beat the current pose by `noise` (more than the scores' noise).
+      auto vertex = [&](double lo, double mid, double hi, double noise) {
+        if (lo > mid + noise && lo >= hi) return -0.5;
+        if (hi > mid + noise) return 0.5;
+        if (lo - 2.0 * mid + hi > -noise) return 0.0;  // flat: no evidence
         return std::clamp(parabolaVertex(lo, mid, hi), -0.5, 0.5);
       };
       double ns = s;
@@ -887,14 +892,14 @@ struct vsrSignCorrelationTracker::Impl {
         const double st = std::sqrt(options.scale.step);
         const Sighting lo = searchCoarse(build(coarse, s / st, r), c.pos, 1);
         const Sighting hi = searchCoarse(build(coarse, s * st, r), c.pos, 1);
-        const double v = vertex(lo.score, c.score, hi.score);
+        const double v = vertex(lo.score, c.score, hi.score, kScaleProbeNoise);
         if (std::abs(v) > 0.05) ns = s * std::pow(st, v);
       }
       if (options.roll.enabled && !rollHint && options.roll.rangeDeg > 0.0) {
         const double h = 0.5 * options.roll.stepDeg;
         const Sighting lo = searchCoarse(build(coarse, s, r - h), c.pos, 1);
         const Sighting hi = searchCoarse(build(coarse, s, r + h), c.pos, 1);
-        const double v = vertex(lo.score, c.score, hi.score);
+        const double v = vertex(lo.score, c.score, hi.score, kRollProbeNoise);
         if (std::abs(v) > 0.05) nr = r + v * h;
       }
       if (ns != s || nr != r) {
