@@ -125,9 +125,7 @@ void commandLatency(benchmark::State& state) {
   tr::Writer<tr::TwistMsg> writer(p, cmdTopic, tr::commandWriterQos(kCommandDeadline));
   tr::Topic<tr::DriveStateMsg> stateTopic(p,
                                           tr::topicName(benchNamespace(), tr::topic::kDriveState));
-  tr::QosProfile deep = tr::stateQos();
-  deep.depth = 100;
-  tr::Reader<tr::DriveStateMsg> reader(p, stateTopic, deep);
+  tr::Reader<tr::DriveStateMsg> reader(p, stateTopic, tr::stateQos(100));
   tr::WaitSet ws(p);
   ws.attach(reader.dataCondition());
   if (!writer.waitForReaders(1, 10.0)) {

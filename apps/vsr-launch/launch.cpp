@@ -128,7 +128,7 @@ class Observer {
         infoTopic_(p, tr::topicName(ns, tr::topic::kLeftInfo)),
         designationTopic_(p, tr::topicName(ns, tr::topic::kDesignation)),
         truth_(p, truthTopic_, tr::stateQos()),
-        status_(p, statusTopic_, deep()),
+        status_(p, statusTopic_, tr::stateQos(256)),
         info_(p, infoTopic_, tr::latchedQos()),
         designations_(p, designationTopic_, tr::latchedQos()) {}
 
@@ -174,11 +174,6 @@ class Observer {
   bool haveInfo = false;
 
  private:
-  static tr::QosProfile deep() {
-    tr::QosProfile q = tr::stateQos();
-    q.depth = 256;
-    return q;
-  }
   tr::Topic<tr::SimTruthMsg> truthTopic_;
   tr::Topic<tr::ServoStatusMsg> statusTopic_;
   tr::Topic<tr::CameraInfoMsg> infoTopic_;
@@ -395,12 +390,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
            fmt(obs.truth.targetU, 1) + ", " + fmt(obs.truth.targetV, 1) + ")");
       ok = false;
     } else {
-      tr::Designation d;
-      d.id = id;
-      d.action = tr::DesignationAction::kApproach;
-      d.time = obs.truth.time;
-      d.u = obs.truth.targetU;
-      d.v = obs.truth.targetV;
+      const tr::Designation d = tr::approachTarget(obs.truth, id);
       t0 = obs.truth.time;
       odometer0 = obs.truth.odometer;
       sum.startTrueRange = obs.truth.range;
@@ -457,12 +447,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
           // stepped): click again on the current image, as an operator would.
           ++redesignations;
           ++id;
-          tr::Designation d;
-          d.id = id;
-          d.action = tr::DesignationAction::kApproach;
-          d.time = obs.truth.time;
-          d.u = obs.truth.targetU;
-          d.v = obs.truth.targetV;
+          const tr::Designation d = tr::approachTarget(obs.truth, id);
           obs.designate(d);
           spdlog::info(
               "designation {} came before vsr-servo's first frame; designated again as {} "

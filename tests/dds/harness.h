@@ -140,7 +140,7 @@ class DriveObserver {
  public:
   explicit DriveObserver(const transport::Participant& p, const std::string& nameSpace = ns())
       : topic_(p, transport::topicName(nameSpace, transport::topic::kDriveState)),
-        reader_(p, topic_, deep()) {}
+        reader_(p, topic_, transport::stateQos(500)) {}
   /// Takes what arrived; returns the latest report.
   const transport::DriveReport& poll() {
     reader_.take([&](const transport::DriveStateMsg& m, const transport::SampleMeta&) {
@@ -163,11 +163,6 @@ class DriveObserver {
   [[nodiscard]] double maxCommandedV() const { return maxCommandedV_; }
 
  private:
-  static transport::QosProfile deep() {
-    transport::QosProfile q = transport::stateQos();
-    q.depth = 500;
-    return q;
-  }
   transport::Topic<transport::DriveStateMsg> topic_;
   transport::Reader<transport::DriveStateMsg> reader_;
   transport::DriveReport latest_;

@@ -34,8 +34,8 @@ class Watch {
         driveTopic_(p, transport::topicName(ddstest::ns(), transport::topic::kDriveState)),
         designationTopic_(p, transport::topicName(ddstest::ns(), transport::topic::kDesignation)),
         truth_(p, truthTopic_, transport::stateQos()),
-        status_(p, statusTopic_, deep()),
-        drive_(p, driveTopic_, deep()),
+        status_(p, statusTopic_, transport::stateQos(500)),
+        drive_(p, driveTopic_, transport::stateQos(500)),
         designations_(p, designationTopic_, transport::latchedQos()) {}
 
   void poll() {
@@ -89,13 +89,7 @@ class Watch {
   /// Approach the scenario's target where the truth shows it now (the operator's click).
   void designate(std::uint32_t id) {
     poll();
-    transport::Designation d;
-    d.id = id;
-    d.action = transport::DesignationAction::kApproach;
-    d.time = truth.time;
-    d.u = truth.targetU;
-    d.v = truth.targetV;
-    send(d);
+    send(transport::approachTarget(truth, id));
   }
   [[nodiscard]] int designationReaders() const { return designations_.matched().current; }
 
@@ -112,11 +106,6 @@ class Watch {
   long movingStates = 0;
 
  private:
-  static transport::QosProfile deep() {
-    transport::QosProfile q = transport::stateQos();
-    q.depth = 500;
-    return q;
-  }
   transport::Topic<transport::SimTruthMsg> truthTopic_;
   transport::Topic<transport::ServoStatusMsg> statusTopic_;
   transport::Topic<transport::DriveStateMsg> driveTopic_;

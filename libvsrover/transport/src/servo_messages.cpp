@@ -54,6 +54,16 @@ void toMessage(const SimTruth& t, Owned<SimTruthMsg>& msg) {
   msg->frame = t.frame;
 }
 
+Designation approachTarget(const SimTruth& truth, std::uint32_t id) {
+  Designation d;
+  d.id = id;
+  d.action = DesignationAction::kApproach;
+  d.time = truth.time;
+  d.u = truth.targetU;
+  d.v = truth.targetV;
+  return d;
+}
+
 Designation fromMessage(const DesignationMsg& m) {
   Designation d;
   d.time = toSeconds(m.header.stamp);

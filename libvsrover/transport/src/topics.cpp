@@ -65,6 +65,13 @@ QosProfile commandReaderQos(double deadline, bool requireDeadline) {
 
 QosProfile stateQos() { return QosProfile{}; }
 
+QosProfile stateQos(int depth) {
+  QosProfile q = stateQos();
+  q.depth = depth;
+  q.validate();
+  return q;
+}
+
 QosProfile sensorQos() {
   QosProfile q;
   q.reliability = Reliability::kBestEffort;

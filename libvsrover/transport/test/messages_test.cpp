@@ -140,5 +140,19 @@ TEST(ServoMessages, RoundTrip) {
   EXPECT_DOUBLE_EQ(fromMessage(*sm).range, 4.25);
 }
 
+TEST(ServoMessages, ApproachTargetClicksWhereTheTruthShowsIt) {
+  SimTruth t;
+  t.time = 3.5;
+  t.targetU = 301.25;
+  t.targetV = 188.75;
+  const Designation d = approachTarget(t, 4);
+  EXPECT_EQ(d.id, 4U);
+  EXPECT_EQ(d.action, DesignationAction::kApproach);
+  EXPECT_DOUBLE_EQ(d.time, 3.5);
+  EXPECT_DOUBLE_EQ(d.u, 301.25);
+  EXPECT_DOUBLE_EQ(d.v, 188.75);
+  EXPECT_DOUBLE_EQ(d.stoppingDistance, 0.0);
+}
+
 }  // namespace
 }  // namespace vsr::transport

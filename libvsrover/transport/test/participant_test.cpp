@@ -217,6 +217,8 @@ TEST(Qos, ProfilesValidateAndDescribe) {
   EXPECT_EQ(sensorQos().describe(), "best-effort, volatile, keep-last 1");
   EXPECT_EQ(latchedQos().describe(), "reliable, transient-local, keep-last 1");
   EXPECT_EQ(commandReaderQos(0.3, false).describe(), "reliable, volatile, keep-last 1");
+  EXPECT_EQ(stateQos(500).describe(), "reliable, volatile, keep-last 500");
+  EXPECT_THROW((void)stateQos(0), InvalidArgument);
   QosProfile bad;
   bad.depth = 0;
   EXPECT_THROW(bad.validate(), InvalidArgument);

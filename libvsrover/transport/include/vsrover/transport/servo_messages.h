@@ -57,6 +57,10 @@ struct SimTruth {
   std::uint64_t frame = 0;
 };
 
+/// Designation \p id: approach the simulator's target where \p truth shows it (an operator's
+/// click on the left image of truth.time). Launchers and tests designate with it.
+[[nodiscard]] Designation approachTarget(const SimTruth& truth, std::uint32_t id);
+
 /// Fills a message (strings allocated in the Owned sample).
 void toMessage(const Designation& d, Owned<DesignationMsg>& msg);
 void toMessage(const ServoStatus& s, Owned<ServoStatusMsg>& msg);

@@ -59,6 +59,9 @@ void validateNamespace(std::string_view ns);
 [[nodiscard]] QosProfile commandReaderQos(double deadline, bool requireDeadline);
 /// Device state (drive/state, head/joint_states, truth): reliable, volatile, keep-last 1.
 [[nodiscard]] QosProfile stateQos();
+/// Device state with a keep-last history of \p depth: for an observer (a launcher, a test) that
+/// must see every state change, not only the latest. \throws vsr::InvalidArgument outside 1-1000.
+[[nodiscard]] QosProfile stateQos(int depth);
 /// Sensor streams (camera images, imu, clock): best-effort, volatile, keep-last 1.
 [[nodiscard]] QosProfile sensorQos();
 /// Latched values (camera_info, head/status, parameters, parameter_status, designation):
