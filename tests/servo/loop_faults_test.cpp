@@ -229,7 +229,10 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
         << w.status.state << ": " << w.status.message;
   }
   // Late drive commands from another writer (zero Twists stamped 1 s ago): vsr-drive drops
-  // every one; the base never stops for them.
+  // those it takes; the base never stops for them. vsr-drive's command reader keeps the last
+  // sample only (the freshest command wins), so a servo command that lands before vsr-drive
+  // takes a rogue one replaces it unseen: on a loaded machine 1 of 10 was replaced. Hence
+  // "at least 8 of 10" below, not "all 10".
   {
     tr::Topic<tr::TwistMsg> cmd(set.participant, tr::topicName(ddstest::ns(), tr::topic::kCmdVel));
     tr::Writer<tr::TwistMsg> rogue(set.participant, cmd, tr::commandWriterQos(0.3));
@@ -242,8 +245,9 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
       rogue.writeAt(zero, dds_time() - DDS_SECS(1));
       w.watchFor(0.02);
     }
-    ASSERT_TRUE(w.until([&] { return w.drive.dropped >= dropped + 10; }, 10.0))
+    ASSERT_TRUE(w.until([&] { return w.drive.dropped >= dropped + 8; }, 10.0))
         << "dropped " << w.drive.dropped - dropped;
+    w.watchFor(0.5);  // the rest, if they reached vsr-drive
     std::printf("10 late zero commands from another writer: %u dropped by vsr-drive, %ld stops\n",
                 w.drive.dropped - dropped, w.stops - stops);
     EXPECT_EQ(w.stops, stops) << "a late command stopped the base: " << w.stopReason;
