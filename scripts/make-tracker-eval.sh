@@ -12,7 +12,7 @@ mkdir -p "$out"
   --json-out "$out/eval.json" --table "$out/eval_table.md" --plot "$out/eval.png"
 # Ablations: the default tracker with one improvement taken out at a time (data/track/*.yaml).
 ids="sign-default"
-for a in no_anchor paper_refresh no_roll no_scale no_foveal foveal_full_res; do
+for a in no_anchor full_anchor_correction paper_refresh no_roll no_scale no_foveal foveal_full_res; do
   ids="$ids,sign-yaml:data/track/ablation_$a.yaml"
 done
 (cd "$root" && "$build/apps/vsr-track-eval/vsr-track-eval" --per-set 30 --frames 60 --seed 1 \

@@ -48,10 +48,10 @@ namespace vsr::control {
 struct ServoOptions {
   /// The feature tracker: TrackerOptions{} with scale.maxScale 40 (a feature designated at
   /// 60 m is magnified 30 times at a 2 m stop; the tracker's own default, 16, would clamp the
-  /// template scale beyond 32 m) and refresh.anchorWeight 0.7 (an anchor peak on repetitive
-  /// texture, such as grass, can be a few pixels off; a partial correction averages it out
-  /// while still bounding the drift: measured in docs/control.md); TrackerOptions::paper() in
-  /// the paper preset.
+  /// template scale beyond 32 m) and refresh.anchorWeight 0.7 (the tracker's default is 0.6; the
+  /// closed loop was measured at 0.7 in docs/control.md, where an anchor peak on repetitive
+  /// texture such as grass can be a few pixels off); TrackerOptions::paper() in the paper
+  /// preset.
   TrackerOptions track = servoTracker();
   RangeCorrelatorOptions range;  ///< Stereo range correlator (settings must match the calibration).
   GazeOptions gaze;              ///< Gaze fixation servo.

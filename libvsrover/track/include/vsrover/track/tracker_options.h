@@ -152,8 +152,12 @@ struct TrackerOptions {
     double anchorMinStrongFraction = 0.3;
     /// Fraction of the anchor's correction applied (1: move to the anchor's position; less
     /// averages the anchor's own noise over successive refreshes while still bounding the
-    /// drift). Default 1.
-    double anchorWeight = 1.0;
+    /// drift: an error left by the template chain shrinks by 1 - anchorWeight per refresh).
+    /// The designation, magnified 3-4 times late in an approach, peaks a few tenths of its own
+    /// pixels off on smooth or periodic features, which a full correction copies into the track.
+    /// Default 0.6 (1 before: 93.9 % of 1380 goal-set sequences tracked to the end, 95.7 % at
+    /// 0.6; docs/tracker.md).
+    double anchorWeight = 0.6;
     void validate() const;
   } refresh;
 

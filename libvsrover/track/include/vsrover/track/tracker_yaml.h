@@ -16,7 +16,7 @@
 ///            whole_image_fallback: true, bank_decay: 0.9}
 ///   refresh: {policy: adaptive, every_n: 5, score_decay: 0.85, scale_change: 0.10,
 ///             roll_change_deg: 4, anchored: true, anchor_min_score: 0.70, anchor_max_shift: 2,
-///             anchor_weight: 1, anchor_min_strong_fraction: 0.3}
+///             anchor_weight: 0.6, anchor_min_strong_fraction: 0.3}
 ///   roll: {enabled: true, range_deg: 10, step_deg: 5}
 ///   scale: {enabled: true, step: 1.06, min_scale: 0.5, max_scale: 16}
 ///   foveal: {enabled: true, template_size: [32, 32], dog: [6, 10], weak_threshold: 1.5,
