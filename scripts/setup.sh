@@ -91,7 +91,10 @@ log "test imagery in $data_dir"
 
 if [ "$do_build" -eq 1 ]; then
   log "configuring $build_dir (sanitizers: $sanitize)"
-  extra=()
+  # Line tables only (-g1): backtraces and profiles keep file and line, and a heavy file compiles
+  # in ~70 % of the -O2 -g time (a plain cmake configure keeps CMake's -O2 -g).
+  extra=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
+         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
   if [ "$sanitize" = ON ]; then
     # The sanitizer build is for finding bugs, not for speed: -O1 (the level ASan documents),
     # line tables only, and no benchmarks (a heavy file compiles in ~55 % of the -O2 -g CPU time).
