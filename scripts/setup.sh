@@ -92,15 +92,16 @@ log "test imagery in $data_dir"
 if [ "$do_build" -eq 1 ]; then
   log "configuring $build_dir (sanitizers: $sanitize)"
   # Line tables only (-g1): backtraces and profiles keep file and line, and a heavy file compiles
-  # in ~70 % of the -O2 -g time (a plain cmake configure keeps CMake's -O2 -g).
-  extra=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG"
-         "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -g1 -DNDEBUG")
+  # in ~70 % of the -O2 -g time (a plain cmake configure keeps CMake's -O2 -g). The sanitizer
+  # build is for finding bugs, not for speed: -O1 (the level ASan documents) and no benchmarks.
+  opt=-O2
+  extra=()
   if [ "$sanitize" = ON ]; then
-    # The sanitizer build is for finding bugs, not for speed: -O1 (the level ASan documents),
-    # line tables only, and no benchmarks (a heavy file compiles in ~55 % of the -O2 -g CPU time).
-    extra=(-DVSR_BUILD_BENCHMARKS=OFF "-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG"
-           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O1 -g1 -DNDEBUG")
+    opt=-O1
+    extra=(-DVSR_BUILD_BENCHMARKS=OFF)
   fi
+  extra+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt -g1 -DNDEBUG"
+          "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$opt -g1 -DNDEBUG")
   cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
     -DVSR_SANITIZE="$sanitize" -DVSR_DEBIAN_DATA_DIR="$data_dir" "${extra[@]}" >/dev/null
   log "building (this takes a few minutes the first time)"
