@@ -28,6 +28,7 @@ set(VSR_VISP_IMAGES_DIR "/usr/share/visp-images-data/ViSP-images" CACHE PATH
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(GNUInstallDirs)
+include(VsrWriteIfChanged)
 include(VsrCompilerFlags)
 include(VsrLayers)
 

@@ -1,4 +1,20 @@
 # Compiler settings for the project's own code.
+
+# ccache, when installed (scripts/setup.sh installs it): an unchanged file compiles once per
+# machine. base_dir and hash_dir = false key the cache by paths relative to the source tree, so a
+# fresh clone in another folder (a CI run) reuses what an earlier clone compiled; debug info
+# names source files relative to the tree for the same reason (run gdb from the tree's root).
+option(VSR_CCACHE "Compile through ccache when it is installed" ON)
+find_program(VSR_CCACHE_PROGRAM ccache)
+find_program(VSR_ENV_PROGRAM env)
+if(VSR_CCACHE AND VSR_CCACHE_PROGRAM AND VSR_ENV_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(_vsr_launcher ${VSR_ENV_PROGRAM} CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+                    ${VSR_CCACHE_PROGRAM})
+  set(CMAKE_C_COMPILER_LAUNCHER ${_vsr_launcher})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${_vsr_launcher})
+  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
+  message(STATUS "vsrover: compiling through ${VSR_CCACHE_PROGRAM}")
+endif()
 # Third-party headers come in through imported targets, whose include directories
 # CMake passes as -isystem, so these warnings apply to vsrover code only.
 

@@ -29,7 +29,7 @@ fi
 
 # Build and run-time dependencies (Debian 12 packages only).
 packages=(
-  build-essential cmake ninja-build pkg-config git file
+  build-essential cmake ninja-build pkg-config git file ccache
   libvisp-dev libopencv-dev libopencv-contrib-dev libeigen3-dev libceres-dev
   cyclonedds-dev cyclonedds-tools
   libgtest-dev libgmock-dev libbenchmark-dev
@@ -90,7 +90,7 @@ done
 log "test imagery in $data_dir"
 
 if [ "$do_build" -eq 1 ]; then
-  log "configuring $build_dir (sanitizers: $sanitize)"
+  log "build tree $build_dir (sanitizers: $sanitize)"
   # Line tables only (-g1): backtraces and profiles keep file and line, and a heavy file compiles
   # in ~70 % of the -O2 -g time (a plain cmake configure keeps CMake's -O2 -g). The sanitizer
   # build is for finding bugs, not for speed: -O1 (the level ASan documents) and no benchmarks.
@@ -102,8 +102,16 @@ if [ "$do_build" -eq 1 ]; then
   fi
   extra+=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=$opt -g1 -DNDEBUG"
           "-DCMAKE_C_FLAGS_RELWITHDEBINFO=$opt -g1 -DNDEBUG")
-  cmake -S "$root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-    -DVSR_SANITIZE="$sanitize" -DVSR_DEBIAN_DATA_DIR="$data_dir" "${extra[@]}" >/dev/null
+  args=(-G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DVSR_SANITIZE="$sanitize"
+        -DVSR_DEBIAN_DATA_DIR="$data_dir" "${extra[@]}")
+  # Configure only a new tree or one configured with other arguments: the build re-runs CMake by
+  # itself when a CMakeLists.txt changes, and a needless configure costs time on every run.
+  stamp="$build_dir/.vsr-setup-args"
+  if [ ! -f "$build_dir/build.ninja" ] || [ "$(cat "$stamp" 2>/dev/null)" != "${args[*]}" ]; then
+    log "configuring $build_dir"
+    cmake -S "$root" -B "$build_dir" "${args[@]}" >/dev/null
+    printf '%s' "${args[*]}" >"$stamp"
+  fi
   log "building (this takes a few minutes the first time)"
   cmake --build "$build_dir"
 fi

@@ -23,7 +23,7 @@ endfunction()
 
 set(_cube "${VSR_VISP_IMAGES_DIR}/cube")
 set(_out "${CMAKE_CURRENT_BINARY_DIR}")
-file(WRITE ${_out}/bad_track.yaml "track:\n  refresh: {evry_n: 3}\n")
+vsr_write_if_changed(${_out}/bad_track.yaml "track:\n  refresh: {evry_n: 3}\n")
 
 # A real sequence (visp-images-data "cube": a camera moving over a poster): the point under the
 # cube is held through all 80 frames.
