@@ -19,7 +19,7 @@ option(VSR_BUILD_BENCHMARKS "Build vsr-bench (Google Benchmark)" ON)
 option(VSR_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(VSR_WARNINGS_AS_ERRORS "Treat warnings in project code as errors" ON)
 
-# Real imagery from Debian packages (DESIGN.md section 5). scripts/setup.sh extracts
+# Real imagery from Debian packages (docs/references.md, section 4). scripts/setup.sh extracts
 # python3-skimage and opencv-doc into VSR_DEBIAN_DATA_DIR; installed packages are found too.
 set(VSR_DEBIAN_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/.cache/debian-data" CACHE PATH
     "Folder where scripts/setup.sh extracted the data packages (python3-skimage, opencv-doc)")

@@ -8,7 +8,7 @@ vsr_add_executable(vsr-bench
 if(VSR_X86_64)
   set_source_files_properties(popcount_bound.cpp PROPERTIES COMPILE_OPTIONS "-mpopcnt")
 endif()
-# vsr-bench dds (issue 7): latency across processes over loopback.
+# vsr-bench dds: latency across processes over loopback.
 target_sources(vsr-bench PRIVATE bench_dds.cpp)
 target_link_libraries(vsr-bench PRIVATE vsrover::transport opencv_imgcodecs)
 # It starts these programs (found next to vsr-bench): latency, and the loop's rate across

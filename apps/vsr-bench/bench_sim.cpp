@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// vsr-bench sim: speed of the simulator. The goal (issue 5): a 12 m traverse at the paper's
+// vsr-bench sim: speed of the simulator. The goal: a 12 m traverse at the paper's
 // 7 cm/s and a 10 Hz control rate, rendering both 640x480 cameras every cycle, simulates at
 // least 20x faster than real time on one core. Baseline in the same run: ViSP's
 // vpImageSimulator rendering the same five textured planes as our renderer.

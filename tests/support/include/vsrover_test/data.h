@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// Locating the real test imagery shipped in Debian packages (DESIGN.md section 5).
+/// Locating the real test imagery shipped in Debian packages (docs/references.md, section 4).
 #pragma once
 
 #include <filesystem>

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
 /// Finding data files by name (textures, sample images, scenarios): a caller's own folder, the
-/// project's data/ folder, and the folders of the Debian data packages (DESIGN.md section 5).
+/// project's data/ folder, and the folders of the Debian data packages (docs/references.md,
+/// section 4).
 #pragma once
 
 #include <filesystem>
