@@ -22,5 +22,8 @@ function(vsr_add_test name)
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
-    ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR};VSR_VISP_IMAGES_DIR=${VSR_VISP_IMAGES_DIR}")
+    ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR}")
+  # One variable only: gtest_discover_tests flattens PROPERTIES into one list, so a second
+  # "A=1;B=2" entry would become a property named B=2. The ViSP images folder needs none: the
+  # core layer compiles in the configured one (VSR_DEFAULT_VISP_IMAGES_DIR).
 endfunction()

@@ -5,7 +5,7 @@
 #   scripts/make-tracker-eval.sh [build-dir]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${1:-$root/build}"
+build="$(cd "${1:-$root/build}" && pwd)"
 out="$root/docs/images/tracker"
 mkdir -p "$out"
 "$build/apps/vsr-track-eval/vsr-track-eval" --per-set 30 --frames 60 --seed 1 \
@@ -21,8 +21,10 @@ done
 tmp="$(mktemp -d)"
 trap 'rm -rf "$tmp"' EXIT
 images="${VSR_VISP_IMAGES_DIR:-/usr/share/visp-images-data/ViSP-images}"
-"$build/apps/vsr-track/vsr-track" --init 192,144 "$images/cube/image.*.pgm" \
-  --out "$out/cube_track.csv" --overlay "$tmp/ov" --json > "$out/cube_track.json"
+# Run in the temporary folder with relative outputs, so the JSON names no folder of this machine.
+(cd "$tmp" && "$build/apps/vsr-track/vsr-track" --init 192,144 "$images/cube/image.*.pgm" \
+  --out cube_track.csv --overlay ov --json) > "$out/cube_track.json"
+cp "$tmp/cube_track.csv" "$out/cube_track.csv"
 for f in 00000 00079; do cp "$tmp/ov/frame_$f.png" "$out/cube_$f.png"; done
 "$build/apps/vsr-bench/vsr-bench" tracker > "$out/bench_tracker.txt" 2>&1 || true
 echo "tracker evaluation in $out (table: eval_table.md)"

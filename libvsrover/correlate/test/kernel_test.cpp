@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
+#include <string>
 #include <vector>
 
 #include "random_signs.h"
@@ -17,6 +20,22 @@ struct Case {
 
 class EveryKernel : public ::testing::TestWithParam<Case> {};
 
+// The comparisons below cover only the kernels this CPU runs; say which, so a pass on a machine
+// without AVX-512 is not read as a check of the AVX-512 kernel.
+std::string logComparedKernels() {
+  std::string compared;
+  std::string missing;
+  for (Kernel k : {Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2, Kernel::kAvx512}) {
+    std::string& list = kernelAvailable(k) ? compared : missing;
+    list += (list.empty() ? "" : ",") + std::string(kernelName(k));
+  }
+  ::testing::Test::RecordProperty("kernels_compared", compared);
+  ::testing::Test::RecordProperty("kernels_not_on_this_cpu", missing.empty() ? "none" : missing);
+  std::printf("kernels compared: %s; not on this CPU: %s\n", compared.c_str(),
+              missing.empty() ? "none" : missing.c_str());
+  return compared;
+}
+
 // Every available kernel equals the per-bit definition, position by position, for template
 // widths on both sides of the 32-bit pairing and the 64-bit chunk limits, and odd heights.
 TEST_P(EveryKernel, BitIdenticalToPerBitReference) {
@@ -31,6 +50,7 @@ TEST_P(EveryKernel, BitIdenticalToPerBitReference) {
     for (int x = 0; x < nx; ++x) expected[static_cast<std::size_t>(y * nx + x)] = testing::naiveScore(t, img, x, y);
   }
   ASSERT_FALSE(availableKernels().empty());
+  logComparedKernels();
   for (Kernel k : availableKernels()) {
     std::vector<std::int32_t> got(expected.size(), -1);
     SurfaceScratch scratch;
@@ -56,6 +76,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(Kernels, SubWindowEqualsFullSurfaceCrop) {
   const SignImage img = testing::randomSigns(Size{128, 120}, 3);
   const SignTemplate t = SignTemplate::cut(testing::randomSigns(Size{128, 120}, 4), 40, 40);
+  logComparedKernels();
   for (Kernel k : availableKernels()) {
     SurfaceScratch scratch;
     std::vector<std::int32_t> got(11 * 13);

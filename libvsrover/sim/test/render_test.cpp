@@ -3,6 +3,8 @@
 // kernel, no cracks between terrain levels of detail, and texture filtering (aliasing measured
 // against a 4x supersampled rendering).
 #include <cmath>
+#include <cstdio>
+#include <string>
 #include <vector>
 
 #include <visp3/core/vpMeterPixelConversion.h>
@@ -162,6 +164,11 @@ TEST(Render, EveryKernelGivesTheSamePixels) {
   std::vector<RasterKernel> kernels{RasterKernel::kScalar};
   if (rasterKernelAvailable(RasterKernel::kAvx2)) kernels.push_back(RasterKernel::kAvx2);
   if (rasterKernelAvailable(RasterKernel::kAvx512)) kernels.push_back(RasterKernel::kAvx512);
+  // Only the kernels this CPU runs are compared: say which.
+  std::string compared;
+  for (RasterKernel k : kernels) compared += (compared.empty() ? "" : ",") + std::string(rasterKernelName(k));
+  RecordProperty("raster_kernels_compared", compared);
+  std::printf("raster kernels compared: %s (of scalar,avx2,avx512)\n", compared.c_str());
   for (const RenderOptions::Filter filter :
        {RenderOptions::Filter::kTrilinear, RenderOptions::Filter::kBilinear,
         RenderOptions::Filter::kNearest}) {

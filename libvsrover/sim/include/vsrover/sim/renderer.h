@@ -2,8 +2,8 @@
 /// \file
 /// The simulator's own renderer: a scanline rasteriser of textured triangles with a z-buffer,
 /// perspective-correct texture coordinates and mip-mapped (trilinear) filtering, written for
-/// speed (no allocation per frame once warmed up, no virtual calls per pixel, an AVX2 span
-/// kernel picked at run time with a scalar kernel giving the same pixels).
+/// speed (no allocation per frame once warmed up, no virtual calls per pixel, AVX-512 and
+/// AVX2 span kernels picked at run time, and a scalar kernel giving the same pixels).
 ///
 /// What it draws: the terrain grid as a mesh whose level of detail follows the distance (cells
 /// no larger than a fraction of their distance, height error below a pixel, neighbouring
