@@ -46,7 +46,7 @@ std::string framePath(int k) {
 struct Reference {
   std::vector<cv::Point2d> point;  // the designated point in each frame
   std::vector<int> inliers;
-  std::vector<double> rmsPx;       // inlier reprojection error of each homography
+  std::vector<double> rmsPx;  // inlier reprojection error of each homography
 };
 
 // The designated point through the poster's homography, frame by frame (see the file comment).

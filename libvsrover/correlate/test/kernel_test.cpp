@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
-
 #include <cstdio>
-
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
+
 #include "random_signs.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/correlate/surface_kernel.h"
 
@@ -47,7 +47,8 @@ TEST_P(EveryKernel, BitIdenticalToPerBitReference) {
   const int ny = c.image.height - c.templ.height + 1;
   std::vector<std::int32_t> expected(static_cast<std::size_t>(nx * ny));
   for (int y = 0; y < ny; ++y) {
-    for (int x = 0; x < nx; ++x) expected[static_cast<std::size_t>(y * nx + x)] = testing::naiveScore(t, img, x, y);
+    for (int x = 0; x < nx; ++x)
+      expected[static_cast<std::size_t>(y * nx + x)] = testing::naiveScore(t, img, x, y);
   }
   ASSERT_FALSE(availableKernels().empty());
   logComparedKernels();
@@ -65,13 +66,12 @@ TEST_P(EveryKernel, BitIdenticalToPerBitReference) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Sizes, EveryKernel,
-    ::testing::Values(Case{{128, 120}, {32, 32}}, Case{{100, 70}, {16, 16}},
-                      Case{{150, 90}, {64, 64}}, Case{{90, 61}, {31, 33}},
-                      Case{{140, 80}, {33, 17}}, Case{{200, 75}, {65, 9}},
-                      Case{{260, 40}, {129, 5}}, Case{{70, 70}, {4, 4}},
-                      Case{{64, 64}, {64, 64}}, Case{{300, 20}, {48, 11}}));
+INSTANTIATE_TEST_SUITE_P(Sizes, EveryKernel,
+                         ::testing::Values(Case{{128, 120}, {32, 32}}, Case{{100, 70}, {16, 16}},
+                                           Case{{150, 90}, {64, 64}}, Case{{90, 61}, {31, 33}},
+                                           Case{{140, 80}, {33, 17}}, Case{{200, 75}, {65, 9}},
+                                           Case{{260, 40}, {129, 5}}, Case{{70, 70}, {4, 4}},
+                                           Case{{64, 64}, {64, 64}}, Case{{300, 20}, {48, 11}}));
 
 TEST(Kernels, SubWindowEqualsFullSurfaceCrop) {
   const SignImage img = testing::randomSigns(Size{128, 120}, 3);
@@ -91,7 +91,8 @@ TEST(Kernels, SubWindowEqualsFullSurfaceCrop) {
     scoreSurface(job, scratch, k);
     for (int y = 0; y < 13; ++y) {
       for (int x = 0; x < 11; ++x) {
-        ASSERT_EQ(got[static_cast<std::size_t>(y * 11 + x)], testing::naiveScore(t, img, 50 + x, 20 + y))
+        ASSERT_EQ(got[static_cast<std::size_t>(y * 11 + x)],
+                  testing::naiveScore(t, img, 50 + x, 20 + y))
             << kernelName(k);
       }
     }
@@ -99,7 +100,8 @@ TEST(Kernels, SubWindowEqualsFullSurfaceCrop) {
 }
 
 TEST(Kernels, NamesParseAndUnknownIsRefused) {
-  for (Kernel k : {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2, Kernel::kAvx512}) {
+  for (Kernel k :
+       {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2, Kernel::kAvx512}) {
     EXPECT_EQ(parseKernel(kernelName(k)), k);
   }
   EXPECT_THROW((void)parseKernel("neon"), InvalidArgument);

@@ -166,7 +166,8 @@ TEST(Render, EveryKernelGivesTheSamePixels) {
   if (rasterKernelAvailable(RasterKernel::kAvx512)) kernels.push_back(RasterKernel::kAvx512);
   // Only the kernels this CPU runs are compared: say which.
   std::string compared;
-  for (RasterKernel k : kernels) compared += (compared.empty() ? "" : ",") + std::string(rasterKernelName(k));
+  for (RasterKernel k : kernels)
+    compared += (compared.empty() ? "" : ",") + std::string(rasterKernelName(k));
   RecordProperty("raster_kernels_compared", compared);
   std::printf("raster kernels compared: %s (of scalar,avx2,avx512)\n", compared.c_str());
   for (const RenderOptions::Filter filter :
