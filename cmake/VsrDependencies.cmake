@@ -1,10 +1,12 @@
 # Third-party dependencies, all from Debian 12 packages (scripts/setup.sh installs them).
+# Installed with the package and included by vsroverConfig.cmake, so it includes what it uses.
+include(${CMAKE_CURRENT_LIST_DIR}/VsrWriteIfChanged.cmake)
 # VISPConfig.cmake appends -fPIC (and OpenMP flags) to the global CMAKE_CXX_FLAGS; keep the
 # project's flags our own.
 set(_vsr_saved_cxx_flags "${CMAKE_CXX_FLAGS}")
 find_package(VISP 3.5 REQUIRED COMPONENTS core)
 set(CMAKE_CXX_FLAGS "${_vsr_saved_cxx_flags}")
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs tracking video)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(Ceres 2.1 REQUIRED)
 find_package(CycloneDDS 0.10 REQUIRED)

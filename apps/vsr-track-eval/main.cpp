@@ -13,12 +13,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include "evaluation.h"
-#include "peers.h"
-#include "sequences.h"
-
 #include "vsrover/core/error.h"
 #include "vsrover/report/progress.h"
+#include "vsrover/trackeval/evaluation.h"
+#include "vsrover/trackeval/peers.h"
+#include "vsrover/trackeval/sequences.h"
 #include "vsrover_app/cli.h"
 
 namespace {
@@ -82,29 +81,31 @@ int main(int argc, char** argv) {
       perSet = 4;
       frames = 40;
     }
-    std::vector<std::string> ids = trackers.empty() ? vsr::eval::trackerIds() : splitList(trackers);
-    for (const auto& id : ids) (void)vsr::eval::makeTracker(id);  // unknown ids fail here
-    std::vector<vsr::eval::SequenceSpec> specs = vsr::eval::standardSets(perSet, frames, seed);
+    std::vector<std::string> ids =
+        trackers.empty() ? vsr::trackeval::trackerIds() : splitList(trackers);
+    for (const auto& id : ids) (void)vsr::trackeval::makeTracker(id);  // unknown ids fail here
+    std::vector<vsr::trackeval::SequenceSpec> specs =
+        vsr::trackeval::standardSets(perSet, frames, seed);
     if (!sets.empty()) {
       const auto wanted = splitList(sets);
-      const auto known = vsr::eval::standardSetNames();
+      const auto known = vsr::trackeval::standardSetNames();
       for (const auto& w : wanted) {
         if (std::find(known.begin(), known.end(), w) == known.end()) {
           throw vsr::InvalidArgument("unknown set '" + w + "'");
         }
       }
-      std::erase_if(specs, [&](const vsr::eval::SequenceSpec& s) {
+      std::erase_if(specs, [&](const vsr::trackeval::SequenceSpec& s) {
         return std::find(wanted.begin(), wanted.end(), s.set) == wanted.end();
       });
     }
-    const vsr::eval::TextureLibrary textures(dataDir);
+    const vsr::trackeval::TextureLibrary textures(dataDir);
     vsr::report::Progress progress("vsr-track-eval", specs.size() * ids.size());
-    const vsr::eval::Evaluation e = vsr::eval::evaluate(
+    const vsr::trackeval::Evaluation e = vsr::trackeval::evaluate(
         specs, ids, textures, tolerance,
         [&](std::size_t done, std::size_t /*total*/) { progress.update(done); });
     progress.finish();
-    const std::string md = vsr::eval::markdownTable(e);
-    const nlohmann::json j = vsr::eval::toJson(e, perSequence);
+    const std::string md = vsr::trackeval::markdownTable(e);
+    const nlohmann::json j = vsr::trackeval::toJson(e, perSequence);
     if (json) {
       std::cerr << md;
       std::cout << j.dump(2) << "\n";
@@ -113,7 +114,7 @@ int main(int argc, char** argv) {
     }
     if (!jsonOut.empty()) writeFile(jsonOut, j.dump(2) + "\n");
     if (!table.empty()) writeFile(table, md);
-    if (!plot.empty()) vsr::eval::savePlot(e, plot);
+    if (!plot.empty()) vsr::trackeval::savePlot(e, plot);
     return vsr::app::kExitOk;
   });
 }

@@ -1,7 +1,7 @@
 # Tracker suites: the sequence suite on vsr-track-eval's generated sequences (label "sequence";
 # CI-sized: about 20 s) and command-line tests of vsr-track and vsr-track-eval.
 vsr_add_test(track_sequence_test SOURCES track_sequence_test.cpp
-  LIBS vsr_track_eval_lib opencv_imgproc LABELS sequence TIMEOUT 600)
+  LIBS vsrover::trackeval opencv_imgproc LABELS sequence TIMEOUT 600)
 
 # vsr_track_cli_test(<name> RC <n> [STDOUT <regex>] [STDERR <regex>] [FILE <path>] COMMAND ...):
 # like tests/cli's vsr_cli_test, with its runner script.

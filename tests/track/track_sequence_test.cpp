@@ -9,10 +9,10 @@
 
 #include <gtest/gtest.h>
 
-#include "evaluation.h"
-#include "sequences.h"
+#include "vsrover/trackeval/evaluation.h"
+#include "vsrover/trackeval/sequences.h"
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 namespace {
 
 const TextureLibrary& textures() {
@@ -133,4 +133,4 @@ TEST_F(SmallEvaluation, PaperPresetHoldsPanTiltButSlidesOffThePoint) {
 }
 
 }  // namespace
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval

@@ -12,7 +12,7 @@
 
 #include <opencv2/core.hpp>
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 
 /// A tracker of one designated point.
 class PeerTracker {
@@ -39,4 +39,4 @@ std::vector<std::string> trackerIds();
 /// unknown id, vsr::ConfigError / vsr::IoError for a bad file.
 std::unique_ptr<PeerTracker> makeTracker(const std::string& id);
 
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "peers.h"
+#include "vsrover/trackeval/peers.h"
 
 #include <algorithm>
 #include <chrono>
@@ -18,7 +18,7 @@
 #include "vsrover/track/sign_correlation_tracker.h"
 #include "vsrover/track/tracker_yaml.h"
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 namespace {
 
 // Side of the box handed to the box trackers (CSRT, KCF, ViSP): about the feature's size when
@@ -310,4 +310,4 @@ std::unique_ptr<PeerTracker> makeTracker(const std::string& id) {
   throw InvalidArgument("unknown tracker '" + id + "' (known: " + known + ")");
 }
 
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval

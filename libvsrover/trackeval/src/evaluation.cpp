@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "evaluation.h"
+#include "vsrover/trackeval/evaluation.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,12 +10,11 @@
 
 #include <opencv2/core/utility.hpp>
 
-#include "peers.h"
-
 #include "vsrover/core/error.h"
 #include "vsrover/report/figure.h"
+#include "vsrover/trackeval/peers.h"
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 namespace {
 
 bool inSets(const std::string& set, const std::vector<std::string>& sets) {
@@ -300,4 +299,4 @@ void savePlot(const Evaluation& e, const std::filesystem::path& path) {
   fig.save(path, Size{900, 560});
 }
 
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval

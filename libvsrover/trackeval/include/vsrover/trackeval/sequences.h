@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
 /// Image sequences with ground truth for evaluating trackers, built from real textures
-/// (DESIGN.md section 5): a natural feature (a patch of one texture with an irregular soft
-/// outline, like a rock) sits in surrounding terrain (another texture, mirror-tiled), and a camera
-/// approaches it (scale growing), pans and tilts, rolls in jolts (a wheel climbing a rock), with
-/// brightness changes, sensor noise and blur. Each frame is one affine view of the world, so the
-/// position of the designated point is known exactly.
+/// (Debian packages: docs/references.md, section 4): a natural feature (a patch of one texture
+/// with an irregular soft outline, like a rock) sits in surrounding terrain (another texture,
+/// mirror-tiled), and a camera approaches it (scale growing), pans and tilts, rolls in jolts (a
+/// wheel climbing a rock), with brightness changes, sensor noise and blur. Each frame is one affine
+/// view of the world, so the position of the designated point is known exactly.
 #pragma once
 
 #include <cstdint>
@@ -16,10 +16,12 @@
 
 #include <opencv2/core.hpp>
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 
-/// The textures, loaded once. Looks for the skimage data folder in \p dataDir (if given), then
-/// $VSR_DEBIAN_DATA_DIR, the source tree's .cache/debian-data, and the installed package.
+/// The textures, loaded once, from the folder holding skimage's gravel.png: \p dataDir (if
+/// given: the skimage data folder itself, or a root the package was unpacked into), then the
+/// standard data path (vsr::DataPath::standard(): $VSR_DEBIAN_DATA_DIR, the build's data cache,
+/// the installed package).
 class TextureLibrary {
  public:
   /// \throws vsr::IoError naming the file and the folders searched when a texture is missing.
@@ -81,4 +83,4 @@ std::vector<std::string> goalSetNames();
 /// Background/feature texture pairs cycle through the library's combinations.
 std::vector<SequenceSpec> standardSets(int perSet, int frames, std::uint64_t seed);
 
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval

@@ -12,9 +12,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "sequences.h"
+#include "vsrover/trackeval/sequences.h"
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 
 /// One tracker on one sequence.
 struct TrackRun {
@@ -80,4 +80,4 @@ std::string markdownTable(const Evaluation& e);
 /// sequences held within tolerance, frame by frame; median goal-set error by frame.
 void savePlot(const Evaluation& e, const std::filesystem::path& path);
 
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval

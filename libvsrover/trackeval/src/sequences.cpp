@@ -1,9 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "sequences.h"
+#include "vsrover/trackeval/sequences.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <utility>
@@ -11,9 +10,10 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
 
-namespace vsr::eval {
+namespace vsr::trackeval {
 namespace fs = std::filesystem;
 
 namespace {
@@ -21,22 +21,6 @@ namespace {
 constexpr int kWidth = 640;
 constexpr int kHeight = 480;
 constexpr const char* kSkimage = "usr/lib/python3/dist-packages/skimage/data";
-
-std::vector<fs::path> candidateFolders(const fs::path& dataDir) {
-  std::vector<fs::path> roots;
-  if (!dataDir.empty()) roots.push_back(dataDir);
-  if (const char* env = std::getenv("VSR_DEBIAN_DATA_DIR"); env != nullptr && *env != '\0') {
-    roots.emplace_back(env);
-  }
-  roots.emplace_back(VSR_EVAL_DEFAULT_DATA_DIR);
-  roots.emplace_back("/");
-  std::vector<fs::path> folders;
-  for (const auto& r : roots) {
-    folders.push_back(r / kSkimage);
-    folders.push_back(r);  // a folder holding the PNGs directly
-  }
-  return folders;
-}
 
 // Non-repeating terrain: 256x256 crops of the texture at random places, turned by multiples of
 // 90 deg and flipped at random, laid on a 224-pixel grid and cross-faded over their 32-pixel
@@ -186,21 +170,14 @@ std::vector<double> rollProfile(const SequenceSpec& spec, std::mt19937_64& rng) 
 }  // namespace
 
 TextureLibrary::TextureLibrary(const fs::path& dataDir) {
-  std::string tried;
-  for (const auto& folder : candidateFolders(dataDir)) {
-    std::error_code ec;
-    if (fs::is_regular_file(folder / "gravel.png", ec)) {
-      folder_ = folder;
-      break;
-    }
-    tried += "\n  " + folder.string();
+  // The standard data path (the Debian packages' folders among them); a folder the caller names
+  // comes first, as the skimage folder itself or as a root it was unpacked into.
+  DataPath path = DataPath::standard();
+  if (!dataDir.empty()) {
+    path.prepend(dataDir);
+    path.prepend(dataDir / kSkimage);
   }
-  if (folder_.empty()) {
-    throw IoError(
-        "texture 'gravel.png' (python3-skimage) not found; run scripts/setup.sh or pass "
-        "--data-dir. Searched:" +
-        tried);
-  }
+  folder_ = path.find("gravel.png").parent_path();
   for (const auto& n : names()) {
     const fs::path p = folder_ / (n + ".png");
     cv::Mat m = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
@@ -406,4 +383,4 @@ std::vector<SequenceSpec> standardSets(int perSet, int frames, std::uint64_t see
   return out;
 }
 
-}  // namespace vsr::eval
+}  // namespace vsr::trackeval
