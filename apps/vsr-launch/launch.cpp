@@ -138,7 +138,7 @@ class Observer {
       haveTruth = true;
     });
     status_.take([&](const tr::ServoStatusMsg& m, const tr::SampleMeta&) {
-      const tr::ServoStatus s = tr::fromMessage(m);
+      const robot::ServoStatus s = tr::fromMessage(m);
       if (s.time > lastStamp_) {
         lastStamp_ = s.time;
         if (counting) ++cycles;
@@ -156,7 +156,7 @@ class Observer {
     });
   }
 
-  void designate(const tr::Designation& d) {
+  void designate(const robot::Designation& d) {
     tr::Owned<tr::DesignationMsg> m;
     tr::toMessage(d, m);
     designations_.write(*m);
@@ -165,7 +165,7 @@ class Observer {
 
   tr::SimTruth truth;
   bool haveTruth = false;
-  tr::ServoStatus status;
+  robot::ServoStatus status;
   bool haveStatus = false;
   bool counting = false;
   long cycles = 0;
@@ -390,7 +390,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
            fmt(obs.truth.targetU, 1) + ", " + fmt(obs.truth.targetV, 1) + ")");
       ok = false;
     } else {
-      const tr::Designation d = tr::approachTarget(obs.truth, id);
+      const robot::Designation d = tr::approachTarget(obs.truth, id);
       t0 = obs.truth.time;
       odometer0 = obs.truth.odometer;
       sum.startTrueRange = obs.truth.range;
@@ -414,7 +414,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
     bool done = false;
     while (!done) {
       obs.poll();
-      const tr::ServoStatus& s = obs.status;
+      const robot::ServoStatus& s = obs.status;
       const double elapsed = s.time - t0;
       if (obs.haveTruth) {
         const double frac = std::clamp((sum.startTrueRange - obs.truth.range) / toGo, 0.0, 1.0);
@@ -447,7 +447,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
           // stepped): click again on the current image, as an operator would.
           ++redesignations;
           ++id;
-          const tr::Designation d = tr::approachTarget(obs.truth, id);
+          const robot::Designation d = tr::approachTarget(obs.truth, id);
           obs.designate(d);
           spdlog::info(
               "designation {} came before vsr-servo's first frame; designated again as {} "
@@ -459,9 +459,9 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
         }
       }
       if (!done && elapsed >= maxTime) {
-        tr::Designation c;
+        robot::Designation c;
         c.id = id + 1;
-        c.action = tr::DesignationAction::kCancel;
+        c.action = robot::DesignationAction::kCancel;
         c.time = s.time;
         obs.designate(c);
         sum.endReason = "time limit of the run: " + fmt(maxTime, 0) + " simulated s";

@@ -113,7 +113,7 @@ struct DownPanorama {
 struct DownReport {
   std::string yaml;
 };
-using Down = std::variant<DownImage, tr::ServoStatus, DownAnswer, tr::SimTruth, robot::HeadState,
+using Down = std::variant<DownImage, robot::ServoStatus, DownAnswer, tr::SimTruth, robot::HeadState,
                           DownPanorama, DownReport>;
 
 struct Up {
@@ -231,7 +231,7 @@ struct Console::Impl {
     return r;
   }
 
-  void writeDesignation(const tr::Designation& d) {
+  void writeDesignation(const robot::Designation& d) {
     tr::Owned<tr::DesignationMsg> m;
     tr::toMessage(d, m);
     designationWriter.write(*m);
@@ -274,7 +274,7 @@ struct Console::Impl {
   // The ground view (what came down).
   DownImage image;
   std::uint64_t imageSeq = 0;
-  std::optional<tr::ServoStatus> status;
+  std::optional<robot::ServoStatus> status;
   std::optional<tr::SimTruth> truthNow;
   std::optional<robot::HeadState> headNow;
   std::map<std::string, tr::ParameterAnswer> answers;
@@ -354,7 +354,7 @@ void Console::Impl::deliver(Down&& d, double /*entered*/) {
   if (auto* img = std::get_if<DownImage>(&d)) {
     image = std::move(*img);
     ++imageSeq;
-  } else if (auto* s = std::get_if<tr::ServoStatus>(&d)) {
+  } else if (auto* s = std::get_if<robot::ServoStatus>(&d)) {
     if (!status || s->message != status->message) {
       log("rover", "[" + s->state + "] " + s->message);
       // What became of the designation sent last.
@@ -466,7 +466,7 @@ json Console::state(double since) const {
                 {"width", m.image.width},
                 {"height", m.image.height}};
   if (m.status) {
-    const tr::ServoStatus& x = *m.status;
+    const robot::ServoStatus& x = *m.status;
     s["status"] = {{"time", x.time},
                    {"designation_id", x.designationId},
                    {"state", x.state},
@@ -602,9 +602,9 @@ CommandReceipt Console::designate(double u, double v, double stamp, bool approac
     r.message = "refused by the console: the pixel and the image stamp must be numbers";
     return r;
   }
-  tr::Designation d;
+  robot::Designation d;
   d.id = m.nextId++;
-  d.action = approach ? tr::DesignationAction::kApproach : tr::DesignationAction::kFixate;
+  d.action = approach ? robot::DesignationAction::kApproach : robot::DesignationAction::kFixate;
   d.time = stamp;
   d.u = u;
   d.v = v;
@@ -630,9 +630,9 @@ CommandReceipt Console::approach() {
     r.message = "refused by the console: emergency stop in force (reset it first)";
     return r;
   }
-  tr::Designation d;
+  robot::Designation d;
   d.id = m.nextId++;
-  d.action = tr::DesignationAction::kApproach;
+  d.action = robot::DesignationAction::kApproach;
   d.time = m.image.stamp;
   d.u = std::nan("");
   d.v = std::nan("");
@@ -643,9 +643,9 @@ CommandReceipt Console::approach() {
 CommandReceipt Console::stop() {
   std::lock_guard<std::mutex> lock(impl_->mutex);
   Impl& m = *impl_;
-  tr::Designation d;
+  robot::Designation d;
   d.id = m.nextId++;
-  d.action = tr::DesignationAction::kCancel;
+  d.action = robot::DesignationAction::kCancel;
   // Stamped with the rover's newest frame known here: a cancel must not be refused as stale.
   d.time = m.status ? m.status->time : m.image.stamp;
   return m.queue("designation " + std::to_string(d.id) + ": stop", [&m, d]() mutable {

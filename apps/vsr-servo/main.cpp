@@ -15,9 +15,11 @@
 // for designations, parameters and restarts are in servo_node.h and docs/topics.md: a
 // restarted vsr-servo is idle, refuses the latched designation from before its start, and
 // commands nothing until a fresh designation arrives. Frames older than --max-frame-age on the
-// controller's clock are dropped before the controller sees them (fresh_camera.h): stale
+// controller's clock are dropped before the controller sees them (fresh_frame_camera.h): stale
 // images never steer the rover; the controller treats them as dropped frames and stops the base
 // after max_dropped_frames of them (grab_timeout 0.25 s here, below the drive's deadline).
+// On-board command sequences (control/sequence.h) come in and their panorama frames and report
+// go out through transport::SequenceChannel.
 #include <spdlog/spdlog.h>
 
 #include <chrono>
@@ -25,20 +27,22 @@
 #include <optional>
 
 #include "vsrover/control/control_yaml.h"
+#include "vsrover/control/fresh_frame_camera.h"
+#include "vsrover/control/sequence.h"
+#include "vsrover/control/servo_node.h"
 #include "vsrover/stereo/calibration.h"
 #include "vsrover/transport/devices.h"
 #include "vsrover/transport/parameters.h"
 #include "vsrover/transport/process.h"
+#include "vsrover/transport/sequence_channel.h"
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
 #include "vsrover_app/cli.h"
 #include "vsrover_dds_app/device_app.h"
-#include "vsrover_servo/fresh_camera.h"
-#include "vsrover_servo/servo_node.h"
-#include "vsrover_servo/sequence_channel.h"
 
 namespace {
 
+namespace ctl = vsr::control;
 namespace tr = vsr::transport;
 using Clock = std::chrono::steady_clock;
 
@@ -60,8 +64,8 @@ int main(int argc, char** argv) {
   bool useSimTime = false;
   bool noAttitude = false;
   double waitDevices = 60.0;
-  vsr::servoapp::ServoNodeOptions nodeOptions;
-  vsr::servoapp::FreshFrameOptions freshOptions;
+  ctl::ServoNodeOptions nodeOptions;
+  ctl::FreshFrameOptions freshOptions;
   app.add_option("--calib", calibFile, "stereo calibration file (vsr-calibrate, vsr-launch)")->required();
   app.add_option("--preset", preset, "controller preset: default or paper")
       ->check(CLI::IsMember({"default", "paper"}));
@@ -84,7 +88,7 @@ int main(int argc, char** argv) {
     }
     nodeOptions.validate();
     freshOptions.validate();
-    vsr::control::ServoOptions options = vsr::control::ServoOptions::preset(preset);
+    ctl::ServoOptions options = ctl::ServoOptions::preset(preset);
     // Over DDS a cycle without a frame re-sends the last command (VisualServo) to keep the
     // drive's watchdog fed; that needs the grab to give up before the drive's command deadline
     // (0.3 s), else the base would stop, be re-commanded blind and stop again. --config can set
@@ -115,9 +119,9 @@ int main(int argc, char** argv) {
       spdlog::info("waiting for {}", missing);
     }
     vsr::robot::Devices devices = rover.devices();
-    vsr::servoapp::FreshFrameCamera fresh(*devices.camera, *devices.clock, freshOptions);
+    ctl::FreshFrameCamera fresh(*devices.camera, *devices.clock, freshOptions);
     devices.camera = &fresh;
-    vsr::servoapp::ServoNode node(devices, calibration, options, nodeOptions);
+    ctl::ServoNode node(devices, calibration, options, nodeOptions);
     const vsr::robot::CameraModel cam = node.servo().camera();
     spdlog::info("servo ready: preset {}{}, camera {}x{}, period {} s, {} time, attitude {}, "
                  "max frame age {} s", preset, config.empty() ? "" : " + " + config, cam.width,
@@ -135,7 +139,7 @@ int main(int argc, char** argv) {
         node.parametersYaml(), vsr::ddsapp::logEvents());
 
     auto publish = [&] {
-      tr::ServoStatus s = node.status();
+      vsr::robot::ServoStatus s = node.status();
       s.parametersRevision = revision;
       tr::Owned<tr::ServoStatusMsg> m;
       tr::toMessage(s, m);
@@ -149,8 +153,22 @@ int main(int argc, char** argv) {
       }
     };
 
-    vsr::servoapp::SequenceChannel sequences(participant, common.ns, node, rover.devices());
-    std::optional<tr::Designation> pending;
+    // The sequence's approach step is handed to the node like any designation; its head moves
+    // go to the rover's head directly (the node is released meanwhile).
+    ctl::SequenceExecutor executor(node, rover.devices());
+    std::optional<vsr::robot::Designation> fromSequence;
+    auto running = [&] { return "running: " + executor.describe() + "\n"; };
+    tr::SequenceChannel sequences(
+        participant, common.ns,
+        [&](const vsr::config::Node& root) {
+          const ctl::Sequence s = ctl::parseSequence(root);
+          if (std::optional<vsr::robot::Designation> d = executor.start(s)) fromSequence = d;
+          spdlog::info("sequence {} accepted: {}", s.id,
+                       s.release ? "release" : executor.describe());
+          return running();
+        },
+        running());
+    std::optional<vsr::robot::Designation> pending;
     long cycles = 0;
     long framesLost = 0;
     auto lastReport = Clock::now();
@@ -160,14 +178,14 @@ int main(int argc, char** argv) {
     while (!tr::stopRequested()) {
       if (params.process() > 0 && params.last().accepted) revision = params.last().revision;
       designations.take([&](const tr::DesignationMsg& m, const tr::SampleMeta&) {
-        const tr::Designation d = tr::fromMessage(m);
+        const vsr::robot::Designation d = tr::fromMessage(m);
         if (!pending || d.id > pending->id) pending = d;
       });
-      if (std::optional<tr::Designation> d = sequences.process(); d && (!pending || d->id > pending->id)) {
-        pending = d;
-      }
+      sequences.process();
+      if (fromSequence && (!pending || fromSequence->id > pending->id)) pending = fromSequence;
+      fromSequence.reset();
       if (pending && node.haveFrame()) {
-        const vsr::servoapp::DesignationOutcome o = node.handle(*pending);
+        const ctl::DesignationOutcome o = node.handle(*pending);
         pending.reset();
         if (o.accepted) {
           spdlog::info("{}", o.message);
@@ -177,10 +195,18 @@ int main(int argc, char** argv) {
         lastMessage = node.message();
         publish();
       }
-      const vsr::control::CycleRecord& r = node.cycle();
+      const ctl::CycleRecord& r = node.cycle();
       ++cycles;
       if (!r.frame) ++framesLost;
-      sequences.afterCycle(r);
+      executor.afterCycle(r);
+      for (const ctl::PanoramaFrame& f : executor.takeFrames()) {
+        sequences.publishFrame(f.image, f.time, f.label);
+        spdlog::info("{}", f.label);
+      }
+      if (std::optional<std::string> report = executor.takeReport()) {
+        sequences.publishReport(*report, r.frameTime);
+        spdlog::info("sequence report:\n{}", *report);
+      }
       publish();
       logMessage();
       if (fresh.stale() > staleLogged && since(lastStaleLog) >= 1.0) {
@@ -191,7 +217,7 @@ int main(int argc, char** argv) {
         lastStaleLog = Clock::now();
       }
       if (since(lastReport) >= 10.0) {
-        const vsr::transport::ServoStatus s = node.status();
+        const vsr::robot::ServoStatus s = node.status();
         spdlog::info("t = {:.1f} s: {} cycles ({:.1f}/s wall), state {}, range {:.2f} m, v {:.3f} m/s, "
                      "{} without a frame, {} stale frames dropped", s.time, cycles,
                      static_cast<double>(cycles - reportedCycles) / since(lastReport), s.state,

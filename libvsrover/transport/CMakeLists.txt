@@ -38,7 +38,7 @@ vsr_add_layer(transport
           src/entity.cpp src/waitset.cpp src/messages.cpp src/topics.cpp src/parameters.cpp
           src/drive_server.cpp src/drive_client.cpp src/head_server.cpp src/head_client.cpp
           src/camera.cpp src/devices.cpp src/kinematic.cpp src/process.cpp
-          src/servo_messages.cpp
+          src/servo_messages.cpp src/sequence_channel.cpp
   DEPENDS vsrover::robot vsrover::config CycloneDDS::ddsc
   PRIVATE_DEPENDS "$<LINK_LIBRARY:WHOLE_ARCHIVE,vsrover_transport_msgs>")
 # The generated types live inside vsrover::transport (whole archive: every descriptor, once);
@@ -50,7 +50,7 @@ if(VSR_BUILD_TESTS)
   vsr_add_test(transport_test
     SOURCES test/participant_test.cpp test/messages_test.cpp test/msg_files_test.cpp
             test/drive_server_test.cpp test/head_server_test.cpp test/camera_test.cpp
-            test/parameters_test.cpp test/process_test.cpp
+            test/parameters_test.cpp test/process_test.cpp test/sequence_channel_test.cpp
     LIBS vsrover::transport LABELS unit TIMEOUT 120)
   target_compile_definitions(transport_test PRIVATE
     VSR_TRANSPORT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

@@ -1,16 +1,16 @@
-# The operator console (issue 8). operator_unit_test: the link's delay lines and the on-board
-# command sequences' parsing (unit). operator_sequence_test: a sequence executed by the servo
+# The operator console (issue 8). operator_unit_test: the link's delay lines (unit; the on-board
+# command sequences' parsing is tested in libvsrover/control). operator_sequence_test: a sequence executed by the servo
 # node on the simulated rover in this process (closedloop). operator.browser: the console in a
 # real headless Chromium through chromedriver (Debian's chromium and chromium-driver, node for
 # the WebDriver client), against the simulated rover that vsr-operator --launch starts; the
 # test starts everything itself on 127.0.0.1 and ends it by pid (multiprocess).
 vsr_add_test(operator_unit_test
   SOURCES link_test.cpp
-  LIBS vsr_operator_console vsr_servo_node LABELS unit)
+  LIBS vsr_operator_console LABELS unit)
 
 vsr_add_test(operator_sequence_test
   SOURCES sequence_test.cpp
-  LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
+  LIBS vsr_servo_node vsrover::control LABELS closedloop TIMEOUT 300)
 target_include_directories(operator_sequence_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/servo)
 target_compile_definitions(operator_sequence_test PRIVATE
   VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // An on-board command sequence (approach, panorama, report) executed by the servo node on the
 // simulated rover in this process, as vsr-servo runs it: one upload, no operator afterwards.
-#include "vsrover_servo/sequence.h"
+#include "vsrover/control/sequence.h"
 
 #include <cmath>
 #include <numbers>
@@ -14,7 +14,6 @@
 
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
-#include "vsrover_servo/servo_node.h"
 
 namespace vsr::servotest {
 namespace {
@@ -35,25 +34,25 @@ class SequenceTest : public ::testing::Test {
     rover_.sim.step(options_.period);
     const control::CycleRecord& r = node_.cycle();
     exec_.afterCycle(r);
-    for (servoapp::PanoramaFrame& f : exec_.takeFrames()) {
+    for (control::PanoramaFrame& f : exec_.takeFrames()) {
       frames_.push_back(std::move(f));
       pansAtShot_.push_back(rover_.sim.truth().pan / kDeg);
     }
   }
-  servoapp::Sequence sequence(std::uint32_t id, double u, double v, const char* pans) {
+  control::Sequence sequence(std::uint32_t id, double u, double v, const char* pans) {
     const std::string text =
         "id: " + std::to_string(id) + "\nsteps:\n  - approach: {u: " + std::to_string(u) +
         ", v: " + std::to_string(v) + ", time: " + std::to_string(rover_.sim.time()) +
         "}\n  - panorama: {pan_deg: " + pans + ", tilt_deg: -8}\n  - report: {}\n";
-    return servoapp::parseSequence(config::parse(text, "test"));
+    return control::parseSequence(config::parse(text, "test"));
   }
 
   sim::Scenario scenario_;
   SimRover rover_;
   control::ServoOptions options_;
-  servoapp::ServoNode node_;
-  servoapp::SequenceExecutor exec_;
-  std::vector<servoapp::PanoramaFrame> frames_;
+  control::ServoNode node_;
+  control::SequenceExecutor exec_;
+  std::vector<control::PanoramaFrame> frames_;
   std::vector<double> pansAtShot_;
 };
 
@@ -62,13 +61,13 @@ TEST_F(SequenceTest, ApproachThenPanoramaThenReportWithoutTheOperator) {
   EXPECT_THROW(exec_.start(sequence(1, 320, 240, "[0]")), InvalidArgument);
   cycle();
   const sim::Truth t = rover_.sim.truth();
-  const servoapp::Sequence s = sequence(2, t.left.pixel.x, t.left.pixel.y, "[-40, 0, 40]");
-  std::optional<transport::Designation> d = exec_.start(s);
+  const control::Sequence s = sequence(2, t.left.pixel.x, t.left.pixel.y, "[-40, 0, 40]");
+  std::optional<robot::Designation> d = exec_.start(s);
   ASSERT_TRUE(d);
   EXPECT_EQ(d->id, 2U);
   EXPECT_TRUE(exec_.busy());
   EXPECT_THROW(exec_.start(sequence(3, 1, 1, "[0]")), InvalidArgument);  // one at a time
-  const servoapp::DesignationOutcome o = node_.handle(*d);  // as vsr-servo hands it over
+  const control::DesignationOutcome o = node_.handle(*d);  // as vsr-servo hands it over
   ASSERT_TRUE(o.accepted) << o.message;
 
   bool sawArrived = false;
@@ -107,8 +106,8 @@ TEST_F(SequenceTest, ApproachThenPanoramaThenReportWithoutTheOperator) {
 
 TEST_F(SequenceTest, RefusedApproachStillTakesThePanoramaAndReportsWhy) {
   cycle();
-  const servoapp::Sequence s = sequence(5, 900, 100, "[10]");  // outside the 640x480 image
-  std::optional<transport::Designation> d = exec_.start(s);
+  const control::Sequence s = sequence(5, 900, 100, "[10]");  // outside the 640x480 image
+  std::optional<robot::Designation> d = exec_.start(s);
   ASSERT_TRUE(d);
   EXPECT_FALSE(node_.handle(*d).accepted);
   std::optional<std::string> report;

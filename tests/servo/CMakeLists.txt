@@ -6,14 +6,14 @@
 # test starts what it needs with posix_spawn on the loopback interface, in a random domain and
 # its own namespace (tests/dds/harness.h, rover_set.h), and ends it by process id.
 vsr_add_test(servo_node_test
-  SOURCES servo_node_test.cpp fresh_camera_test.cpp
-  LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
+  SOURCES servo_node_test.cpp
+  LIBS vsr_servo_node vsrover::control LABELS closedloop TIMEOUT 300)
 target_compile_definitions(servo_node_test PRIVATE
   VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 
 vsr_add_test(servo_multiprocess_test
   SOURCES launch_test.cpp fault_test.cpp loop_faults_test.cpp
-  LIBS vsr_servo_node vsrover::transport nlohmann_json::nlohmann_json
+  LIBS vsr_servo_node vsrover::control vsrover::transport nlohmann_json::nlohmann_json
   LABELS multiprocess TIMEOUT 600)
 target_include_directories(servo_multiprocess_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
 target_compile_definitions(servo_multiprocess_test PRIVATE

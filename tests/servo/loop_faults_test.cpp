@@ -256,10 +256,10 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
 
   // Duplicate, late and out-of-range designations: ignored or refused, the approach goes on.
   {
-    const tr::ServoStatus before = w.status;
-    tr::Designation dup;
+    const robot::ServoStatus before = w.status;
+    robot::Designation dup;
     dup.id = 1;  // the one being served
-    dup.action = tr::DesignationAction::kApproach;
+    dup.action = robot::DesignationAction::kApproach;
     dup.time = w.truth.time;
     dup.u = 10.0;
     dup.v = 10.0;
@@ -272,7 +272,7 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
     // sanitizer) build the checks above may come sooner in simulated time.
     ASSERT_TRUE(w.until([&] { return w.truth.time > 9.5; }, 120.0))
         << "the traverse did not get 9.5 s old: t = " << w.truth.time;
-    tr::Designation late = dup;
+    robot::Designation late = dup;
     late.id = 3;
     late.time = w.truth.time - 8.0;
     w.send(late);
@@ -281,7 +281,7 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
         << w.status.message;
     std::printf("late designation: %s\n", w.status.message.c_str());
     EXPECT_NE(w.status.message.find("max_designation_age"), std::string::npos) << w.status.message;
-    tr::Designation outside = dup;
+    robot::Designation outside = dup;
     outside.id = 4;
     outside.time = w.truth.time;
     outside.u = 1e5;

@@ -81,7 +81,7 @@ class Watch {
       ddstest::sleepFor(0.005);
     }
   }
-  void send(const transport::Designation& d) {
+  void send(const robot::Designation& d) {
     transport::Owned<transport::DesignationMsg> m;
     transport::toMessage(d, m);
     designations_.write(*m);
@@ -94,7 +94,7 @@ class Watch {
   [[nodiscard]] int designationReaders() const { return designations_.matched().current; }
 
   transport::SimTruth truth;
-  transport::ServoStatus status;
+  robot::ServoStatus status;
   transport::DriveReport drive;
   bool haveTruth = false, haveStatus = false, haveDrive = false;
   double latestAnswer = -1e300;   ///< Newest frame stamp the servo answered (its status time).

@@ -9,13 +9,13 @@
 #include "sim_rover.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
-#include "vsrover_servo/servo_node.h"
+#include "vsrover/control/servo_node.h"
 
 namespace vsr::servotest {
 namespace {
 
-using transport::Designation;
-using transport::DesignationAction;
+using robot::Designation;
+using robot::DesignationAction;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 class ServoNodeTest : public ::testing::Test {
@@ -25,12 +25,12 @@ class ServoNodeTest : public ::testing::Test {
         rover_(scenario_),
         options_(control::ServoOptions::preset("default")) {}
 
-  std::unique_ptr<servoapp::ServoNode> makeNode(const servoapp::ServoNodeOptions& o = {}) {
-    return std::make_unique<servoapp::ServoNode>(rover_.devices(), calibrationFor(scenario_, "default"),
+  std::unique_ptr<control::ServoNode> makeNode(const control::ServoNodeOptions& o = {}) {
+    return std::make_unique<control::ServoNode>(rover_.devices(), calibrationFor(scenario_, "default"),
                                                  options_, o);
   }
   // One control period: step the world, then the controller's cycle.
-  void cycles(servoapp::ServoNode& node, int n) {
+  void cycles(control::ServoNode& node, int n) {
     for (int i = 0; i < n; ++i) {
       rover_.sim.step(options_.period);
       node.cycle();
@@ -65,7 +65,7 @@ TEST_F(ServoNodeTest, RefusesDesignationsItCannotServeAndCommandsNothing) {
   // Out of the image, a bad stopping distance, an approach of nothing, a stale stamp.
   Designation d = click(2);
   d.u = 700.0;
-  servoapp::DesignationOutcome o = node->handle(d);
+  control::DesignationOutcome o = node->handle(d);
   EXPECT_FALSE(o.accepted);
   EXPECT_NE(o.message.find("outside the 640x480 image"), std::string::npos) << o.message;
   d = click(3);
@@ -110,7 +110,7 @@ TEST_F(ServoNodeTest, FixateHoldsTheBaseApproachDrivesCancelStops) {
   auto node = makeNode();
   node->cycle();
   rover_.base.reset();
-  servoapp::DesignationOutcome o = node->handle(click(1, DesignationAction::kFixate));
+  control::DesignationOutcome o = node->handle(click(1, DesignationAction::kFixate));
   ASSERT_TRUE(o.accepted) << o.message;
   EXPECT_EQ(node->designationId(), 1U);
   cycles(*node, 30);
@@ -199,7 +199,7 @@ TEST_F(ServoNodeTest, RestartedNodeIsIdleAndDoesNotResumeTheOldDesignation) {
   auto node = makeNode();
   node->cycle();
   // The latched designation from before the restart arrives: refused by its stamp.
-  servoapp::DesignationOutcome o = node->handle(first);
+  control::DesignationOutcome o = node->handle(first);
   EXPECT_FALSE(o.accepted);
   EXPECT_NE(o.message.find("not resumed"), std::string::npos) << o.message;
   cycles(*node, 20);

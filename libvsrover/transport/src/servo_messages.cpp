@@ -3,6 +3,10 @@
 
 namespace vsr::transport {
 
+using robot::Designation;
+using robot::DesignationAction;
+using robot::ServoStatus;
+
 void toMessage(const Designation& d, Owned<DesignationMsg>& msg) {
   msg->header.stamp = toTimeMsg(d.time);
   setString(msg->header.frame_id, "camera_left");

@@ -120,17 +120,17 @@ TEST(Attitude, QuaternionConventions) {
 }
 
 TEST(ServoMessages, RoundTrip) {
-  Designation d{12.5, 7, DesignationAction::kApproach, 321.25, 200.5, 1.5};
+  robot::Designation d{12.5, 7, robot::DesignationAction::kApproach, 321.25, 200.5, 1.5};
   Owned<DesignationMsg> dm;
   toMessage(d, dm);
-  const Designation back = fromMessage(*dm);
+  const robot::Designation back = fromMessage(*dm);
   EXPECT_EQ(back.id, 7U);
-  EXPECT_EQ(back.action, DesignationAction::kApproach);
+  EXPECT_EQ(back.action, robot::DesignationAction::kApproach);
   EXPECT_DOUBLE_EQ(back.u, 321.25);
   EXPECT_DOUBLE_EQ(back.stoppingDistance, 1.5);
   dm->action = 9;
-  EXPECT_EQ(fromMessage(*dm).action, DesignationAction::kCancel);
-  ServoStatus s;
+  EXPECT_EQ(fromMessage(*dm).action, robot::DesignationAction::kCancel);
+  robot::ServoStatus s;
   s.state = "approaching";
   s.range = 4.25;
   s.message = "refresh";
@@ -145,9 +145,9 @@ TEST(ServoMessages, ApproachTargetClicksWhereTheTruthShowsIt) {
   t.time = 3.5;
   t.targetU = 301.25;
   t.targetV = 188.75;
-  const Designation d = approachTarget(t, 4);
+  const robot::Designation d = approachTarget(t, 4);
   EXPECT_EQ(d.id, 4U);
-  EXPECT_EQ(d.action, DesignationAction::kApproach);
+  EXPECT_EQ(d.action, robot::DesignationAction::kApproach);
   EXPECT_DOUBLE_EQ(d.time, 3.5);
   EXPECT_DOUBLE_EQ(d.u, 301.25);
   EXPECT_DOUBLE_EQ(d.v, 188.75);

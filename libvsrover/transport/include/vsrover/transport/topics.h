@@ -30,6 +30,10 @@ inline constexpr std::string_view kImu = "imu";                           ///< s
 inline constexpr std::string_view kDesignation = "vsrover/designation";   ///< vsrover_msgs/Designation
 inline constexpr std::string_view kServoStatus = "vsrover/servo/status";  ///< vsrover_msgs/ServoStatus
 inline constexpr std::string_view kTruth = "truth";                       ///< vsrover_msgs/SimTruth
+/// sensor_msgs/Image: an on-board sequence's panorama frames (sequence_channel.h).
+inline constexpr std::string_view kSequencePanorama = "vsrover/sequence/panorama";
+/// vsrover_msgs/Parameters: an on-board sequence's report, YAML (sequence_channel.h).
+inline constexpr std::string_view kSequenceReport = "vsrover/sequence/report";
 }  // namespace topic
 
 /// Joint names of the head in sensor_msgs/JointState.

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // FreshFrameCamera: frames older than maxAge on the controller's clock never reach it.
-#include "vsrover_servo/fresh_camera.h"
+#include "vsrover/control/fresh_frame_camera.h"
 
 #include <deque>
 
@@ -8,7 +8,7 @@
 
 #include "vsrover/core/error.h"
 
-namespace vsr::servotest {
+namespace vsr::control {
 namespace {
 
 class FixedClock : public robot::Clock {
@@ -44,7 +44,7 @@ TEST(FreshFrameCamera, DropsStaleFramesAndPassesFreshOnes) {
   QueueCamera inner;
   FixedClock clock;
   clock.t = 10.0;
-  servoapp::FreshFrameCamera cam(inner, clock, {.maxAge = 0.3});
+  FreshFrameCamera cam(inner, clock, {.maxAge = 0.3});
   EXPECT_EQ(cam.model().width, 8);
 
   inner.times = {9.0, 9.5, 9.8};  // 1.0 and 0.5 s old: stale; 0.2 s: fresh
@@ -71,14 +71,14 @@ TEST(FreshFrameCamera, DropsStaleFramesAndPassesFreshOnes) {
 TEST(FreshFrameCamera, TimesOutWithoutFramesAndValidatesItsOption) {
   QueueCamera inner;
   FixedClock clock;
-  servoapp::FreshFrameCamera cam(inner, clock);
+  FreshFrameCamera cam(inner, clock);
   robot::StereoFrame f;
   EXPECT_FALSE(cam.grab(f, 0.01));
   EXPECT_EQ(cam.stale(), 0U);
-  EXPECT_THROW(servoapp::FreshFrameCamera(inner, clock, {.maxAge = 0.0}), InvalidArgument);
-  EXPECT_THROW(servoapp::FreshFrameCamera(inner, clock, {.maxAge = -1.0}), InvalidArgument);
+  EXPECT_THROW(FreshFrameCamera(inner, clock, {.maxAge = 0.0}), InvalidArgument);
+  EXPECT_THROW(FreshFrameCamera(inner, clock, {.maxAge = -1.0}), InvalidArgument);
   try {
-    servoapp::FreshFrameOptions{.maxAge = 100.0}.validate();
+    FreshFrameOptions{.maxAge = 100.0}.validate();
     FAIL() << "max_frame_age 100 s accepted";
   } catch (const InvalidArgument& e) {
     EXPECT_NE(std::string(e.what()).find("max_frame_age"), std::string::npos) << e.what();
@@ -86,4 +86,4 @@ TEST(FreshFrameCamera, TimesOutWithoutFramesAndValidatesItsOption) {
 }
 
 }  // namespace
-}  // namespace vsr::servotest
+}  // namespace vsr::control

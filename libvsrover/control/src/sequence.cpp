@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_servo/sequence.h"
+#include "vsrover/control/sequence.h"
 
 #include <cmath>
 #include <numbers>
@@ -9,7 +9,7 @@
 
 #include "vsrover/core/error.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -61,9 +61,9 @@ Sequence parseSequence(const config::Node& root) {
       check(step, order < 1, "approach must come first, once");
       order = 1;
       body.allowOnly({"u", "v", "time", "stopping_distance"});
-      transport::Designation d;
+      robot::Designation d;
       d.id = s.id;
-      d.action = transport::DesignationAction::kApproach;
+      d.action = robot::DesignationAction::kApproach;
       if (!body.has("u") || !body.has("v") || !body.has("time")) {
         body.fail("approach needs u, v (the pixel) and time (the image's stamp)");
       }
@@ -108,7 +108,7 @@ Sequence parseSequence(const config::Node& root) {
 SequenceExecutor::SequenceExecutor(ServoNode& node, const robot::Devices& devices)
     : node_(node), devices_(devices) {}
 
-std::optional<transport::Designation> SequenceExecutor::start(const Sequence& s) {
+std::optional<robot::Designation> SequenceExecutor::start(const Sequence& s) {
   if (s.release) {
     node_.release("sequence " + std::to_string(s.id) + ": released; the head is the operator's");
     return std::nullopt;
@@ -177,11 +177,11 @@ void SequenceExecutor::finish(double now) {
   report_ = std::string(out.c_str()) + "\n";
 }
 
-void SequenceExecutor::afterCycle(const control::CycleRecord& r) {
+void SequenceExecutor::afterCycle(const CycleRecord& r) {
   if (phase_ == Phase::kIdle) return;
   const double now = r.frame ? r.frameTime : node_.latestFrameTime();
   if (phase_ == Phase::kApproach) {
-    const transport::ServoStatus st = node_.status();
+    const robot::ServoStatus st = node_.status();
     if (node_.designationId() != seq_.id) {
       // Refused (the node keeps the previous designation): its message says why.
       const std::string name = "designation " + std::to_string(seq_.id) + " refused";
@@ -274,4 +274,4 @@ std::string SequenceExecutor::describe() const {
   return "idle";
 }
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control

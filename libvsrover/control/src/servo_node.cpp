@@ -1,16 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_servo/servo_node.h"
-
-#include <yaml-cpp/yaml.h>
+#include "vsrover/control/servo_node.h"
 
 #include <cmath>
 #include <limits>
 #include <sstream>
 
+#include <yaml-cpp/yaml.h>
+
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/core/error.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 namespace {
 
 // Stamps travel as integer nanoseconds; designations in the same instant as a frame must pass.
@@ -24,10 +24,12 @@ std::string num(double v, int decimals = 3) {
   return s.str();
 }
 
-bool tracked(TrackState s) { return s == TrackState::kTracking || s == TrackState::kWeak; }
+bool tracked(TrackState s) {
+  return s == TrackState::kTracking || s == TrackState::kWeak;
+}
 
 // The controller as vsr-servo runs it: the designation's action decides about the approach.
-control::ServoOptions forNode(control::ServoOptions o) {
+ServoOptions forNode(ServoOptions o) {
   o.supervisor.autoApproach = false;
   return o;
 }
@@ -42,13 +44,13 @@ void ServoNodeOptions::validate() const {
 }
 
 ServoNode::ServoNode(const robot::Devices& devices, const StereoCalibration& calibration,
-                     const control::ServoOptions& options, const ServoNodeOptions& nodeOptions)
+                     const ServoOptions& options, const ServoNodeOptions& nodeOptions)
     : devices_(devices),
       calibration_(calibration),
       nodeOptions_((nodeOptions.validate(), nodeOptions)),
       options_(forNode(options)),
       servoOptions_(options_) {
-  servo_ = std::make_unique<control::VisualServo>(devices_, calibration_, servoOptions_);
+  servo_ = std::make_unique<VisualServo>(devices_, calibration_, servoOptions_);
   message_ = "idle: waiting for a designation";
 }
 
@@ -58,9 +60,9 @@ double ServoNode::latestFrameTime() const {
   return latestFrame_ ? *latestFrame_ : std::numeric_limits<double>::quiet_NaN();
 }
 
-void ServoNode::rebuild(const control::ServoOptions& options) {
+void ServoNode::rebuild(const ServoOptions& options) {
   // Construct first: a throwing constructor changes nothing.
-  auto fresh = std::make_unique<control::VisualServo>(devices_, calibration_, options);
+  auto fresh = std::make_unique<VisualServo>(devices_, calibration_, options);
   servo_ = std::move(fresh);
   servoOptions_ = options;
   transitionsSeen_ = 0;
@@ -68,16 +70,15 @@ void ServoNode::rebuild(const control::ServoOptions& options) {
 }
 
 void ServoNode::noteTransitions() {
-  const std::vector<control::Transition>& t = servo_->transitions();
+  const std::vector<Transition>& t = servo_->transitions();
   for (; transitionsSeen_ < t.size(); ++transitionsSeen_) {
-    const control::Transition& x = t[transitionsSeen_];
-    message_ = control::supervisorStateName(x.from) + " -> " + control::supervisorStateName(x.to) +
-               ": " + x.reason;
+    const Transition& x = t[transitionsSeen_];
+    message_ = supervisorStateName(x.from) + " -> " + supervisorStateName(x.to) + ": " + x.reason;
   }
 }
 
-const control::CycleRecord& ServoNode::cycle() {
-  const control::CycleRecord& r = servo_->cycle();
+const CycleRecord& ServoNode::cycle() {
+  const CycleRecord& r = servo_->cycle();
   if (r.frame) {
     if (!firstFrame_) firstFrame_ = r.frameTime;
     latestFrame_ = r.frameTime;
@@ -88,11 +89,11 @@ const control::CycleRecord& ServoNode::cycle() {
 
 bool ServoNode::active() const {
   if (!designated_) return false;
-  const control::SupervisorState s = servo_->state();
-  return s != control::SupervisorState::kIdle && !servo_->finished();
+  const SupervisorState s = servo_->state();
+  return s != SupervisorState::kIdle && !servo_->finished();
 }
 
-DesignationOutcome ServoNode::handle(const transport::Designation& d) {
+DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   DesignationOutcome o;
   const std::string name = "designation " + std::to_string(d.id);
   if (lastId_ != 0 && d.id <= lastId_) {
@@ -111,19 +112,20 @@ DesignationOutcome ServoNode::handle(const transport::Designation& d) {
   if (!latestFrame_ || !firstFrame_) return refuse("no camera frame yet");
   if (!std::isfinite(d.time)) return refuse("its stamp is not finite");
   if (d.time < *firstFrame_ - kStampTolerance) {
-    return refuse("stamped t = " + num(d.time) + " s, before this servo's first frame (t = " +
-                  num(*firstFrame_) + " s): a designation made before the servo (re)started is "
+    return refuse("stamped t = " + num(d.time) +
+                  " s, before this servo's first frame (t = " + num(*firstFrame_) +
+                  " s): a designation made before the servo (re)started is "
                   "not resumed (the rover may have moved since); designate again");
   }
   const double age = *latestFrame_ - d.time;
   if (std::abs(age) > nodeOptions_.maxDesignationAge + kStampTolerance) {
     return refuse(std::string("stamped ") + num(std::abs(age)) + " s " +
-                  (age > 0.0 ? "before" : "after") + " the latest frame (t = " +
-                  num(*latestFrame_) + " s; max_designation_age " +
+                  (age > 0.0 ? "before" : "after") +
+                  " the latest frame (t = " + num(*latestFrame_) + " s; max_designation_age " +
                   num(nodeOptions_.maxDesignationAge) + " s)");
   }
 
-  if (d.action == transport::DesignationAction::kCancel) {
+  if (d.action == robot::DesignationAction::kCancel) {
     if (active()) {
       servo_->abort("operator cancelled (" + name + ")");
     } else {
@@ -137,7 +139,7 @@ DesignationOutcome ServoNode::handle(const transport::Designation& d) {
     return o;
   }
 
-  const bool approach = d.action == transport::DesignationAction::kApproach;
+  const bool approach = d.action == robot::DesignationAction::kApproach;
   if (approach && (std::isnan(d.u) || std::isnan(d.v))) {
     if (!active()) return refuse("approach without a pixel, but no designation is being served");
     servo_->approach();
@@ -154,10 +156,12 @@ DesignationOutcome ServoNode::handle(const transport::Designation& d) {
     return refuse("pixel (" + num(d.u, 1) + ", " + num(d.v, 1) + ") is outside the " +
                   std::to_string(cam.width) + "x" + std::to_string(cam.height) + " image");
   }
-  control::ServoOptions next = options_;
+  ServoOptions next = options_;
   if (!(std::isfinite(d.stoppingDistance) && d.stoppingDistance >= 0.0)) {
-    return refuse("stopping distance " + num(d.stoppingDistance) + " m must be >= 0 (0: the "
-                  "parameter's " + num(options_.drive.stopDistance) + " m)");
+    return refuse("stopping distance " + num(d.stoppingDistance) +
+                  " m must be >= 0 (0: the "
+                  "parameter's " +
+                  num(options_.drive.stopDistance) + " m)");
   }
   if (d.stoppingDistance > 0.0) next.drive.stopDistance = d.stoppingDistance;
   try {
@@ -167,11 +171,11 @@ DesignationOutcome ServoNode::handle(const transport::Designation& d) {
   }
   // Each designation starts a fresh controller (tracker, range, limiter, supervisor log), as a
   // run of vsr-sim does. The one in force keeps running if the new one refuses the patch.
-  auto fresh = std::make_unique<control::VisualServo>(devices_, calibration_, next);
+  auto fresh = std::make_unique<VisualServo>(devices_, calibration_, next);
   const bool ok = fresh->designate(Point2d{d.u, d.v});
   if (!fresh->frame().left.empty()) latestFrame_ = fresh->frame().time;  // it grabbed a frame
   if (!ok) {
-    const std::vector<control::Transition>& t = fresh->transitions();
+    const std::vector<Transition>& t = fresh->transitions();
     return refuse(t.empty() ? std::string("the tracker refused the patch") : t.back().reason);
   }
   servo_ = std::move(fresh);
@@ -192,9 +196,9 @@ std::string ServoNode::setParameters(const config::Node& root) {
   if (active()) {
     throw InvalidArgument("parameters change only between designations: designation " +
                           std::to_string(designationId_) + " is being served (state " +
-                          control::supervisorStateName(servo_->state()) + "); cancel it first");
+                          supervisorStateName(servo_->state()) + "); cancel it first");
   }
-  control::ServoOptions next = options_;
+  ServoOptions next = options_;
   try {
     config::read(root, next);
   } catch (const Exception&) {
@@ -232,12 +236,12 @@ void ServoNode::release(const std::string& why) {
   message_ = why;
 }
 
-transport::ServoStatus ServoNode::status() const {
-  transport::ServoStatus s;
-  const control::CycleRecord& r = servo_->last();
+robot::ServoStatus ServoNode::status() const {
+  robot::ServoStatus s;
+  const CycleRecord& r = servo_->last();
   s.time = latestFrame_ ? *latestFrame_ : devices_.clock->now();
   s.designationId = designationId_;
-  s.state = control::supervisorStateName(servo_->state());
+  s.state = supervisorStateName(servo_->state());
   s.tracking = designated_ && r.frame && tracked(r.track.state);
   s.u = r.track.position.x;
   s.v = r.track.position.y;
@@ -252,4 +256,4 @@ transport::ServoStatus ServoNode::status() const {
   return s;
 }
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control

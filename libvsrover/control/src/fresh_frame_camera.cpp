@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_servo/fresh_camera.h"
+#include "vsrover/control/fresh_frame_camera.h"
 
 #include <chrono>
 #include <string>
 
 #include "vsrover/core/error.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 
 void FreshFrameOptions::validate() const {
   if (!(maxAge >= 0.01 && maxAge <= 60.0)) {
@@ -39,4 +39,4 @@ bool FreshFrameCamera::grab(robot::StereoFrame& frame, double timeoutSeconds) {
   }
 }
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control

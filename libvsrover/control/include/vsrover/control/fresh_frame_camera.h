@@ -14,7 +14,7 @@
 
 #include "vsrover/robot/interfaces.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 
 struct FreshFrameOptions {
   /// Oldest frame passed on: clock time minus capture time (s, 0.01 .. 60). Default 0.3, the
@@ -50,4 +50,4 @@ class FreshFrameCamera : public robot::StereoCamera {
   double lastAge_ = 0.0;
 };
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// On-board command sequences (issue 8): uploaded in one command cycle, executed by vsr-servo
+/// On-board command sequences: uploaded in one command cycle, executed by vsr-servo
 /// without the operator. The paper's operators, under a 6-minute delay, spent extra cycles
 /// asking for pictures after each approach; a sequence does it on board:
 ///
@@ -23,11 +23,9 @@
 ///  - `release: true` instead of steps: the node is released (a finished designation no longer
 ///    holds the head), nothing else; the console sends it before look-around commands.
 ///
-/// Over DDS (vsr-servo): the sequence is a parameter set of node `sequence`
-/// (rt/NS/vsrover/sequence/parameters, answered on .../parameter_status: accepted or why not);
-/// panorama frames are sensor_msgs/Image on rt/NS/vsrover/sequence/panorama (frame_id
-/// "sequence 7 image 2/5 pan 30.0 tilt -10.0"), the report a vsrover_msgs/Parameters (YAML) on
-/// rt/NS/vsrover/sequence/report (latched). Existing message types: no new IDL.
+/// No DDS in here: vsr-servo takes the uploads and publishes the frames (label "sequence 7
+/// image 2/5 pan 30.0 tilt -10.0") and the report through transport::SequenceChannel
+/// (vsrover/transport/sequence_channel.h, which names the topics).
 #pragma once
 
 #include <cstdint>
@@ -36,27 +34,29 @@
 #include <vector>
 
 #include "vsrover/config/yaml.h"
+#include "vsrover/control/servo_node.h"
 #include "vsrover/core/image.h"
 #include "vsrover/robot/interfaces.h"
-#include "vsrover/transport/servo_messages.h"
-#include "vsrover_servo/servo_node.h"
+#include "vsrover/robot/operator.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 
+/// The panorama step: one frame per pan angle, the tilt fixed.
 struct PanoramaStep {
   std::vector<double> panDeg{-60.0, -30.0, 0.0, 30.0, 60.0};  ///< 1 .. 36 angles, each finite.
-  double tiltDeg = -10.0;
+  double tiltDeg = -10.0;  ///< Tilt of every frame (deg, finite).
   double settle = 0.5;     ///< Simulated s to wait after the head reached an angle (0 .. 10).
   double tolerance = 0.5;  ///< Reached: within this many degrees on both axes (0.01 .. 10).
   double timeout = 20.0;   ///< Give up on an angle after this many simulated s (0.5 .. 300).
 };
 
+/// A parsed sequence: each step at most once, in this order.
 struct Sequence {
-  std::uint32_t id = 0;
-  bool release = false;  ///< Release the node only.
-  std::optional<transport::Designation> approach;
-  std::optional<PanoramaStep> panorama;
-  bool report = false;
+  std::uint32_t id = 0;                        ///< > 0; also the approach designation's id.
+  bool release = false;                        ///< Release the node only.
+  std::optional<robot::Designation> approach;  ///< The approach step (action kApproach).
+  std::optional<PanoramaStep> panorama;        ///< The panorama step.
+  bool report = false;                         ///< Publish a report at the end.
 };
 
 /// Parses a sequence (the YAML above). \throws vsr::ConfigError naming the field.
@@ -64,9 +64,9 @@ Sequence parseSequence(const config::Node& root);
 
 /// One panorama frame to publish.
 struct PanoramaFrame {
-  double time = 0.0;
-  std::string label;
-  GrayImage image;
+  double time = 0.0;  ///< Capture time (s).
+  std::string label;  ///< "sequence 7 image 2/5 pan 30.0 tilt -10.0" (the head where it was).
+  GrayImage image;    ///< The left image.
 };
 
 /// Runs one sequence at a time on the node. Not thread-safe: vsr-servo's loop calls it.
@@ -77,9 +77,9 @@ class SequenceExecutor {
 
   /// Starts \p s. Returns the designation the program hands to the node (the approach step),
   /// if any. \throws vsr::InvalidArgument when a sequence is running (a release is always taken).
-  std::optional<transport::Designation> start(const Sequence& s);
+  std::optional<robot::Designation> start(const Sequence& s);
   /// After each control cycle: advances the sequence.
-  void afterCycle(const control::CycleRecord& record);
+  void afterCycle(const CycleRecord& record);
   /// Frames taken since the last call.
   std::vector<PanoramaFrame> takeFrames();
   /// The report once the sequence ended (YAML), once.
@@ -111,4 +111,4 @@ class SequenceExecutor {
   std::optional<std::string> report_;
 };
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// The vision-based controller as a node: vsr::control::VisualServo on any robot::Devices, with
-/// the operator's designations, run-time parameters and the status it reports. vsr-servo runs it
-/// over DDS (DdsDevices); tests run it on the in-process simulated rover. No DDS in here: the
-/// program moves Designation, ServoStatus and parameter sets between the node and the topics.
+/// The vision-based controller as a node: VisualServo on any robot::Devices, with the
+/// operator's designations (robot::Designation), run-time parameters and the status it reports
+/// (robot::ServoStatus). No DDS in here: vsr-servo runs it over the rover's DDS devices and
+/// moves designations, statuses and parameter sets between the node and the topics; tests run
+/// it on the simulated rover in their own process.
 ///
 /// Designations (vsrover_msgs/Designation, rt/<ns>/vsrover/designation, latched):
 ///  - each is handled once, by id: ids must increase; one not above the last id handled is a
@@ -36,10 +37,10 @@
 #include "vsrover/config/yaml.h"
 #include "vsrover/control/servo.h"
 #include "vsrover/robot/interfaces.h"
+#include "vsrover/robot/operator.h"
 #include "vsrover/stereo/calibration.h"
-#include "vsrover/transport/servo_messages.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 
 /// Options of the node (besides the controller's own).
 struct ServoNodeOptions {
@@ -53,7 +54,7 @@ struct ServoNodeOptions {
 
 /// What became of a designation.
 struct DesignationOutcome {
-  bool accepted = false;
+  bool accepted = false;   ///< Applied: the node serves it (or, for a cancel, stopped).
   bool duplicate = false;  ///< Ignored: its id was not above the last one handled.
   std::string message;     ///< What was done, or why not.
 };
@@ -65,24 +66,25 @@ class ServoNode {
   /// \throws vsr::InvalidArgument, vsr::ConfigError (options, calibration), what the devices
   /// throw when asked for the camera model.
   ServoNode(const robot::Devices& devices, const StereoCalibration& calibration,
-            const control::ServoOptions& options, const ServoNodeOptions& nodeOptions = {});
+            const ServoOptions& options, const ServoNodeOptions& nodeOptions = {});
   ~ServoNode();
   ServoNode(const ServoNode&) = delete;
   ServoNode& operator=(const ServoNode&) = delete;
 
   /// One control cycle (waits for the next frame up to the options' grab timeout).
-  const control::CycleRecord& cycle();
+  const CycleRecord& cycle();
   /// Whether a frame was grabbed yet (designations wait for one).
   [[nodiscard]] bool haveFrame() const { return firstFrame_.has_value(); }
   /// Handles a designation (see the file comment). Call haveFrame() first: without a frame
   /// every designation is refused.
-  DesignationOutcome handle(const transport::Designation& d);
+  DesignationOutcome handle(const robot::Designation& d);
   /// Applies a parameter set: \throws vsr::Exception (ConfigError, InvalidArgument) to refuse
   /// it, changing nothing. Returns the YAML of the options in force.
   std::string setParameters(const config::Node& root);
   /// The controller options in force (the designation's stopping distance aside), as YAML.
   [[nodiscard]] std::string parametersYaml() const;
-  [[nodiscard]] const control::ServoOptions& options() const { return options_; }
+  /// The controller options in force (auto_approach always off).
+  [[nodiscard]] const ServoOptions& options() const { return options_; }
   /// Stops the base and holds the head (at shutdown); the supervisor aborts with \p why when a
   /// designation is served.
   void stop(const std::string& why);
@@ -95,10 +97,11 @@ class ServoNode {
   /// frame (the ROS convention for data derived from a sensor message), so the simulated world
   /// in lockstep knows which frame was answered; the clock's time before the first frame.
   /// parametersRevision is left 0 (the program knows it).
-  [[nodiscard]] transport::ServoStatus status() const;
+  [[nodiscard]] robot::ServoStatus status() const;
   /// Whether a designation is being served (designated and not arrived or aborted).
   [[nodiscard]] bool active() const;
-  [[nodiscard]] const control::VisualServo& servo() const { return *servo_; }
+  /// The controller serving the current designation (a fresh one per designation).
+  [[nodiscard]] const VisualServo& servo() const { return *servo_; }
   /// The id of the designation served or last served (0: none yet).
   [[nodiscard]] std::uint32_t designationId() const { return designationId_; }
   /// The last notable event (transition, designation outcome, refusal).
@@ -107,15 +110,15 @@ class ServoNode {
   [[nodiscard]] double latestFrameTime() const;
 
  private:
-  void rebuild(const control::ServoOptions& options);
+  void rebuild(const ServoOptions& options);
   void noteTransitions();
 
   robot::Devices devices_;
   StereoCalibration calibration_;
   ServoNodeOptions nodeOptions_;
-  control::ServoOptions options_;        // in force (parameters)
-  control::ServoOptions servoOptions_;   // of servo_ (options_ + the designation's stop distance)
-  std::unique_ptr<control::VisualServo> servo_;
+  ServoOptions options_;       // in force (parameters)
+  ServoOptions servoOptions_;  // of servo_ (options_ + the designation's stop distance)
+  std::unique_ptr<VisualServo> servo_;
   std::optional<double> firstFrame_;
   std::optional<double> latestFrame_;
   std::uint32_t lastId_ = 0;
@@ -125,4 +128,4 @@ class ServoNode {
   bool designated_ = false;
 };
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control
