@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <ios>
+#include <sstream>
 #include <string>
 
 #include "vsrover/core/error.h"
@@ -16,6 +18,15 @@ inline std::string num(double v) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.6g", v);
   return buf;
+}
+
+/// Fixed-point form with \p decimals digits after the point.
+inline std::string fixed(double v, int decimals) {
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(decimals);
+  s << v;
+  return s.str();
 }
 
 /// Throws unless lo <= v <= hi and v is finite.

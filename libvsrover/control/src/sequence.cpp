@@ -3,9 +3,10 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
+
+#include "num.h"
 
 #include "vsrover/core/error.h"
 
@@ -18,12 +19,9 @@ constexpr double kNotHandled = 30.0;
 // The approach's final state is reported this long before the panorama starts (simulated s).
 constexpr double kShowFinal = 2.0;
 
+// Angles and times in messages and frame labels: tenths unless told otherwise.
 std::string num(double v, int decimals = 1) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
+  return detail::fixed(v, decimals);
 }
 
 void check(const config::Node& n, bool ok, const std::string& what) {

@@ -3,9 +3,10 @@
 
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 #include <yaml-cpp/yaml.h>
+
+#include "num.h"
 
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/core/error.h"
@@ -16,12 +17,9 @@ namespace {
 // Stamps travel as integer nanoseconds; designations in the same instant as a frame must pass.
 constexpr double kStampTolerance = 1e-6;
 
+// Stamps, ages and distances in messages: ms and mm unless told otherwise.
 std::string num(double v, int decimals = 3) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
+  return detail::fixed(v, decimals);
 }
 
 bool tracked(TrackState s) {

@@ -16,6 +16,7 @@
 
 namespace vsr::control {
 
+/// Options of FreshFrameCamera.
 struct FreshFrameOptions {
   /// Oldest frame passed on: clock time minus capture time (s, 0.01 .. 60). Default 0.3, the
   /// drive's command deadline: an image older than a command the drive would still accept.

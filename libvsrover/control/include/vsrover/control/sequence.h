@@ -17,9 +17,10 @@
 ///    (a loss it could not recover), or at once when the designation is refused;
 ///  - panorama: the node is released (idle: it commands nothing), the head points at each pan
 ///    angle in turn (tilt fixed), and after the head has settled the frame of that cycle is
-///    published; an angle the head does not reach in `timeout` (simulated s) is skipped and
-///    named in the report;
-///  - report: a YAML report (outcome, reason, final range, head, images taken) is published.
+///    taken (takeFrames()); an angle the head does not reach in `timeout` (simulated s) is skipped
+///    and named in the report;
+///  - report: a YAML report (outcome, reason, final range, images taken, skipped angles) is
+///    made (takeReport()).
 ///  - `release: true` instead of steps: the node is released (a finished designation no longer
 ///    holds the head), nothing else; the console sends it before look-around commands.
 ///
