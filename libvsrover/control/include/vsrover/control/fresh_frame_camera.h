@@ -14,8 +14,9 @@
 
 #include "vsrover/robot/interfaces.h"
 
-namespace vsr::servoapp {
+namespace vsr::control {
 
+/// Options of FreshFrameCamera.
 struct FreshFrameOptions {
   /// Oldest frame passed on: clock time minus capture time (s, 0.01 .. 60). Default 0.3, the
   /// drive's command deadline: an image older than a command the drive would still accept.
@@ -50,4 +51,4 @@ class FreshFrameCamera : public robot::StereoCamera {
   double lastAge_ = 0.0;
 };
 
-}  // namespace vsr::servoapp
+}  // namespace vsr::control
