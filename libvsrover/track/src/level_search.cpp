@@ -24,7 +24,7 @@ Sighting LevelSearch::coarse(const SignTemplate& t, Point2d c, int radius) {
     window = w;
   }
   Match m = correlator_.search(t, img, searchOptions(window));
-  if (radius != kWholeImage && radius > 1) preferNear(m, img.fromSource(c));
+  if (radius > 1) preferNear(m, img.fromSource(c));  // a window (kWholeImage is negative)
   s.searched = true;
   s.pos = img.toSource(m.position);
   s.score = m.normalizedScore();

@@ -23,7 +23,7 @@ void PatchSource::capture(const GrayView& image, const Rect& r, double pixelX, d
   pixelY_ = pixelY;
   edgeX_ = edgeX + c.x * pixelX;
   edgeY_ = edgeY + c.y * pixelY;
-  const auto stride = static_cast<std::size_t>(width_ + 1);
+  const auto stride = static_cast<std::size_t>(width_) + 1;
   sums_.assign(stride * static_cast<std::size_t>(height_ + 1), 0);
   pixels_.resize(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_));
   for (int y = 0; y < height_; ++y) {
@@ -44,7 +44,7 @@ double PatchSource::integral(double u, double v) const {
   const int j = std::min(static_cast<int>(v), height_ - 1);
   const double fu = u - i;
   const double fv = v - j;
-  const auto stride = static_cast<std::size_t>(width_ + 1);
+  const auto stride = static_cast<std::size_t>(width_) + 1;
   const std::int64_t* r0 = sums_.data() + static_cast<std::size_t>(j) * stride + i;
   const std::int64_t* r1 = r0 + stride;
   const double top = static_cast<double>(r0[0]) + fu * static_cast<double>(r0[1] - r0[0]);
@@ -174,8 +174,10 @@ SignTemplate buildTemplate(const PatchSource& source, Point2d centre, double sca
 Point2d sourceHalfExtent(const LevelGeometry& g, double minScale, double maxRollDeg) {
   // Patch half extent including the DoG margin, plus one pixel for rounding.
   const int m = g.dog.outer / 2;
-  const double hx = (g.templateSize.width / 2 + m + 1) * g.pixelX;
-  const double hy = (g.templateSize.height / 2 + m + 1) * g.pixelY;
+  const int halfX = g.templateSize.width / 2 + m + 1;  // sign pixels
+  const int halfY = g.templateSize.height / 2 + m + 1;
+  const double hx = halfX * g.pixelX;
+  const double hy = halfY * g.pixelY;
   const double a = std::min(std::abs(maxRollDeg), 90.0) * std::numbers::pi / 180.0;
   const double ex = (std::cos(a) * hx + std::sin(a) * hy) / minScale + g.pixelX / minScale;
   const double ey = (std::sin(a) * hx + std::cos(a) * hy) / minScale + g.pixelY / minScale;
