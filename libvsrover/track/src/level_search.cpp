@@ -10,6 +10,11 @@ double distance(Point2d a, Point2d b) {
   return std::hypot(a.x - b.x, a.y - b.y);
 }
 
+int LevelSearch::windowRadius(int misses) const {
+  if (options_.search.radius == 0) return kWholeImage;
+  return options_.search.radius + options_.search.growPerMiss * misses;
+}
+
 Sighting LevelSearch::coarse(const SignTemplate& t, Point2d c, int radius) {
   Sighting s;
   const SignImage& img = levels_.coarse.signs;

@@ -36,6 +36,9 @@ class LevelSearch {
   LevelSearch(const LevelSearch&) = delete;
   LevelSearch& operator=(const LevelSearch&) = delete;
 
+  // Radius of the coarse search window around the prediction after `misses` misses in a row,
+  // coarse sign pixels: widened per miss, or kWholeImage every cycle (search.radius 0).
+  [[nodiscard]] int windowRadius(int misses) const;
   // Searches `t` in the coarse sign image around camera point `c` (radius in sign pixels, or
   // kWholeImage). Not searched when the window has no valid anchor.
   Sighting coarse(const SignTemplate& t, Point2d c, int radius);

@@ -16,8 +16,8 @@ namespace {
 using vsr::Point2d;
 using vsr::detail::kWholeImage;
 
-// A coarse score below this fraction of its decay reference (but above the bank's) has the pose
-// probed (PoseRefiner::refineOnMildDecay()).
+// A coarse score below this fraction of its decay reference has the pose probed when the bank
+// did not run (PoseRefiner::refineOnMildDecay()).
 constexpr double kMildDecay = 0.96;
 
 }  // namespace
@@ -115,9 +115,7 @@ vsr::TrackResult vsrSignCorrelationTracker::Impl::trackCycle(const vsr::GrayView
                                                              Point2d hint) {
   vsr::TrackResult out;
   out.cycle = prev.cycle + 1;
-  w.radius = options.search.radius == 0
-                 ? kWholeImage
-                 : options.search.radius + options.search.growPerMiss * prev.misses;
+  w.radius = search.windowRadius(prev.misses);
 
   searchCoarseLevel(w, prev, out);
   out.coarseScore = w.coarseOk ? w.coarse.score : 0.0;
