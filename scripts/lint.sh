@@ -11,7 +11,9 @@ if [ $# -gt 0 ]; then files=("$@"); else
   mapfile -t files < <(git ls-files 'libvsrover/*.cpp' 'libvsrover/*.h' 'apps/*.cpp' 'apps/*.h' 'calib/*.cpp' 'calib/*.h' 'tests/*.cpp' 'tests/*.h')
 fi
 if [ "$fix" -eq 1 ]; then clang-format -i "${files[@]}"; exit 0; fi
-clang-format --dry-run "${files[@]}" 2>&1 | grep -c "warning:" | xargs -I{} echo "[lint] clang-format: {} lines differ (scripts/lint.sh --fix-format to apply)"
+# grep -c exits 1 when it counts nothing: a clean tree must not end the script before clang-tidy.
+differ="$(clang-format --dry-run "${files[@]}" 2>&1 | grep -c "warning:" || true)"
+echo "[lint] clang-format: $differ lines differ (scripts/lint.sh --fix-format to apply)"
 [ -f build/compile_commands.json ] || { echo "[lint] configure first: scripts/setup.sh" >&2; exit 1; }
 cpp=()
 for f in "${files[@]}"; do [[ "$f" == *.cpp ]] && cpp+=("$f"); done
