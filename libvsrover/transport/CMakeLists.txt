@@ -36,7 +36,8 @@ install(FILES config/cyclonedds-loopback.xml DESTINATION ${CMAKE_INSTALL_DATADIR
 vsr_add_layer(transport
   SOURCES src/participant.cpp ${CMAKE_CURRENT_BINARY_DIR}/loopback_config.cpp src/qos.cpp
           src/entity.cpp src/waitset.cpp src/messages.cpp src/topics.cpp src/parameters.cpp
-          src/drive_server.cpp src/drive_client.cpp src/head_server.cpp src/head_client.cpp
+          src/command_gate.cpp src/drive_server.cpp src/drive_client.cpp src/head_server.cpp
+          src/head_client.cpp
           src/camera.cpp src/devices.cpp src/kinematic.cpp src/process.cpp
           src/servo_messages.cpp
   DEPENDS vsrover::robot vsrover::config CycloneDDS::ddsc
@@ -49,9 +50,11 @@ target_include_directories(vsrover_transport SYSTEM PUBLIC
 if(VSR_BUILD_TESTS)
   vsr_add_test(transport_test
     SOURCES test/participant_test.cpp test/messages_test.cpp test/msg_files_test.cpp
-            test/drive_server_test.cpp test/head_server_test.cpp test/camera_test.cpp
-            test/parameters_test.cpp test/process_test.cpp
+            test/command_gate_test.cpp test/drive_server_test.cpp test/head_server_test.cpp
+            test/camera_test.cpp test/parameters_test.cpp test/process_test.cpp
     LIBS vsrover::transport LABELS unit TIMEOUT 120)
+  # The command gate is private to the layer: its test reads the header from src/.
+  target_include_directories(transport_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(transport_test PRIVATE
     VSR_TRANSPORT_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 endif()

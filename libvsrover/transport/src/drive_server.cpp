@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "check.h"
+#include "command_gate.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
@@ -123,7 +124,15 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
       stateTopic_(participant, topicName(ns, topic::kDriveState)),
       reader_(participant, cmdTopic_,
               commandReaderQos(options.commandTimeout, options.requireDeadline)),
-      writer_(participant, stateTopic_, stateQos()) {
+      writer_(participant, stateTopic_, stateQos()),
+      gate_(std::make_unique<detail::CommandGate>(
+          reader_, events_,
+          "commanders must be reliable" +
+              (options_.requireDeadline
+                   ? " and offer a deadline of at most " + num(options_.commandTimeout) +
+                         " s (or run the drive with require_deadline: false)"
+                   : std::string()),
+          detail::FutureWording::kStampedAhead)) {
   reader_.enableStatusEvents();
   const auto now = Clock::now();
   lastCommand_ = lastBackend_ = lastState_ = now;
@@ -131,6 +140,8 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
   backend_.stop();
   publishState();
 }
+
+DriveServer::~DriveServer() = default;
 
 void DriveServer::attach(WaitSet& waitset) const {
   waitset.attach(reader_.dataCondition());
@@ -170,72 +181,39 @@ double DriveServer::process() {
 }
 
 void DriveServer::handleStatuses() {
-  const MatchedStatus m = reader_.matched();
-  if (m.current < matchedWriters_ && moving_ && (m.last == activeWriter_ || m.current == 0)) {
-    stopBase("commander gone: the writer of the command in force on " + cmdTopic_.name() +
-             " disappeared (" + std::to_string(m.current) + " writers left)");
-  }
-  matchedWriters_ = m.current;
-  const LivelinessStatus l = reader_.liveliness();
-  if ((l.alive < aliveWriters_ || l.notAliveChange > 0) && moving_ &&
-      (l.last == activeWriter_ || l.alive == 0)) {
-    stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" +
-             std::to_string(l.alive) + " writers alive)");
-  }
-  aliveWriters_ = l.alive;
-  const DeadlineStatus d = reader_.deadlineMissed();
-  if (d.total > deadlineMisses_ && moving_) {
-    stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +
-             num(options_.commandTimeout) + " s");
-  }
-  deadlineMisses_ = d.total;
-  const IncompatibleQosStatus q = reader_.incompatibleQos();
-  if (q.total > incompatibleSeen_) {
-    event(EventLevel::kWarning,
-          "a writer on " + cmdTopic_.name() + " offers incompatible QoS (" + q.policyName() +
-              "): commanders must be reliable" +
-              (options_.requireDeadline
-                   ? " and offer a deadline of at most " + num(options_.commandTimeout) +
-                         " s (or run the drive with require_deadline: false)"
-                   : std::string()));
-  }
-  incompatibleSeen_ = q.total;
+  gate_->watchWriters([&](detail::WriterLoss loss, int count) {
+    if (!moving_) return;
+    switch (loss) {
+      case detail::WriterLoss::kGone:
+        stopBase("commander gone: the writer of the command in force on " + cmdTopic_.name() +
+                 " disappeared (" + std::to_string(count) + " writers left)");
+        break;
+      case detail::WriterLoss::kNotAlive:
+        stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" +
+                 std::to_string(count) + " writers alive)");
+        break;
+      case detail::WriterLoss::kDeadlineMissed:
+        stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +
+                 num(options_.commandTimeout) + " s");
+        break;
+    }
+  });
 }
 
 void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
-  const dds_time_t nowRt = dds_time();
-  const double age = toSeconds(nowRt - meta.sourceTimestamp);
-  if (options_.maxCommandAge > 0.0 && age > options_.maxCommandAge) {
-    drop("late sample on " + cmdTopic_.name() + ": " + num(age) + " s old (max_command_age " +
-         num(options_.maxCommandAge) + " s)");
-    return;
-  }
-  if (options_.maxCommandAge > 0.0 && age < -options_.maxCommandAge) {
-    drop("sample on " + cmdTopic_.name() + " stamped " + num(-age) + " s in the future");
-    return;
-  }
-  const auto previous = lastSource_.find(meta.publication);
-  if (previous != lastSource_.end() && meta.sourceTimestamp <= previous->second) {
-    drop("duplicate or out-of-order sample on " + cmdTopic_.name() +
-         " (source timestamp not newer than the previous one from the same writer)");
-    return;
-  }
-  lastSource_[meta.publication] = meta.sourceTimestamp;
-  if (meta.sourceTimestamp < stopTime_) {
-    drop("stale sample on " + cmdTopic_.name() + ": written " +
-         num(toSeconds(stopTime_ - meta.sourceTimestamp)) + " s before the stop (" + stopReason_ +
-         ")");
-    return;
-  }
+  const bool fresh = gate_->admit(meta, options_.maxCommandAge, stopTime_, [&](double before) {
+    return "written " + num(before) + " s before the stop (" + stopReason_ + ")";
+  });
+  if (!fresh) return;
   const std::string why = checkTwist(t, options_);
   if (!why.empty()) {
-    reject(why, options_.stopOnRejected);
+    gate_->reject(why);
+    if (options_.stopOnRejected) stopBase("rejected command: " + why);
     return;
   }
-  ++accepted_;
+  gate_->accept(meta);
   v_ = t.linear.x;
   w_ = t.angular.z;
-  activeWriter_ = meta.publication;
   lastCommand_ = lastBackend_ = Clock::now();
   if (v_ == 0.0 && w_ == 0.0) {
     moving_ = false;
@@ -248,19 +226,6 @@ void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
     backend_.command(v_, w_);
   }
   commandLatency_ = toSeconds(dds_time() - meta.sourceTimestamp);
-}
-
-void DriveServer::reject(const std::string& why, bool stop) {
-  ++rejected_;
-  lastRejection_ = why;
-  event(EventLevel::kWarning, "rejected command on " + cmdTopic_.name() + ": " + why);
-  if (stop) stopBase("rejected command: " + why);
-}
-
-void DriveServer::drop(const std::string& why) {
-  ++dropped_;
-  lastRejection_ = why;
-  event(EventLevel::kWarning, "dropped " + why);
 }
 
 void DriveServer::stopBase(const std::string& reason) {
@@ -298,10 +263,10 @@ DriveReport DriveServer::report() const {
   r.commandedV = v_;
   r.commandedW = w_;
   r.commandLatency = commandLatency_;
-  r.accepted = accepted_;
-  r.rejected = rejected_;
-  r.dropped = dropped_;
-  r.lastRejection = lastRejection_;
+  r.accepted = gate_->accepted();
+  r.rejected = gate_->rejected();
+  r.dropped = gate_->dropped();
+  r.lastRejection = gate_->lastRejection();
   r.maxSpeed = options_.maxSpeed;
   r.maxTurnRate = options_.maxTurnRate;
   r.commandTimeout = options_.commandTimeout;

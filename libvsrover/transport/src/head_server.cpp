@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "check.h"
+#include "command_gate.h"
 #include "vsrover/transport/head.h"
 #include "vsrover/transport/topics.h"
 
@@ -240,7 +241,10 @@ PanTiltServer::PanTiltServer(const Participant& participant, robot::PanTilt& bac
       statusTopic_(participant, topicName(ns, topic::kHeadStatus)),
       reader_(participant, cmdTopic_, commandReaderQos(options.rateTimeout, false)),
       stateWriter_(participant, stateTopic_, stateQos()),
-      statusWriter_(participant, statusTopic_, latchedQos()) {
+      statusWriter_(participant, statusTopic_, latchedQos()),
+      gate_(std::make_unique<detail::CommandGate>(reader_, events_,
+                                                  "head commands must be reliable",
+                                                  detail::FutureWording::kAge)) {
   reader_.enableStatusEvents();
   const auto now = Clock::now();
   lastRate_ = lastBackend_ = lastState_ = lastStatus_ = now;
@@ -252,6 +256,8 @@ PanTiltServer::PanTiltServer(const Participant& participant, robot::PanTilt& bac
   publishState(s);
   publishStatus();
 }
+
+PanTiltServer::~PanTiltServer() = default;
 
 void PanTiltServer::attach(WaitSet& waitset) const {
   waitset.attach(reader_.dataCondition());
@@ -334,63 +340,31 @@ void PanTiltServer::enforceRateLimits(const robot::HeadState& s) {
 }
 
 void PanTiltServer::handleStatuses() {
-  const MatchedStatus m = reader_.matched();
-  if (m.current < matchedWriters_ && mode_ == HeadMode::kRate &&
-      (m.last == activeWriter_ || m.current == 0)) {
-    hold("the writer of the rate command on " + cmdTopic_.name() + " disappeared");
-  }
-  matchedWriters_ = m.current;
-  const LivelinessStatus l = reader_.liveliness();
-  if ((l.alive < aliveWriters_ || l.notAliveChange > 0) && mode_ == HeadMode::kRate &&
-      (l.last == activeWriter_ || l.alive == 0)) {
-    hold("the writer of the rate command on " + cmdTopic_.name() + " lost liveliness");
-  }
-  aliveWriters_ = l.alive;
-  const IncompatibleQosStatus q = reader_.incompatibleQos();
-  if (q.total > incompatibleSeen_) {
-    event(EventLevel::kWarning, "a writer on " + cmdTopic_.name() + " offers incompatible QoS (" +
-                                    q.policyName() + "): head commands must be reliable");
-  }
-  incompatibleSeen_ = q.total;
+  gate_->watchWriters([&](detail::WriterLoss loss, int) {
+    if (mode_ != HeadMode::kRate) return;
+    if (loss == detail::WriterLoss::kGone) {
+      hold("the writer of the rate command on " + cmdTopic_.name() + " disappeared");
+    } else if (loss == detail::WriterLoss::kNotAlive) {
+      hold("the writer of the rate command on " + cmdTopic_.name() + " lost liveliness");
+    }
+    // The head's reader requests no deadline: rate commands expire by rate_timeout instead.
+  });
 }
 
 void PanTiltServer::handleCommand(const JointStateMsg& msg, const SampleMeta& meta) {
-  auto drop = [&](const std::string& why) {
-    ++dropped_;
-    lastRejection_ = why;
-    statusDirty_ = true;
-    event(EventLevel::kWarning, "dropped " + why);
-  };
-  const double age = toSeconds(dds_time() - meta.sourceTimestamp);
-  if (options_.maxCommandAge > 0.0 && std::abs(age) > options_.maxCommandAge) {
-    drop((age > 0.0 ? "late sample on " : "future-stamped sample on ") + cmdTopic_.name() + ": " +
-         num(age) + " s old (max_command_age " + num(options_.maxCommandAge) + " s)");
-    return;
-  }
-  const auto previous = lastSource_.find(meta.publication);
-  if (previous != lastSource_.end() && meta.sourceTimestamp <= previous->second) {
-    drop("duplicate or out-of-order sample on " + cmdTopic_.name() +
-         " (source timestamp not newer than the previous one from the same writer)");
-    return;
-  }
-  lastSource_[meta.publication] = meta.sourceTimestamp;
-  if (meta.sourceTimestamp < holdTime_) {
-    drop("stale sample on " + cmdTopic_.name() + ": written before the head last stopped");
-    return;
-  }
+  statusDirty_ = true;  // a sample changes the counters or the mode, whatever happens to it
+  const bool fresh = gate_->admit(meta, options_.maxCommandAge, holdTime_, [](double) {
+    return std::string("written before the head last stopped");
+  });
+  if (!fresh) return;
   std::string why;
   const std::optional<HeadCommand> c = parseHeadCommand(msg, limits_, why);
   if (!c) {
-    ++rejected_;
-    lastRejection_ = why;
-    statusDirty_ = true;
-    event(EventLevel::kWarning, "rejected command on " + cmdTopic_.name() + ": " + why);
+    gate_->reject(why);
     if (mode_ == HeadMode::kRate) hold("rejected command: " + why);
     return;
   }
-  ++accepted_;
-  statusDirty_ = true;
-  activeWriter_ = meta.publication;
+  gate_->accept(meta);
   if (c->mode == HeadMode::kPosition) {
     const robot::HeadState s = backend_.state();
     const bool wasPosition = mode_ == HeadMode::kPosition;
@@ -456,10 +430,10 @@ HeadStatusReport PanTiltServer::report() const {
   r.tiltRate = mode_ == HeadMode::kRate ? tiltRate_ : 0.0;
   r.limits = limits_;
   r.rateTimeout = options_.rateTimeout;
-  r.accepted = accepted_;
-  r.rejected = rejected_;
-  r.dropped = dropped_;
-  r.lastRejection = lastRejection_;
+  r.accepted = gate_->accepted();
+  r.rejected = gate_->rejected();
+  r.dropped = gate_->dropped();
+  r.lastRejection = gate_->lastRejection();
   return r;
 }
 

@@ -23,7 +23,7 @@
 
 #include <chrono>
 #include <cstdint>
-#include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -37,6 +37,10 @@
 #include "vsrover/transport/waitset.h"
 
 namespace vsr::transport {
+
+namespace detail {
+class CommandGate;
+}
 
 /// Everything DriveState carries.
 struct DriveReport {
@@ -103,6 +107,7 @@ class DriveServer {
   DriveServer(const Participant& participant, robot::DriveBase& backend,
               const DriveServerOptions& options, std::string_view ns = "",
               EventHandler events = {});
+  ~DriveServer();
   /// Attaches the command reader (data and status events) to \p waitset.
   void attach(WaitSet& waitset) const;
   /// Handles waiting commands and status changes, runs the watchdog, re-commands the backend and
@@ -121,8 +126,6 @@ class DriveServer {
   using Clock = std::chrono::steady_clock;
   void handleStatuses();
   void handleCommand(const TwistMsg& twist, const SampleMeta& meta);
-  void reject(const std::string& why, bool stop);
-  void drop(const std::string& why);
   void stopBase(const std::string& reason);
   void publishState();
   void event(EventLevel level, const std::string& message) const;
@@ -134,26 +137,17 @@ class DriveServer {
   Topic<DriveStateMsg> stateTopic_;
   Reader<TwistMsg> reader_;
   Writer<DriveStateMsg> writer_;
+  std::unique_ptr<detail::CommandGate> gate_;  // writers, sample screening, counters
 
   bool moving_ = false;
   double v_ = 0.0;
   double w_ = 0.0;
   std::string stopReason_ = "no command yet";
-  dds_instance_handle_t activeWriter_ = 0;
   Clock::time_point lastCommand_;
   Clock::time_point lastBackend_;
   Clock::time_point lastState_;
-  dds_time_t stopTime_ = 0;                          // realtime of the last stop
-  std::map<dds_instance_handle_t, dds_time_t> lastSource_;  // per writer
+  dds_time_t stopTime_ = 0;  // realtime of the last stop
   double commandLatency_ = 0.0;
-  std::uint32_t accepted_ = 0;
-  std::uint32_t rejected_ = 0;
-  std::uint32_t dropped_ = 0;
-  std::string lastRejection_;
-  int incompatibleSeen_ = 0;
-  int matchedWriters_ = 0;
-  int aliveWriters_ = 0;
-  int deadlineMisses_ = 0;
 };
 
 /// Options of the controller-side drive client.

@@ -21,7 +21,7 @@
 
 #include <chrono>
 #include <cstdint>
-#include <map>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
@@ -35,6 +35,10 @@
 #include "vsrover/transport/waitset.h"
 
 namespace vsr::transport {
+
+namespace detail {
+class CommandGate;
+}
 
 /// What the head is doing (HeadStatus.mode).
 enum class HeadMode : std::uint8_t { kHold = 0, kPosition = 1, kRate = 2 };
@@ -101,6 +105,7 @@ class PanTiltServer {
   PanTiltServer(const Participant& participant, robot::PanTilt& backend,
                 const PanTiltServerOptions& options, std::string_view ns = "",
                 EventHandler events = {});
+  ~PanTiltServer();
   void attach(WaitSet& waitset) const;
   /// Handles commands and statuses, runs the rate timeout and limits, publishes when due.
   /// Returns the seconds until it needs to run again.
@@ -131,6 +136,7 @@ class PanTiltServer {
   Reader<JointStateMsg> reader_;
   Writer<JointStateMsg> stateWriter_;
   Writer<HeadStatusMsg> statusWriter_;
+  std::unique_ptr<detail::CommandGate> gate_;  // writers, sample screening, counters
 
   HeadMode mode_ = HeadMode::kHold;
   double targetPan_ = 0.0;
@@ -139,21 +145,12 @@ class PanTiltServer {
   double tiltRate_ = 0.0;
   double sentPanRate_ = 0.0;  // after joint-limit stops
   double sentTiltRate_ = 0.0;
-  dds_instance_handle_t activeWriter_ = 0;
   Clock::time_point lastRate_;
   Clock::time_point lastBackend_;
   Clock::time_point lastState_;
   Clock::time_point lastStatus_;
   bool statusDirty_ = true;
   dds_time_t holdTime_ = 0;
-  std::map<dds_instance_handle_t, dds_time_t> lastSource_;
-  std::uint32_t accepted_ = 0;
-  std::uint32_t rejected_ = 0;
-  std::uint32_t dropped_ = 0;
-  std::string lastRejection_;
-  int incompatibleSeen_ = 0;
-  int matchedWriters_ = 0;
-  int aliveWriters_ = 0;
 };
 
 /// Options of the controller-side head client.
