@@ -1,4 +1,5 @@
-# Programs. Each lives in its own folder; apps/common holds what several of them share.
+# Programs. Each lives in its own folder; apps/common holds what several of them share (the
+# command-line helpers, and the DDS programs' common options).
 add_subdirectory(common)
 add_subdirectory(closedloop)       # the controller on the simulated rover (vsr-sim run, vsr-demo)
 add_subdirectory(vsr-match)
@@ -8,7 +9,6 @@ add_subdirectory(vsr-correlator-demo)  # the correlator on a panned photograph (
 add_subdirectory(vsr-track)        # track a designated point through image files
 add_subdirectory(vsr-track-eval)   # the tracker against OpenCV and ViSP peers
 add_subdirectory(vsr-sim)
-add_subdirectory(dds-common)      # what the DDS programs share
 add_subdirectory(vsr-drive)       # drive base as a DDS device (limits, watchdog)
 add_subdirectory(vsr-pantilt)     # pan-tilt head as a DDS device
 add_subdirectory(vsr-camera)      # stereo pair as a DDS device (image files, simulator)

@@ -7,6 +7,7 @@ if(NOT VSR_CORE_ONLY)
   add_subdirectory(config)     # YAML onto Options structs
   add_subdirectory(report)     # PNG plots, figures, heatmaps, overlays, CSV, progress
   add_subdirectory(robot)      # interfaces to the hardware: cameras, pan-tilt, drive, clock
+  add_subdirectory(devices)    # adapters implementing robot/: image-file camera, kinematic devices
   add_subdirectory(track)      # vsrSignCorrelationTracker (ViSP tracker plugin)
   add_subdirectory(stereo)     # range correlator, range models (Ceres), roll, calibration files
   add_subdirectory(sim)        # simulated world, rover, mast, stereo cameras, renderer

@@ -3,41 +3,37 @@
 //
 //   vsr-camera --backend files (--dir DIR | --left GLOB --right GLOB) [--rate 10] [--loop]
 //              [--hfov 28] [--vfov 26] [--baseline 0.25]
-//   vsr-camera --backend world [--world-namespace sim]
+//   vsr-camera --backend world [--world-namespace sim] [--world-timeout S]
 //   common: [--drop-every N] [--delay S] [--domain N] [--namespace NS]
 //
 // Publishes sensor_msgs/Image (mono8) on camera/left/image_raw and camera/right/image_raw, the
 // two images of a pair with the same stamp, and sensor_msgs/CameraInfo (latched) on
 // camera/{left,right}/camera_info. `files` replays a captured sequence (a folder of
 // NAME_left.png / NAME_right.png, as `vsr-sim render` writes) stamped with the realtime clock;
-// `world` republishes vsr-world's rendered pairs (stamped with simulated time). --drop-every
+// `world` republishes vsr-world's rendered pairs (stamped with simulated time; without an
+// answer from vsr-world within --world-timeout the program exits with an error). --drop-every
 // and --delay are fault drills, also set at run time as the parameters of node `camera`
 // (`vsr-dds param camera 'delay: 1.0'`; drop_every, delay, max_queue). A real camera pair is an
-// adapter implementing vsr::robot::StereoCamera.
-#include <chrono>
+// adapter implementing vsr::robot::StereoCamera (libvsrover/devices).
 #include <memory>
-#include <thread>
+#include <string>
+#include <utility>
 
-#include <opencv2/imgcodecs.hpp>
-#include <spdlog/spdlog.h>
-
-#include "file_camera.h"
-
-#include "vsrover/transport/camera.h"
-#include "vsrover/transport/parameters.h"
-#include "vsrover/transport/process.h"
+#include "vsrover/core/error.h"
+#include "vsrover/devices/file_camera.h"
+#include "vsrover/transport/device_program.h"
 #include "vsrover_app/cli.h"
-#include "vsrover_dds_app/device_app.h"
+#include "vsrover_app/dds_options.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
       "The stereo camera pair as a DDS device: sensor_msgs/Image on "
       "camera/{left,right}/image_raw, CameraInfo on camera/{left,right}/camera_info."};
-  vsr::ddsapp::CommonOptions common;
-  vsr::ddsapp::addCommonOptions(app, common);
+  vsr::transport::ProgramOptions program;
+  vsr::app::addProgramOptions(app, program);
   std::string backend = "files";
   std::string dir, leftGlob, rightGlob;
-  std::string worldNs = "sim";
+  vsr::transport::WorldBackendOptions world;
   double rate = 10.0;
   bool loop = false;
   double hfov = 28.0, vfov = 26.0, baseline = 0.25;
@@ -52,81 +48,37 @@ int main(int argc, char** argv) {
   app.add_option("--hfov", hfov, "horizontal field of view of the files' camera (deg, default 28)");
   app.add_option("--vfov", vfov, "vertical field of view (deg, default 26)");
   app.add_option("--baseline", baseline, "stereo baseline (m, default 0.25)");
-  app.add_option("--world-namespace", worldNs, "namespace of vsr-world's devices (default sim)");
+  vsr::app::addWorldOptions(app, world);
   app.add_option("--drop-every", options.dropEvery, "fault drill: drop every Nth frame (0: none)");
   app.add_option("--delay", options.delay, "fault drill: publish each frame this late (s)");
   CLI11_PARSE(app, argc, argv);
 
   return vsr::app::runMain("vsr-camera", [&]() -> int {
-    namespace tr = vsr::transport;
-    tr::DomainOptions domain;
-    if (!vsr::ddsapp::start("vsr-camera", common, domain)) return 0;
+    const auto device = vsr::transport::DeviceProgram::start("vsr-camera", program);
+    if (!device) return 0;  // --print-dds-config
     options.validate();
-    tr::Participant participant(domain);
     std::unique_ptr<vsr::robot::StereoCamera> camera;
-    vsr::cameraapp::FileStereoCamera* files = nullptr;
+    vsr::devices::FileStereoCamera* files = nullptr;
     if (backend == "world") {
-      auto world =
-          std::make_unique<tr::DdsStereoCamera>(participant, tr::DdsStereoCameraOptions{worldNs});
-      if (!world->waitForServer(10.0)) {
-        throw tr::DdsError("no world camera on namespace '" + worldNs +
-                           "' within 10 s (is vsr-world running?)");
-      }
-      camera = std::move(world);
+      camera = device->worldCamera(world);
     } else {
-      vsr::cameraapp::FilePairs pairs;
+      vsr::devices::FilePairs pairs;
       if (!dir.empty()) {
-        pairs = vsr::cameraapp::pairsInFolder(dir);
+        pairs = vsr::devices::pairsInFolder(dir);
       } else if (!leftGlob.empty() && !rightGlob.empty()) {
-        pairs = vsr::cameraapp::pairsFromGlobs(leftGlob, rightGlob);
+        pairs = vsr::devices::pairsFromGlobs(leftGlob, rightGlob);
       } else {
         throw vsr::InvalidArgument("--backend files needs --dir DIR or --left GLOB --right GLOB");
       }
       const cv::Mat first = vsr::app::loadGray(pairs.front().first);
       const vsr::robot::CameraModel model =
-          vsr::cameraapp::modelFromFov(first.cols, first.rows, hfov, vfov, baseline);
+          vsr::devices::modelFromFov(first.cols, first.rows, hfov, vfov, baseline);
       auto f =
-          std::make_unique<vsr::cameraapp::FileStereoCamera>(std::move(pairs), model, rate, loop);
+          std::make_unique<vsr::devices::FileStereoCamera>(std::move(pairs), model, rate, loop);
       files = f.get();
       camera = std::move(f);
     }
-    const vsr::robot::CameraModel model = camera->model();
-    tr::CameraServer server(participant, model, options, common.ns);
-    spdlog::info(
-        "camera ready ({} backend): {}x{}, px {:.1f}, baseline {} m{}{}", backend, model.width,
-        model.height, model.px, model.baseline,
-        options.dropEvery > 0 ? ", dropping every " + std::to_string(options.dropEvery) + "th frame"
-                              : "",
-        options.delay > 0 ? ", delaying frames by " + std::to_string(options.delay) + " s" : "");
-    tr::ParameterServer params(
-        participant, common.ns, "camera",
-        [&](const vsr::config::Node& root) {
-          tr::CameraServerOptions next = server.options();
-          tr::readCameraRuntimeParameters(root, next);
-          server.setDrills(next);
-          spdlog::info("fault drills: drop_every {}, delay {} s", next.dropEvery, next.delay);
-          return tr::toYaml(server.options());
-        },
-        tr::toYaml(server.options()), vsr::ddsapp::logEvents());
-    vsr::robot::StereoFrame frame;
-    std::uint64_t lastReport = 0;
-    while (!tr::stopRequested()) {
-      params.process();
-      const double wait = std::min(0.05, server.process());
-      if (files != nullptr && files->finished()) {
-        const double next = server.process();
-        if (next >= 1.0) break;  // queue drained
-        std::this_thread::sleep_for(std::chrono::duration<double>(std::min(next, 0.05)));
-        continue;
-      }
-      if (camera->grab(frame, wait)) server.publish(frame);
-      server.process();
-      if (server.published() >= lastReport + 100) {
-        lastReport = server.published();
-        spdlog::info("{} frames published, {} dropped", server.published(), server.dropped());
-      }
-    }
-    spdlog::info("{} frames published, {} dropped", server.published(), server.dropped());
+    device->serve(*camera, options, backend, [&] { return files != nullptr && files->finished(); });
     return 0;
   });
 }

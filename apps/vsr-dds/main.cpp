@@ -29,7 +29,7 @@
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
 #include "vsrover_app/cli.h"
-#include "vsrover_dds_app/device_app.h"
+#include "vsrover_app/dds_options.h"
 
 namespace {
 
@@ -66,8 +66,8 @@ int main(int argc, char** argv) {
   CLI::App app{"Talks to vsrover's DDS devices: publish commands, echo topics, set parameters."};
   app.require_subcommand(1);
   app.fallthrough();  // --domain and --namespace may follow the subcommand
-  vsr::ddsapp::CommonOptions common;
-  vsr::ddsapp::addCommonOptions(app, common);
+  vsr::transport::ProgramOptions common;
+  vsr::app::addProgramOptions(app, common);
   common.logLevel = "warn";
 
   app.add_subcommand("config", "print the built-in loopback Cyclone DDS configuration");
@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
       return 0;
     }
     tr::DomainOptions domain;
-    if (!vsr::ddsapp::start("vsr-dds", common, domain)) return 0;
+    if (!vsr::transport::startProgram("vsr-dds", common, domain)) return 0;
     tr::Participant participant(domain);
 
     if (drive->parsed()) {

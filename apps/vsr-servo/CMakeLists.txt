@@ -9,4 +9,4 @@ target_include_directories(vsr_servo_node PUBLIC include)
 target_link_libraries(vsr_servo_node PUBLIC vsrover::control vsrover::transport vsrover::sim
                                             vsrover::stereo
                                      PRIVATE yaml-cpp spdlog::spdlog vsr_warnings)
-vsr_add_executable(vsr-servo SOURCES main.cpp LIBS vsr_servo_node vsr_dds_app)
+vsr_add_executable(vsr-servo SOURCES main.cpp LIBS vsr_servo_node vsr_app_dds)

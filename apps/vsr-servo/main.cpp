@@ -32,7 +32,7 @@
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
 #include "vsrover_app/cli.h"
-#include "vsrover_dds_app/device_app.h"
+#include "vsrover_app/dds_options.h"
 #include "vsrover_servo/fresh_camera.h"
 #include "vsrover_servo/servo_node.h"
 #include "vsrover_servo/sequence_channel.h"
@@ -52,8 +52,8 @@ double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::
 int main(int argc, char** argv) {
   CLI::App app{"The vision-based controller as a DDS process: VisualServo over the rover's DDS "
                "devices; designations in, servo status out, run-time parameters as node 'servo'."};
-  vsr::ddsapp::CommonOptions common;
-  vsr::ddsapp::addCommonOptions(app, common);
+  vsr::transport::ProgramOptions common;
+  vsr::app::addProgramOptions(app, common);
   std::string calibFile;
   std::string preset = "default";
   std::string config;
@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
 
   return vsr::app::runMain("vsr-servo", [&]() -> int {
     tr::DomainOptions domain;
-    if (!vsr::ddsapp::start("vsr-servo", common, domain)) return 0;
+    if (!vsr::transport::startProgram("vsr-servo", common, domain)) return 0;
     if (!(waitDevices > 0.0 && waitDevices <= 3600.0)) {
       throw vsr::InvalidArgument("--wait-for-devices " + std::to_string(waitDevices) + " must be in (0, 3600] s");
     }
@@ -132,7 +132,7 @@ int main(int argc, char** argv) {
     tr::ParameterServer params(
         participant, common.ns, "servo",
         [&](const vsr::config::Node& root) { return node.setParameters(root); },
-        node.parametersYaml(), vsr::ddsapp::logEvents());
+        node.parametersYaml(), vsr::transport::logEvents());
 
     auto publish = [&] {
       tr::ServoStatus s = node.status();

@@ -40,7 +40,7 @@
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
 #include "vsrover_app/cli.h"
-#include "vsrover_dds_app/device_app.h"
+#include "vsrover_app/dds_options.h"
 
 namespace {
 
@@ -75,9 +75,9 @@ int main(int argc, char** argv) {
   CLI::App app{"The simulated world in its own process: serves the simulated rover's drive, head "
                "and cameras over DDS (namespace sim) for vsr-drive/vsr-pantilt/vsr-camera "
                "--backend world, and publishes clock, imu and ground truth."};
-  vsr::ddsapp::CommonOptions common;
+  vsr::transport::ProgramOptions common;
   common.ns = "sim";
-  vsr::ddsapp::addCommonOptions(app, common);
+  vsr::app::addProgramOptions(app, common);
   std::string scenarioFile;
   std::string publicNs;
   double rate = 50.0;
@@ -106,7 +106,7 @@ int main(int argc, char** argv) {
 
   return vsr::app::runMain("vsr-world", [&]() -> int {
     tr::DomainOptions domain;
-    if (!vsr::ddsapp::start("vsr-world", common, domain)) return 0;
+    if (!vsr::transport::startProgram("vsr-world", common, domain)) return 0;
     if (!(rate >= 1.0 && rate <= 1000.0)) throw vsr::InvalidArgument("--rate must be in 1 .. 1000");
     if (!(cameraRate > 0.0 && cameraRate <= 100.0)) throw vsr::InvalidArgument("--camera-rate must be in (0, 100]");
     if (!(timeScale > 0.0 && timeScale <= 100.0)) throw vsr::InvalidArgument("--time-scale must be in (0, 100]");
@@ -127,8 +127,8 @@ int main(int argc, char** argv) {
     if (statePeriod || lockstep) {
       driveOptions.statePeriod = headOptions.statePeriod = statePeriod.value_or(0.005);
     }
-    tr::DriveServer drive(participant, base, driveOptions, common.ns, vsr::ddsapp::logEvents());
-    tr::PanTiltServer pantilt(participant, head, headOptions, common.ns, vsr::ddsapp::logEvents());
+    tr::DriveServer drive(participant, base, driveOptions, common.ns, vsr::transport::logEvents());
+    tr::PanTiltServer pantilt(participant, head, headOptions, common.ns, vsr::transport::logEvents());
     std::optional<tr::CameraServer> camera;
     if (!noCameras) camera.emplace(participant, vsr::worldapp::cameraModel(sim), tr::CameraServerOptions{}, common.ns);
 

@@ -1,7 +1,8 @@
 # transport/: Cyclone DDS between the controller and the devices (docs/topics.md): IDL types in
 # the DDS form of ROS 2 messages, QoS per topic, the built-in loopback configuration, typed RAII
-# wrappers over the C API, the device servers (drive, pan-tilt, camera) and the controller-side
-# clients that implement the robot/ interfaces.
+# wrappers over the C API, the device servers (drive, pan-tilt, camera), the controller-side
+# clients that implement the robot/ interfaces, and the skeleton of the DDS programs (start-up,
+# logging through spdlog, the run loop, the device programs' world backend and serving).
 
 # IDL -> C with idlc; the generated code is compiled once, into a static library.
 set(_idl_dir ${CMAKE_CURRENT_SOURCE_DIR}/idl)
@@ -38,10 +39,10 @@ vsr_add_layer(transport
           src/entity.cpp src/waitset.cpp src/messages.cpp src/topics.cpp src/parameters.cpp
           src/command_gate.cpp src/drive_server.cpp src/drive_client.cpp src/head_server.cpp
           src/head_client.cpp
-          src/camera.cpp src/devices.cpp src/kinematic.cpp src/process.cpp
-          src/servo_messages.cpp
+          src/camera.cpp src/devices.cpp src/process.cpp
+          src/servo_messages.cpp src/program.cpp src/device_program.cpp
   DEPENDS vsrover::robot vsrover::config CycloneDDS::ddsc
-  PRIVATE_DEPENDS "$<LINK_LIBRARY:WHOLE_ARCHIVE,vsrover_transport_msgs>")
+  PRIVATE_DEPENDS "$<LINK_LIBRARY:WHOLE_ARCHIVE,vsrover_transport_msgs>" spdlog::spdlog)
 # The generated types live inside vsrover::transport (whole archive: every descriptor, once);
 # its users see their headers. Linking vsrover::transport_msgs as well would duplicate them.
 target_include_directories(vsrover_transport SYSTEM PUBLIC
@@ -52,7 +53,7 @@ if(VSR_BUILD_TESTS)
     SOURCES test/participant_test.cpp test/messages_test.cpp test/msg_files_test.cpp
             test/command_gate_test.cpp test/drive_server_test.cpp test/head_server_test.cpp
             test/camera_test.cpp test/parameters_test.cpp test/process_test.cpp
-    LIBS vsrover::transport LABELS unit TIMEOUT 120)
+    LIBS vsrover::transport vsrover::devices LABELS unit TIMEOUT 120)
   # The command gate is private to the layer: its test reads the header from src/.
   target_include_directories(transport_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
   target_compile_definitions(transport_test PRIVATE

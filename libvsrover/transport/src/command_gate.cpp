@@ -4,6 +4,7 @@
 #include <utility>
 
 #include "check.h"
+
 #include "vsrover/transport/messages.h"
 
 namespace vsr::transport::detail {

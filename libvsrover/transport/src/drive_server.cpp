@@ -189,8 +189,8 @@ void DriveServer::handleStatuses() {
                  " disappeared (" + std::to_string(count) + " writers left)");
         break;
       case detail::WriterLoss::kNotAlive:
-        stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" +
-                 std::to_string(count) + " writers alive)");
+        stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" + std::to_string(count) +
+                 " writers alive)");
         break;
       case detail::WriterLoss::kDeadlineMissed:
         stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +

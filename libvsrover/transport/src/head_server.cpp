@@ -242,9 +242,8 @@ PanTiltServer::PanTiltServer(const Participant& participant, robot::PanTilt& bac
       reader_(participant, cmdTopic_, commandReaderQos(options.rateTimeout, false)),
       stateWriter_(participant, stateTopic_, stateQos()),
       statusWriter_(participant, statusTopic_, latchedQos()),
-      gate_(std::make_unique<detail::CommandGate>(reader_, events_,
-                                                  "head commands must be reliable",
-                                                  detail::FutureWording::kAge)) {
+      gate_(std::make_unique<detail::CommandGate>(
+          reader_, events_, "head commands must be reliable", detail::FutureWording::kAge)) {
   reader_.enableStatusEvents();
   const auto now = Clock::now();
   lastRate_ = lastBackend_ = lastState_ = lastStatus_ = now;

@@ -2,15 +2,17 @@
 // The command gate DriveServer and PanTiltServer share, on its own: sample screening (age,
 // per-writer order, the last stop) from made-up sample stamps, and writer tracking (matched,
 // liveliness, deadline, incompatible QoS) against real writers in one process.
-#include <gtest/gtest.h>
+#include "command_gate.h"
 
 #include <memory>
 #include <utility>
 #include <vector>
 
-#include "command_gate.h"
+#include <gtest/gtest.h>
+
 #include "runner.h"
 #include "test_domain.h"
+
 #include "vsrover/transport/messages.h"
 #include "vsrover/transport/topics.h"
 
@@ -26,9 +28,12 @@ using test::testNamespace;
 
 constexpr double kMaxAge = 0.3;
 
-bool startsWith(const std::string& s, const std::string& prefix) { return s.rfind(prefix, 0) == 0; }
+bool startsWith(const std::string& s, const std::string& prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 bool endsWith(const std::string& s, const std::string& suffix) {
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return s.size() >= suffix.size() &&
+         s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
 class CommandGateTest : public ::testing::Test {
@@ -93,7 +98,8 @@ TEST_F(CommandGateTest, AdmitsAFreshSampleAndCountsWhatTheServerMakesOfIt) {
   ASSERT_TRUE(g->admit(sample(now + DDS_MSECS(1)), kMaxAge, 0, never));
   g->reject("linear.y = 0.02: a skid-steer base takes only linear.x and angular.z");
   EXPECT_EQ(g->rejected(), 1U);
-  EXPECT_EQ(g->lastRejection(), "linear.y = 0.02: a skid-steer base takes only linear.x and angular.z");
+  EXPECT_EQ(g->lastRejection(),
+            "linear.y = 0.02: a skid-steer base takes only linear.x and angular.z");
   EXPECT_TRUE(events_.contains("rejected command on " + topic_.name() + ": linear.y = 0.02"))
       << events_.all();
   EXPECT_EQ(g->topic(), topic_.name());
@@ -123,7 +129,8 @@ TEST_F(CommandGateTest, DropsFutureStampedSamplesInEitherWording) {
   EXPECT_FALSE(age->admit(sample(dds_time() + DDS_SECS(1)), kMaxAge, 0, never));
   EXPECT_TRUE(startsWith(age->lastRejection(), "future-stamped sample on " + topic_.name() + ": -"))
       << age->lastRejection();
-  EXPECT_TRUE(endsWith(age->lastRejection(), " s old (max_command_age 0.3 s)")) << age->lastRejection();
+  EXPECT_TRUE(endsWith(age->lastRejection(), " s old (max_command_age 0.3 s)"))
+      << age->lastRejection();
   EXPECT_EQ(age->dropped(), 1U);
 }
 
@@ -176,18 +183,19 @@ TEST_F(CommandGateTest, ReportsTheLossOfTheWriterInForceOnly) {
 
   // Another writer goes: nothing lost (the command in force still has its writer).
   other.reset();
-  ASSERT_TRUE(eventually([&] {
-    return reader_.matched().current == 1 && reader_.liveliness().alive == 1;
-  }, 5.0));
+  ASSERT_TRUE(eventually(
+      [&] { return reader_.matched().current == 1 && reader_.liveliness().alive == 1; }, 5.0));
   EXPECT_TRUE(watch(*g).empty());
 
   // The writer in force goes: gone, 0 writers left.
   inForce.reset();
   std::vector<std::pair<WriterLoss, int>> losses;
-  ASSERT_TRUE(eventually([&] {
-    for (const auto& l : watch(*g)) losses.push_back(l);
-    return has(losses, WriterLoss::kGone);
-  }, 5.0));
+  ASSERT_TRUE(eventually(
+      [&] {
+        for (const auto& l : watch(*g)) losses.push_back(l);
+        return has(losses, WriterLoss::kGone);
+      },
+      5.0));
   for (const auto& [loss, count] : losses) EXPECT_EQ(count, 0) << static_cast<int>(loss);
   EXPECT_FALSE(has(losses, WriterLoss::kDeadlineMissed));
   EXPECT_TRUE(watch(*g).empty());  // reported once
@@ -203,10 +211,12 @@ TEST_F(CommandGateTest, ReportsALapsedLeaseAndAMissedDeadline) {
   EXPECT_TRUE(watch(*g).empty());
   // Silence for longer than the deadline and the lease; the writer stays matched.
   std::vector<std::pair<WriterLoss, int>> losses;
-  ASSERT_TRUE(eventually([&] {
-    for (const auto& l : watch(*g)) losses.push_back(l);
-    return has(losses, WriterLoss::kDeadlineMissed) && has(losses, WriterLoss::kNotAlive);
-  }, 3.0));
+  ASSERT_TRUE(eventually(
+      [&] {
+        for (const auto& l : watch(*g)) losses.push_back(l);
+        return has(losses, WriterLoss::kDeadlineMissed) && has(losses, WriterLoss::kNotAlive);
+      },
+      3.0));
   EXPECT_FALSE(has(losses, WriterLoss::kGone));
 }
 
@@ -216,10 +226,13 @@ TEST_F(CommandGateTest, WarnsOncePerIncompatibleWriterWithTheServersRequirement)
   const Writer<TwistMsg> noDeadline(participant_, topic_, QosProfile{});
   const std::string warning = "a writer on " + topic_.name() +
                               " offers incompatible QoS (DEADLINE): commanders must be reliable";
-  ASSERT_TRUE(eventually([&] {
-    watch(*g);
-    return events_.contains(warning);
-  }, 5.0)) << events_.all();
+  ASSERT_TRUE(eventually(
+      [&] {
+        watch(*g);
+        return events_.contains(warning);
+      },
+      5.0))
+      << events_.all();
   watch(*g);
   const std::string all = events_.all();
   EXPECT_EQ(all.find(warning), all.rfind(warning)) << all;

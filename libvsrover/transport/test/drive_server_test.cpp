@@ -11,13 +11,14 @@
 
 #include "runner.h"
 #include "test_domain.h"
+#include "vsrover/devices/kinematic_drive.h"
 #include "vsrover/transport/drive.h"
-#include "vsrover/transport/kinematic.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
 namespace {
 
+using devices::KinematicDriveBase;
 using test::eventually;
 using test::secondsSince;
 using test::testDomainOptions;

@@ -8,13 +8,14 @@
 
 #include "runner.h"
 #include "test_domain.h"
+#include "vsrover/devices/kinematic_pan_tilt.h"
 #include "vsrover/transport/head.h"
-#include "vsrover/transport/kinematic.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
 namespace {
 
+using devices::KinematicPanTilt;
 using test::eventually;
 using test::secondsSince;
 using test::testDomainOptions;

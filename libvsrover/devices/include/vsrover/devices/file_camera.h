@@ -1,8 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The image-file backend of vsr-camera: replays a captured stereo sequence at a given rate.
+/// \file
+/// A stereo camera made of image files (vsr-camera --backend files): replays a captured
+/// sequence, e.g. one `vsr-sim render` wrote, at a given rate, stamped with the realtime clock.
 #pragma once
 
 #include <chrono>
+#include <cstdint>
 #include <filesystem>
 #include <string>
 #include <utility>
@@ -10,7 +13,7 @@
 
 #include "vsrover/robot/interfaces.h"
 
-namespace vsr::cameraapp {
+namespace vsr::devices {
 
 /// Left/right file pairs in replay order.
 using FilePairs = std::vector<std::pair<std::filesystem::path, std::filesystem::path>>;
@@ -52,4 +55,4 @@ class FileStereoCamera : public robot::StereoCamera {
   std::chrono::steady_clock::time_point due_;
 };
 
-}  // namespace vsr::cameraapp
+}  // namespace vsr::devices

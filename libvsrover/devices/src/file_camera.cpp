@@ -1,20 +1,20 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "file_camera.h"
-
-#include <glob.h>
+#include "vsrover/devices/file_camera.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <glob.h>
 #include <numbers>
 #include <thread>
 
 #include <opencv2/imgcodecs.hpp>
 
-#include "vsrover/core/error.h"
-#include "vsrover/transport/messages.h"
+#include "realtime.h"
 
-namespace vsr::cameraapp {
+#include "vsrover/core/error.h"
+
+namespace vsr::devices {
 namespace fs = std::filesystem;
 
 namespace {
@@ -38,7 +38,8 @@ GrayImage load(const fs::path& p) {
                   (fs::exists(p) ? " (not a readable image)" : " (no such file)"));
   }
   GrayImage img(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y) std::memcpy(img.row(y), m.ptr(y), static_cast<std::size_t>(m.cols));
+  for (int y = 0; y < m.rows; ++y)
+    std::memcpy(img.row(y), m.ptr(y), static_cast<std::size_t>(m.cols));
   return img;
 }
 
@@ -46,7 +47,8 @@ GrayImage load(const fs::path& p) {
 
 FilePairs pairsInFolder(const fs::path& dir) {
   std::error_code ec;
-  if (!fs::is_directory(dir, ec)) throw IoError("image folder '" + dir.string() + "' does not exist");
+  if (!fs::is_directory(dir, ec))
+    throw IoError("image folder '" + dir.string() + "' does not exist");
   std::vector<fs::path> lefts;
   for (const auto& e : fs::directory_iterator(dir)) {
     const std::string name = e.path().filename().string();
@@ -58,7 +60,8 @@ FilePairs pairsInFolder(const fs::path& dir) {
     std::string name = l.filename().string();
     name.replace(name.rfind("_left."), 6, "_right.");
     const fs::path r = l.parent_path() / name;
-    if (!fs::exists(r)) throw IoError("'" + l.string() + "' has no right image '" + r.string() + "'");
+    if (!fs::exists(r))
+      throw IoError("'" + l.string() + "' has no right image '" + r.string() + "'");
     pairs.emplace_back(l, r);
   }
   if (pairs.empty()) {
@@ -86,7 +89,8 @@ robot::CameraModel modelFromFov(int width, int height, double hfovDeg, double vf
     throw InvalidArgument("fields of view " + std::to_string(hfovDeg) + " x " +
                           std::to_string(vfovDeg) + " deg are outside (1, 170)");
   }
-  if (!(baseline > 0.0)) throw InvalidArgument("baseline " + std::to_string(baseline) + " m is not positive");
+  if (!(baseline > 0.0))
+    throw InvalidArgument("baseline " + std::to_string(baseline) + " m is not positive");
   robot::CameraModel m;
   m.width = width;
   m.height = height;
@@ -131,9 +135,9 @@ bool FileStereoCamera::grab(robot::StereoFrame& frame, double timeoutSeconds) {
                       std::to_string(model_.height));
     }
   }
-  frame.time = transport::realtimeNow();
+  frame.time = detail::realtimeNow();
   frame.sequence = ++sequence_;
   return true;
 }
 
-}  // namespace vsr::cameraapp
+}  // namespace vsr::devices
