@@ -14,7 +14,14 @@ CommandGate::CommandGate(const ReaderBase& reader, EventHandler events, std::str
     : reader_(reader),
       events_(std::move(events)),
       qosRequirement_(std::move(qosRequirement)),
-      futureWording_(futureWording) {}
+      futureWording_(futureWording) {
+  reader_.enableStatusEvents();
+}
+
+void CommandGate::attach(WaitSet& waitset) const {
+  waitset.attach(reader_.dataCondition());
+  waitset.attach(reader_.handle());
+}
 
 void CommandGate::event(EventLevel level, const std::string& message) const {
   if (events_) events_(level, message);

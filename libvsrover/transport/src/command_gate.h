@@ -15,6 +15,7 @@
 
 #include "vsrover/transport/entity.h"
 #include "vsrover/transport/event.h"
+#include "vsrover/transport/waitset.h"
 
 namespace vsr::transport::detail {
 
@@ -32,10 +33,17 @@ enum class FutureWording { kStampedAhead, kAge };
 
 class CommandGate {
  public:
-  /// \p reader is not owned and must outlive the gate. \p qosRequirement completes the warning
-  /// about a writer with incompatible QoS ("... offers incompatible QoS (DEADLINE): " + it).
+  /// \p reader is not owned and must outlive the gate; the gate enables its status events and
+  /// reads them (watchWriters). \p events receives the gate's events and the server's own
+  /// (event()). \p qosRequirement completes the warning about a writer with incompatible QoS
+  /// ("... offers incompatible QoS (DEADLINE): " + it).
   CommandGate(const ReaderBase& reader, EventHandler events, std::string qosRequirement,
               FutureWording futureWording);
+
+  /// Attaches the reader (data and status events) to \p waitset.
+  void attach(WaitSet& waitset) const;
+  /// Passes one of the server's own events (a stop, a hold) to the handler.
+  void event(EventLevel level, const std::string& message) const;
 
   /// Reads the reader's statuses. For each way the writer of the command in force (the writer
   /// of the last accepted sample) was lost since the last call, in the order gone, not alive,
@@ -55,6 +63,16 @@ class CommandGate {
   /// The admitted sample is refused for its content (\p why): counted, logged, kept.
   void reject(const std::string& why);
 
+  /// Copies the counts and the last reason into a server's report (DriveReport,
+  /// HeadStatusReport: fields accepted, rejected, dropped, lastRejection).
+  template <class Report>
+  void countInto(Report& report) const {
+    report.accepted = accepted_;
+    report.rejected = rejected_;
+    report.dropped = dropped_;
+    report.lastRejection = lastRejection_;
+  }
+
   [[nodiscard]] std::uint32_t accepted() const { return accepted_; }
   [[nodiscard]] std::uint32_t rejected() const { return rejected_; }
   [[nodiscard]] std::uint32_t dropped() const { return dropped_; }
@@ -64,7 +82,6 @@ class CommandGate {
 
  private:
   void drop(const std::string& why);
-  void event(EventLevel level, const std::string& message) const;
 
   const ReaderBase& reader_;
   EventHandler events_;

@@ -47,20 +47,28 @@ ParameterServer parametersOf(const DeviceProgram& program, const char* node, con
       toYaml(server.options()), logEvents());
 }
 
-// Runs a command-taking server (drive, head) with its parameters on one wait set until a stop
-// signal; \p ready logs the start-up line once both are attached.
-template <class Server>
-void runOnWaitSet(const DeviceProgram& program, Server& server, ParameterServer& params,
-                  const std::function<void()>& ready) {
+// Serves \p backend through a command-taking Server (drive, head) and its run-time parameters
+// (node \p node: a set is read by \p read and applied by setOptions) on one wait set until a
+// stop signal. \p ready logs the start-up line once both are attached; \p shutdown brings the
+// device to rest.
+template <class Server, class Backend, class Options>
+void serveCommands(const DeviceProgram& program, Backend& backend, const Options& options,
+                   const char* node, void (*read)(const config::Node&, Options&),
+                   const std::function<void(const Server&)>& ready,
+                   const std::function<void(Server&)>& shutdown) {
+  Server server(program.participant(), backend, options, program.ns(), logEvents());
+  ParameterServer params = parametersOf<Server, Options>(
+      program, node, server, read, [&](const Options& next) { server.setOptions(next); });
   WaitSet waitset(program.participant());
   server.attach(waitset);
   waitset.attach(params.dataCondition());
-  ready();
+  ready(server);
   runLoop(waitset, {[&] { return server.process(); },
                     [&] {
                       params.process();
                       return 1.0;
                     }});
+  shutdown(server);
 }
 
 }  // namespace
@@ -102,32 +110,28 @@ std::unique_ptr<robot::StereoCamera> DeviceProgram::worldCamera(
 
 void DeviceProgram::serve(robot::DriveBase& backend, const DriveServerOptions& options,
                           std::string_view backendName) const {
-  DriveServer server(participant_, backend, options, ns_, logEvents());
-  ParameterServer params = parametersOf<DriveServer, DriveServerOptions>(
-      *this, "drive", server, &readDriveRuntimeParameters,
-      [&](const DriveServerOptions& next) { server.setOptions(next); });
-  runOnWaitSet(*this, server, params, [&] {
-    spdlog::info(
-        "drive ready ({} backend): max_speed {} m/s, max_turn_rate {} rad/s, "
-        "command_timeout {} s{}",
-        backendName, options.maxSpeed, options.maxTurnRate, options.commandTimeout,
-        options.requireDeadline ? "" : ", any writer accepted");
-  });
-  server.stop("shutdown");
+  serveCommands<DriveServer>(
+      *this, backend, options, "drive", &readDriveRuntimeParameters,
+      [&](const DriveServer&) {
+        spdlog::info(
+            "drive ready ({} backend): max_speed {} m/s, max_turn_rate {} rad/s, "
+            "command_timeout {} s{}",
+            backendName, options.maxSpeed, options.maxTurnRate, options.commandTimeout,
+            options.requireDeadline ? "" : ", any writer accepted");
+      },
+      [](DriveServer& server) { server.stop("shutdown"); });
 }
 
 void DeviceProgram::serve(robot::PanTilt& backend, const PanTiltServerOptions& options,
                           std::string_view backendName) const {
-  PanTiltServer server(participant_, backend, options, ns_, logEvents());
-  ParameterServer params = parametersOf<PanTiltServer, PanTiltServerOptions>(
-      *this, "pantilt", server, &readPanTiltRuntimeParameters,
-      [&](const PanTiltServerOptions& next) { server.setOptions(next); });
-  runOnWaitSet(*this, server, params, [&] {
-    const robot::HeadLimits l = server.report().limits;
-    spdlog::info("pan-tilt ready ({} backend): pan {} .. {} rad, tilt {} .. {} rad, {} rad/s",
-                 backendName, l.panMin, l.panMax, l.tiltMin, l.tiltMax, l.maxRate);
-  });
-  server.hold("shutdown");
+  serveCommands<PanTiltServer>(
+      *this, backend, options, "pantilt", &readPanTiltRuntimeParameters,
+      [&](const PanTiltServer& server) {
+        const robot::HeadLimits l = server.report().limits;
+        spdlog::info("pan-tilt ready ({} backend): pan {} .. {} rad, tilt {} .. {} rad, {} rad/s",
+                     backendName, l.panMin, l.panMax, l.tiltMin, l.tiltMax, l.maxRate);
+      },
+      [](PanTiltServer& server) { server.hold("shutdown"); });
 }
 
 void DeviceProgram::serve(robot::StereoCamera& camera, const CameraServerOptions& options,

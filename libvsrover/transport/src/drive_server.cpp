@@ -7,20 +7,14 @@
 
 #include "check.h"
 #include "command_gate.h"
+#include "elapsed.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
 
 using detail::checkRange;
 using detail::num;
-
-namespace {
-
-double since(std::chrono::steady_clock::time_point t, std::chrono::steady_clock::time_point now) {
-  return std::chrono::duration<double>(now - t).count();
-}
-
-}  // namespace
+using detail::since;
 
 void DriveServerOptions::validate() const {
   checkRange("drive", "max_speed", maxSpeed, 0.0, 10.0, " m/s");
@@ -119,21 +113,19 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
                          EventHandler events)
     : backend_(backend),
       options_((options.validate(), options)),
-      events_(std::move(events)),
       cmdTopic_(participant, topicName(ns, topic::kCmdVel)),
       stateTopic_(participant, topicName(ns, topic::kDriveState)),
       reader_(participant, cmdTopic_,
               commandReaderQos(options.commandTimeout, options.requireDeadline)),
       writer_(participant, stateTopic_, stateQos()),
       gate_(std::make_unique<detail::CommandGate>(
-          reader_, events_,
+          reader_, std::move(events),
           "commanders must be reliable" +
               (options_.requireDeadline
                    ? " and offer a deadline of at most " + num(options_.commandTimeout) +
                          " s (or run the drive with require_deadline: false)"
                    : std::string()),
           detail::FutureWording::kStampedAhead)) {
-  reader_.enableStatusEvents();
   const auto now = Clock::now();
   lastCommand_ = lastBackend_ = lastState_ = now;
   stopTime_ = dds_time();
@@ -144,12 +136,7 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
 DriveServer::~DriveServer() = default;
 
 void DriveServer::attach(WaitSet& waitset) const {
-  waitset.attach(reader_.dataCondition());
-  waitset.attach(reader_.handle());
-}
-
-void DriveServer::event(EventLevel level, const std::string& message) const {
-  if (events_) events_(level, message);
+  gate_->attach(waitset);
 }
 
 double DriveServer::process() {
@@ -220,7 +207,9 @@ void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
     stopReason_ = "zero command";
     backend_.stop();
   } else {
-    if (!moving_) event(EventLevel::kInfo, "drive moving on fresh commands from " + cmdTopic_.name());
+    if (!moving_) {
+      gate_->event(EventLevel::kInfo, "drive moving on fresh commands from " + cmdTopic_.name());
+    }
     moving_ = true;
     stopReason_.clear();
     backend_.command(v_, w_);
@@ -229,7 +218,7 @@ void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
 }
 
 void DriveServer::stopBase(const std::string& reason) {
-  if (moving_) event(EventLevel::kWarning, "drive stopped: " + reason);
+  if (moving_) gate_->event(EventLevel::kWarning, "drive stopped: " + reason);
   moving_ = false;
   v_ = w_ = 0.0;
   stopReason_ = reason;
@@ -263,10 +252,7 @@ DriveReport DriveServer::report() const {
   r.commandedV = v_;
   r.commandedW = w_;
   r.commandLatency = commandLatency_;
-  r.accepted = gate_->accepted();
-  r.rejected = gate_->rejected();
-  r.dropped = gate_->dropped();
-  r.lastRejection = gate_->lastRejection();
+  gate_->countInto(r);
   r.maxSpeed = options_.maxSpeed;
   r.maxTurnRate = options_.maxTurnRate;
   r.commandTimeout = options_.commandTimeout;

@@ -6,6 +6,7 @@
 
 #include "check.h"
 #include "command_gate.h"
+#include "elapsed.h"
 #include "vsrover/transport/head.h"
 #include "vsrover/transport/topics.h"
 
@@ -13,12 +14,9 @@ namespace vsr::transport {
 
 using detail::checkRange;
 using detail::num;
+using detail::since;
 
 namespace {
-
-double since(std::chrono::steady_clock::time_point t, std::chrono::steady_clock::time_point now) {
-  return std::chrono::duration<double>(now - t).count();
-}
 
 void checkOptionalAngle(const char* field, const std::optional<double>& v, double bound) {
   if (v) checkRange("pantilt", field, *v, -bound, bound, " rad");
@@ -235,16 +233,15 @@ PanTiltServer::PanTiltServer(const Participant& participant, robot::PanTilt& bac
     : backend_(backend),
       options_((options.validate(), options)),
       limits_(options.effectiveLimits(backend.limits())),
-      events_(std::move(events)),
       cmdTopic_(participant, topicName(ns, topic::kHeadCommand)),
       stateTopic_(participant, topicName(ns, topic::kHeadJointStates)),
       statusTopic_(participant, topicName(ns, topic::kHeadStatus)),
       reader_(participant, cmdTopic_, commandReaderQos(options.rateTimeout, false)),
       stateWriter_(participant, stateTopic_, stateQos()),
       statusWriter_(participant, statusTopic_, latchedQos()),
-      gate_(std::make_unique<detail::CommandGate>(
-          reader_, events_, "head commands must be reliable", detail::FutureWording::kAge)) {
-  reader_.enableStatusEvents();
+      gate_(std::make_unique<detail::CommandGate>(reader_, std::move(events),
+                                                  "head commands must be reliable",
+                                                  detail::FutureWording::kAge)) {
   const auto now = Clock::now();
   lastRate_ = lastBackend_ = lastState_ = lastStatus_ = now;
   holdTime_ = dds_time();
@@ -259,16 +256,13 @@ PanTiltServer::PanTiltServer(const Participant& participant, robot::PanTilt& bac
 PanTiltServer::~PanTiltServer() = default;
 
 void PanTiltServer::attach(WaitSet& waitset) const {
-  waitset.attach(reader_.dataCondition());
-  waitset.attach(reader_.handle());
-}
-
-void PanTiltServer::event(EventLevel level, const std::string& message) const {
-  if (events_) events_(level, message);
+  gate_->attach(waitset);
 }
 
 void PanTiltServer::hold(const std::string& reason) {
-  if (mode_ == HeadMode::kRate) event(EventLevel::kWarning, "head holding position: " + reason);
+  if (mode_ == HeadMode::kRate) {
+    gate_->event(EventLevel::kWarning, "head holding position: " + reason);
+  }
   if (mode_ != HeadMode::kPosition) {
     mode_ = HeadMode::kHold;
     const robot::HeadState s = backend_.state();
@@ -407,7 +401,7 @@ void PanTiltServer::setOptions(const PanTiltServerOptions& o) {
     const double p = std::clamp(targetPan_, limits_.panMin, limits_.panMax);
     const double t = std::clamp(targetTilt_, limits_.tiltMin, limits_.tiltMax);
     if (p != targetPan_ || t != targetTilt_) {
-      event(EventLevel::kWarning, "head target moved inside the new limits");
+      gate_->event(EventLevel::kWarning, "head target moved inside the new limits");
       targetPan_ = p;
       targetTilt_ = t;
       backend_.commandAngles(p, t);
@@ -429,10 +423,7 @@ HeadStatusReport PanTiltServer::report() const {
   r.tiltRate = mode_ == HeadMode::kRate ? tiltRate_ : 0.0;
   r.limits = limits_;
   r.rateTimeout = options_.rateTimeout;
-  r.accepted = gate_->accepted();
-  r.rejected = gate_->rejected();
-  r.dropped = gate_->dropped();
-  r.lastRejection = gate_->lastRejection();
+  gate_->countInto(r);
   return r;
 }
 

@@ -13,6 +13,7 @@
 #include "runner.h"
 #include "test_domain.h"
 
+#include "vsrover/transport/drive.h"
 #include "vsrover/transport/messages.h"
 #include "vsrover/transport/topics.h"
 
@@ -103,6 +104,12 @@ TEST_F(CommandGateTest, AdmitsAFreshSampleAndCountsWhatTheServerMakesOfIt) {
   EXPECT_TRUE(events_.contains("rejected command on " + topic_.name() + ": linear.y = 0.02"))
       << events_.all();
   EXPECT_EQ(g->topic(), topic_.name());
+  DriveReport r;  // what a server reports
+  g->countInto(r);
+  EXPECT_EQ(r.accepted, 1U);
+  EXPECT_EQ(r.rejected, 1U);
+  EXPECT_EQ(r.dropped, 0U);
+  EXPECT_EQ(r.lastRejection, g->lastRejection());
 }
 
 TEST_F(CommandGateTest, DropsLateSamplesNamingTheirAgeAndTheLimit) {

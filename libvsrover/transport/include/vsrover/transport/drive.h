@@ -128,11 +128,9 @@ class DriveServer {
   void handleCommand(const TwistMsg& twist, const SampleMeta& meta);
   void stopBase(const std::string& reason);
   void publishState();
-  void event(EventLevel level, const std::string& message) const;
 
   robot::DriveBase& backend_;
   DriveServerOptions options_;
-  EventHandler events_;
   Topic<TwistMsg> cmdTopic_;
   Topic<DriveStateMsg> stateTopic_;
   Reader<TwistMsg> reader_;

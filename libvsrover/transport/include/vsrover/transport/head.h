@@ -124,12 +124,10 @@ class PanTiltServer {
   void enforceRateLimits(const robot::HeadState& s);
   void publishState(const robot::HeadState& s);
   void publishStatus();
-  void event(EventLevel level, const std::string& message) const;
 
   robot::PanTilt& backend_;
   PanTiltServerOptions options_;
   robot::HeadLimits limits_;
-  EventHandler events_;
   Topic<JointStateMsg> cmdTopic_;
   Topic<JointStateMsg> stateTopic_;
   Topic<HeadStatusMsg> statusTopic_;
