@@ -9,4 +9,4 @@ add_library(vsr_servo_node STATIC src/sim_calibration.cpp)
 target_include_directories(vsr_servo_node PUBLIC include)
 target_link_libraries(vsr_servo_node PUBLIC vsrover::sim vsrover::stereo PRIVATE vsr_warnings)
 vsr_add_executable(vsr-servo SOURCES main.cpp
-  LIBS vsrover::control vsrover::transport spdlog::spdlog vsr_dds_app)
+  LIBS vsrover::control vsrover::transport spdlog::spdlog vsr_app_dds)

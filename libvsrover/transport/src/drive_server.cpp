@@ -6,20 +6,15 @@
 #include <sstream>
 
 #include "check.h"
+#include "command_gate.h"
+#include "elapsed.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
 
 using detail::checkRange;
 using detail::num;
-
-namespace {
-
-double since(std::chrono::steady_clock::time_point t, std::chrono::steady_clock::time_point now) {
-  return std::chrono::duration<double>(now - t).count();
-}
-
-}  // namespace
+using detail::since;
 
 void DriveServerOptions::validate() const {
   checkRange("drive", "max_speed", maxSpeed, 0.0, 10.0, " m/s");
@@ -118,13 +113,19 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
                          EventHandler events)
     : backend_(backend),
       options_((options.validate(), options)),
-      events_(std::move(events)),
       cmdTopic_(participant, topicName(ns, topic::kCmdVel)),
       stateTopic_(participant, topicName(ns, topic::kDriveState)),
       reader_(participant, cmdTopic_,
               commandReaderQos(options.commandTimeout, options.requireDeadline)),
-      writer_(participant, stateTopic_, stateQos()) {
-  reader_.enableStatusEvents();
+      writer_(participant, stateTopic_, stateQos()),
+      gate_(std::make_unique<detail::CommandGate>(
+          reader_, std::move(events),
+          "commanders must be reliable" +
+              (options_.requireDeadline
+                   ? " and offer a deadline of at most " + num(options_.commandTimeout) +
+                         " s (or run the drive with require_deadline: false)"
+                   : std::string()),
+          detail::FutureWording::kStampedAhead)) {
   const auto now = Clock::now();
   lastCommand_ = lastBackend_ = lastState_ = now;
   stopTime_ = dds_time();
@@ -132,13 +133,10 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
   publishState();
 }
 
-void DriveServer::attach(WaitSet& waitset) const {
-  waitset.attach(reader_.dataCondition());
-  waitset.attach(reader_.handle());
-}
+DriveServer::~DriveServer() = default;
 
-void DriveServer::event(EventLevel level, const std::string& message) const {
-  if (events_) events_(level, message);
+void DriveServer::attach(WaitSet& waitset) const {
+  gate_->attach(waitset);
 }
 
 double DriveServer::process() {
@@ -170,79 +168,48 @@ double DriveServer::process() {
 }
 
 void DriveServer::handleStatuses() {
-  const MatchedStatus m = reader_.matched();
-  if (m.current < matchedWriters_ && moving_ && (m.last == activeWriter_ || m.current == 0)) {
-    stopBase("commander gone: the writer of the command in force on " + cmdTopic_.name() +
-             " disappeared (" + std::to_string(m.current) + " writers left)");
-  }
-  matchedWriters_ = m.current;
-  const LivelinessStatus l = reader_.liveliness();
-  if ((l.alive < aliveWriters_ || l.notAliveChange > 0) && moving_ &&
-      (l.last == activeWriter_ || l.alive == 0)) {
-    stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" +
-             std::to_string(l.alive) + " writers alive)");
-  }
-  aliveWriters_ = l.alive;
-  const DeadlineStatus d = reader_.deadlineMissed();
-  if (d.total > deadlineMisses_ && moving_) {
-    stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +
-             num(options_.commandTimeout) + " s");
-  }
-  deadlineMisses_ = d.total;
-  const IncompatibleQosStatus q = reader_.incompatibleQos();
-  if (q.total > incompatibleSeen_) {
-    event(EventLevel::kWarning,
-          "a writer on " + cmdTopic_.name() + " offers incompatible QoS (" + q.policyName() +
-              "): commanders must be reliable" +
-              (options_.requireDeadline
-                   ? " and offer a deadline of at most " + num(options_.commandTimeout) +
-                         " s (or run the drive with require_deadline: false)"
-                   : std::string()));
-  }
-  incompatibleSeen_ = q.total;
+  gate_->watchWriters([&](detail::WriterLoss loss, int count) {
+    if (!moving_) return;
+    switch (loss) {
+      case detail::WriterLoss::kGone:
+        stopBase("commander gone: the writer of the command in force on " + cmdTopic_.name() +
+                 " disappeared (" + std::to_string(count) + " writers left)");
+        break;
+      case detail::WriterLoss::kNotAlive:
+        stopBase("commander lost liveliness on " + cmdTopic_.name() + " (" + std::to_string(count) +
+                 " writers alive)");
+        break;
+      case detail::WriterLoss::kDeadlineMissed:
+        stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +
+                 num(options_.commandTimeout) + " s");
+        break;
+    }
+  });
 }
 
 void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
-  const dds_time_t nowRt = dds_time();
-  const double age = toSeconds(nowRt - meta.sourceTimestamp);
-  if (options_.maxCommandAge > 0.0 && age > options_.maxCommandAge) {
-    drop("late sample on " + cmdTopic_.name() + ": " + num(age) + " s old (max_command_age " +
-         num(options_.maxCommandAge) + " s)");
-    return;
-  }
-  if (options_.maxCommandAge > 0.0 && age < -options_.maxCommandAge) {
-    drop("sample on " + cmdTopic_.name() + " stamped " + num(-age) + " s in the future");
-    return;
-  }
-  const auto previous = lastSource_.find(meta.publication);
-  if (previous != lastSource_.end() && meta.sourceTimestamp <= previous->second) {
-    drop("duplicate or out-of-order sample on " + cmdTopic_.name() +
-         " (source timestamp not newer than the previous one from the same writer)");
-    return;
-  }
-  lastSource_[meta.publication] = meta.sourceTimestamp;
-  if (meta.sourceTimestamp < stopTime_) {
-    drop("stale sample on " + cmdTopic_.name() + ": written " +
-         num(toSeconds(stopTime_ - meta.sourceTimestamp)) + " s before the stop (" + stopReason_ +
-         ")");
-    return;
-  }
+  const bool fresh = gate_->admit(meta, options_.maxCommandAge, stopTime_, [&](double before) {
+    return "written " + num(before) + " s before the stop (" + stopReason_ + ")";
+  });
+  if (!fresh) return;
   const std::string why = checkTwist(t, options_);
   if (!why.empty()) {
-    reject(why, options_.stopOnRejected);
+    gate_->reject(why);
+    if (options_.stopOnRejected) stopBase("rejected command: " + why);
     return;
   }
-  ++accepted_;
+  gate_->accept(meta);
   v_ = t.linear.x;
   w_ = t.angular.z;
-  activeWriter_ = meta.publication;
   lastCommand_ = lastBackend_ = Clock::now();
   if (v_ == 0.0 && w_ == 0.0) {
     moving_ = false;
     stopReason_ = "zero command";
     backend_.stop();
   } else {
-    if (!moving_) event(EventLevel::kInfo, "drive moving on fresh commands from " + cmdTopic_.name());
+    if (!moving_) {
+      gate_->event(EventLevel::kInfo, "drive moving on fresh commands from " + cmdTopic_.name());
+    }
     moving_ = true;
     stopReason_.clear();
     backend_.command(v_, w_);
@@ -250,21 +217,8 @@ void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
   commandLatency_ = toSeconds(dds_time() - meta.sourceTimestamp);
 }
 
-void DriveServer::reject(const std::string& why, bool stop) {
-  ++rejected_;
-  lastRejection_ = why;
-  event(EventLevel::kWarning, "rejected command on " + cmdTopic_.name() + ": " + why);
-  if (stop) stopBase("rejected command: " + why);
-}
-
-void DriveServer::drop(const std::string& why) {
-  ++dropped_;
-  lastRejection_ = why;
-  event(EventLevel::kWarning, "dropped " + why);
-}
-
 void DriveServer::stopBase(const std::string& reason) {
-  if (moving_) event(EventLevel::kWarning, "drive stopped: " + reason);
+  if (moving_) gate_->event(EventLevel::kWarning, "drive stopped: " + reason);
   moving_ = false;
   v_ = w_ = 0.0;
   stopReason_ = reason;
@@ -298,10 +252,7 @@ DriveReport DriveServer::report() const {
   r.commandedV = v_;
   r.commandedW = w_;
   r.commandLatency = commandLatency_;
-  r.accepted = accepted_;
-  r.rejected = rejected_;
-  r.dropped = dropped_;
-  r.lastRejection = lastRejection_;
+  gate_->countInto(r);
   r.maxSpeed = options_.maxSpeed;
   r.maxTurnRate = options_.maxTurnRate;
   r.commandTimeout = options_.commandTimeout;
