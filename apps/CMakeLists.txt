@@ -1,6 +1,5 @@
 # Programs. Each lives in its own folder; apps/common holds what several of them share.
 add_subdirectory(common)
-add_subdirectory(closedloop)       # the controller on the simulated rover (vsr-sim run, vsr-demo)
 add_subdirectory(vsr-match)
 add_subdirectory(vsr-range)
 add_subdirectory(vsr-demo)         # the main job: the simulated traverse

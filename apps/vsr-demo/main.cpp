@@ -17,7 +17,7 @@
 #include "vsrover/core/data_path.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover_app/cli.h"
-#include "vsrover_closedloop/closed_loop.h"
+#include "vsrover/simrover/closed_loop.h"
 
 namespace {
 
@@ -36,12 +36,12 @@ int run(const Args& a) {
   std::cout << "vsr-demo: " << scenario.name << " - " << scenario.description << "\n"
             << "  the operator designates the target point in the first image; the " << a.preset
             << " controller drives there from the images alone\n";
-  vsr::closedloop::RunOptions o;
+  vsr::simrover::RunOptions o;
   o.preset = a.preset;
   o.servo = vsr::control::ServoOptions::preset(a.preset);
   o.out = a.out;
   o.progress = !a.quiet;
-  const vsr::closedloop::RunSummary s = vsr::closedloop::runClosedLoop(scenario, o);
+  const vsr::simrover::RunSummary s = vsr::simrover::runClosedLoop(scenario, o);
   const std::filesystem::path out = std::filesystem::absolute(a.out);
   std::cout << s.briefReport() << "\n\n"
             << "report:    " << (out / "report.md").string() << "\n"

@@ -17,12 +17,12 @@
 #include "vsrover/report/files.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/sim/scenario.h"
+#include "vsrover/simrover/sim_calibration.h"
 #include "vsrover/transport/messages.h"
 #include "vsrover/transport/participant.h"
 #include "vsrover/transport/process.h"
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
-#include "vsrover_servo/sim_calibration.h"
 
 namespace vsr::launch {
 namespace {
@@ -296,7 +296,9 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
   if (calib.empty()) {
     calib = out / "calibration.yaml";
     spdlog::info("calibrating the scenario's cameras for the controller's range correlator");
-    servoapp::calibrateScenario(scenario, servo.range, out / "calibration-capture").save(calib);
+    simrover::calibrateSimCameras(scenario.sim, scenario.dataPath, servo.range, scenario.seed,
+                                  out / "calibration-capture")
+        .calibration.save(calib);
     spdlog::info("calibration written to {}", calib.string());
   } else {
     (void)StereoCalibration::load(calib);  // fail early on a bad file
@@ -306,7 +308,7 @@ LaunchSummary runLaunch(const LaunchOptions& options) {
   std::vector<std::string> deviceConfig;
   if (options.time == TimeMode::kLockstep) {
     // Lockstep waits for the devices' states to show the new time before each frame: publish
-    // them often (lockstep.h in vsr-world).
+    // them often (vsrover/simrover/lockstep.h).
     const fs::path devices = out / "devices.yaml";
     report::writeTextFile(devices,
                           "# vsr-launch (lockstep): device state periods\n"

@@ -1,9 +1,8 @@
 # vsr-servo: the vision-based controller (vsr::control::VisualServo) as a DDS process, over the
 # rover's DDS devices; designations in, servo status out, run-time parameters (node 'servo').
 # vsr_servo_node is the node logic without DDS (designation rules, parameters, status), shared
-# with the tests, and the calibration of a simulated scenario's cameras (vsr-launch, tests); not
-# installed.
-add_library(vsr_servo_node STATIC src/servo_node.cpp src/sim_calibration.cpp src/sequence.cpp
+# with the tests; not installed.
+add_library(vsr_servo_node STATIC src/servo_node.cpp src/sequence.cpp
                                   src/sequence_channel.cpp src/fresh_camera.cpp)
 target_include_directories(vsr_servo_node PUBLIC include)
 target_link_libraries(vsr_servo_node PUBLIC vsrover::control vsrover::transport vsrover::sim

@@ -2,7 +2,7 @@
 vsr_add_executable(vsr-sim
   SOURCES main.cpp render.cpp capture_calibration.cpp run.cpp batch.cpp
   LIBS vsrover::sim vsrover::report vsr_app_common CLI11::CLI11 nlohmann_json::nlohmann_json
-       vsr_closedloop)
+       vsrover::simrover)
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(vsr_sim_cli_test SOURCES test/cli_test.cpp

@@ -6,7 +6,7 @@
 // Monte Carlo runs of the closed loop over generated scenarios (rocky terrain, wheel-side
 // rocks jolting the chassis in roll up to +-5 deg, lighting drift, look-alike distractors),
 // every preset on every seed; the success rates side by side in DIR/table.md (docs/control.md).
-#include "vsrover_closedloop/batch.h"
+#include "vsrover/simrover/batch.h"
 
 #include <iostream>
 #include <memory>
@@ -20,7 +20,7 @@ namespace vsr::simapp {
 namespace {
 
 struct BatchArgs {
-  closedloop::BatchOptions batch;
+  simrover::BatchOptions batch;
   std::string presets = "default,paper";
   std::string distance = "6,10";
   int firstSeed = 1;
@@ -48,8 +48,8 @@ int runBatchCommand(BatchArgs a) {
     throw InvalidArgument("--first-seed " + std::to_string(a.firstSeed) + " must be >= 0");
   a.batch.firstSeed = static_cast<std::uint64_t>(a.firstSeed);
   a.batch.progress = !a.quiet;
-  const closedloop::BatchResult r = closedloop::runBatch(a.batch);
-  closedloop::writeBatch(r);
+  const simrover::BatchResult r = simrover::runBatch(a.batch);
+  simrover::writeBatch(r);
   std::cout << r.markdownTable() << "\n"
             << r.runs.size() << " runs in " << static_cast<int>(r.wallTime)
             << " s; report: " << (a.batch.out / "table.md").string()
@@ -62,7 +62,7 @@ int runBatchCommand(BatchArgs a) {
 
 void addBatchCommand(CLI::App& app, Action& action) {
   auto args = std::make_shared<BatchArgs>();
-  closedloop::BatchOptions& b = args->batch;
+  simrover::BatchOptions& b = args->batch;
   CLI::App* sub =
       app.add_subcommand("batch", "Monte Carlo runs of the closed loop (default vs paper preset)");
   sub->add_option("-o,--out", b.out, "output folder")->required();

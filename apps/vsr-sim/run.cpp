@@ -12,7 +12,7 @@
 
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/sim/scenario.h"
-#include "vsrover_closedloop/closed_loop.h"
+#include "vsrover/simrover/closed_loop.h"
 
 namespace vsr::simapp {
 namespace {
@@ -32,7 +32,7 @@ struct RunArgs {
 
 int runRun(const RunArgs& a) {
   const sim::Scenario scenario = sim::loadScenario(a.scenario);
-  closedloop::RunOptions o;
+  simrover::RunOptions o;
   o.preset = a.preset;
   o.servo = control::ServoOptions::preset(a.preset);
   if (!a.config.empty()) {
@@ -47,7 +47,7 @@ int runRun(const RunArgs& a) {
   o.plots = !a.noPlots;
   o.progress = !a.quiet;
   o.out = a.out;
-  const closedloop::RunSummary s = closedloop::runClosedLoop(scenario, o);
+  const simrover::RunSummary s = simrover::runClosedLoop(scenario, o);
   std::cout << s.briefReport() << "\n";
   if (!a.out.empty()) std::cout << "report: " << a.out << "/summary.json (figures *.png)\n";
   return a.check && !s.reached ? 1 : 0;

@@ -18,20 +18,21 @@
 // in steps of 1/--rate (a step that falls behind is not caught up: the world then runs slower
 // than asked and says so). Frames are rendered every 1/--camera-rate simulated seconds.
 //
-// Time, --lockstep: the world's clock drives every process (lockstep.h). Per frame the world
-// waits for the controller's answer (vsr-servo's ServoStatus stamped with the frame's time) and
-// for its drive command to arrive, then advances one frame period (1/--camera-rate) in one
-// Simulator::step, as `vsr-sim run` does; without an answer within --lockstep-timeout (wall
-// clock) it advances anyway. The loop then runs as fast as the processes allow.
+// Time, --lockstep: the world's clock drives every process (vsrover/simrover/lockstep.h). Per
+// frame the world waits for the controller's answer (vsr-servo's ServoStatus stamped with the
+// frame's time) and for its drive command to arrive, then advances one frame period
+// (1/--camera-rate) in one Simulator::step, as `vsr-sim run` does; without an answer within
+// --lockstep-timeout (wall clock) it advances anyway. The loop then runs as fast as the
+// processes allow.
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 
-#include "lockstep.h"
-#include "sim_devices.h"
 #include "vsrover/sim/scenario.h"
+#include "vsrover/simrover/lockstep.h"
+#include "vsrover/simrover/sim_devices.h"
 #include "vsrover/transport/camera.h"
 #include "vsrover/transport/process.h"
 #include "vsrover/transport/devices.h"
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
   app.add_option("--time-scale", timeScale, "simulated seconds per wall-clock second (default 1)");
   app.add_flag("--no-cameras", noCameras, "do not render (drive and head only)");
   bool lockstep = false;
-  vsr::worldapp::LockstepOptions lockstepOptions;
+  vsr::simrover::LockstepOptions lockstepOptions;
   std::optional<double> statePeriod;
   app.add_flag("--lockstep", lockstep,
                "advance one frame period per answer of the controller (vsr-servo), as fast as "
@@ -116,8 +117,8 @@ int main(int argc, char** argv) {
     spdlog::info("scenario '{}': {}", scenario.name, scenario.description);
 
     tr::Participant participant(domain);
-    vsr::worldapp::SimDriveBase base(sim);
-    vsr::worldapp::SimPanTilt head(sim);
+    vsr::simrover::SimDriveBase base(sim);
+    vsr::simrover::SimPanTilt head(sim);
     if (lockstep && noCameras) throw vsr::InvalidArgument("--lockstep needs the cameras (no --no-cameras)");
     lockstepOptions.validate();
     tr::DriveServerOptions driveOptions;
@@ -130,7 +131,7 @@ int main(int argc, char** argv) {
     tr::DriveServer drive(participant, base, driveOptions, common.ns, vsr::ddsapp::logEvents());
     tr::PanTiltServer pantilt(participant, head, headOptions, common.ns, vsr::ddsapp::logEvents());
     std::optional<tr::CameraServer> camera;
-    if (!noCameras) camera.emplace(participant, vsr::worldapp::cameraModel(sim), tr::CameraServerOptions{}, common.ns);
+    if (!noCameras) camera.emplace(participant, vsr::simrover::cameraModel(sim), tr::CameraServerOptions{}, common.ns);
 
     tr::Topic<tr::ClockMsg> clockTopic(participant, tr::topicName(publicNs, tr::topic::kClock));
     tr::Writer<tr::ClockMsg> clock(participant, clockTopic, tr::sensorQos());
@@ -183,22 +184,20 @@ int main(int argc, char** argv) {
     };
 
     if (lockstep) {
-      // The world's clock drives everyone (lockstep.h): one frame period per answer.
+      // The world's clock drives everyone (simrover::Lockstep): one frame period per answer.
       using Clock = std::chrono::steady_clock;
-      vsr::worldapp::Lockstep ls(participant, publicNs, lockstepOptions);
+      vsr::simrover::Lockstep ls(participant, publicNs, lockstepOptions);
       ls.attach(waitset);
       const double period = 1.0 / cameraRate;
-      enum class Phase { kStates, kAnswer, kCommand, kGrace };
       auto since = [](Clock::time_point t) {
         return std::chrono::duration<double>(Clock::now() - t).count();
       };
       publishClock();
       publishTruth();
       render();
-      Phase phase = Phase::kStates;
-      auto phaseStart = Clock::now();
-      auto lastRepeat = phaseStart;
-      auto lastReport = phaseStart;
+      ls.advanced();
+      auto lastRepeat = Clock::now();
+      auto lastReport = lastRepeat;
       std::uint64_t reportedFrames = 0;
       spdlog::info("world ready (lockstep): namespace '{}', {} s per frame, answers from '{}', "
                    "timeout {} s", common.ns, period,
@@ -206,60 +205,18 @@ int main(int argc, char** argv) {
       while (!tr::stopRequested()) {
         drive.process();
         pantilt.process();
-        const double t = sim.time();
-        // Take every waiting sample each pass (a waiting sample keeps the WaitSet triggered).
-        const bool statesNow = ls.statesAt(t);
-        const bool answerNow = ls.answered(t);
-        bool step = false;
-        double wait = 0.0;
-        switch (phase) {
-          case Phase::kStates:
-            if (statesNow || since(phaseStart) >= lockstepOptions.stateWait) {
-              publishFrame();
-              phase = Phase::kAnswer;
-              phaseStart = Clock::now();
-            } else {
-              wait = lockstepOptions.stateWait - since(phaseStart);
-            }
-            break;
-          case Phase::kAnswer:
-            if (answerNow) {
-              ++ls.answers;
-              phase = Phase::kCommand;
-              phaseStart = Clock::now();
-            } else if (since(phaseStart) >= lockstepOptions.timeout) {
-              ++ls.timeouts;  // nobody answered: advance at once
-              step = true;
-            } else {
-              wait = lockstepOptions.timeout - since(phaseStart);
-            }
-            break;
-          case Phase::kCommand: {
-            const tr::DriveReport r = drive.report();
-            if ((r.commandedV == ls.answerV() && r.commandedW == ls.answerW()) ||
-                since(phaseStart) >= lockstepOptions.commandWait) {
-              phase = Phase::kGrace;
-              phaseStart = Clock::now();
-            } else {
-              wait = std::min(0.001, lockstepOptions.commandWait - since(phaseStart));
-            }
-            break;
-          }
-          case Phase::kGrace:
-            if (since(phaseStart) >= lockstepOptions.grace) {
-              step = true;
-            } else {
-              wait = lockstepOptions.grace - since(phaseStart);
-            }
-            break;
+        const vsr::simrover::LockstepStep next = ls.poll(sim.time(), drive);
+        if (next.action == vsr::simrover::LockstepAction::kPublishFrame) {
+          publishFrame();
+          ls.framePublished();
         }
-        if (step) {
+        if (next.action == vsr::simrover::LockstepAction::kAdvance) {
           sim.step(period);
           publishClock();
           publishTruth();
           render();
-          phase = Phase::kStates;
-          phaseStart = lastRepeat = Clock::now();
+          ls.advanced();
+          lastRepeat = Clock::now();
           continue;
         }
         // While waiting, repeat the clock and the truth for late joiners (a restarted servo
@@ -272,14 +229,14 @@ int main(int argc, char** argv) {
         if (since(lastReport) >= 10.0) {
           spdlog::info("t = {:.1f} s: {:.1f} frames per wall-clock second, {} answered, {} timed out",
                        sim.time(), static_cast<double>(frames - reportedFrames) / since(lastReport),
-                       ls.answers, ls.timeouts);
+                       ls.answers(), ls.timeouts());
           reportedFrames = frames;
           lastReport = Clock::now();
         }
-        if (wait > 0.0) waitset.wait(std::min(wait, 0.05));
+        if (next.wait > 0.0) waitset.wait(std::min(next.wait, 0.05));
       }
       spdlog::info("lockstep: {} frames answered by the controller, {} advanced without an answer",
-                   ls.answers, ls.timeouts);
+                   ls.answers(), ls.timeouts());
     } else {
       using Clock = std::chrono::steady_clock;
       const auto tick = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));

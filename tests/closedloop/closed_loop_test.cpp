@@ -2,7 +2,7 @@
 // The controller on the simulated rover, in one process: short approaches to the end, the
 // roll jolt, and a loss with search and re-acquisition. Every assertion compares with the
 // simulator's ground truth.
-#include "vsrover_closedloop/closed_loop.h"
+#include "vsrover/simrover/closed_loop.h"
 
 #include <algorithm>
 #include <cmath>
@@ -13,11 +13,11 @@
 
 #include <gtest/gtest.h>
 
-#include "short_scenario.h"
-
 #include "vsrover/sim/scenario.h"
+#include "vsrover/simrover/sim_calibration.h"
+#include "vsrover_test/short_scenario.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 
 using S = control::SupervisorState;
@@ -44,16 +44,6 @@ std::vector<S> states(const RunSummary& s) {
   std::vector<S> v;
   for (const control::Transition& t : s.transitions) v.push_back(t.to);
   return v;
-}
-
-TEST(ClosedLoop, SimulatedCalibrationMatchesThePinholeCameras) {
-  // The simulated cameras are ideal and parallel: d = f B / Z with f = 320 / tan(14 deg).
-  const RangeModel& m = calibration().model();
-  const double fB = 320.0 / std::tan(14.0 * 3.14159265358979 / 180.0) * 0.25;
-  for (double z : {2.0, 4.0, 8.0}) {
-    EXPECT_NEAR(m.rangeAt(fB / z), z, 0.02 * z) << "at " << z << " m";
-  }
-  EXPECT_NEAR(calibration().rollDeg, 0.0, 0.1);
 }
 
 TEST(ClosedLoop, DefaultPresetReachesAShortLedge) {
@@ -175,4 +165,4 @@ TEST(ClosedLoop, ARefusedDesignationAborts) {
 }
 
 }  // namespace
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

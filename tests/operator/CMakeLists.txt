@@ -10,7 +10,7 @@ vsr_add_test(operator_unit_test
 
 vsr_add_test(operator_sequence_test
   SOURCES sequence_test.cpp
-  LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
+  LIBS vsr_servo_node vsrover::simrover LABELS closedloop TIMEOUT 300)
 target_include_directories(operator_sequence_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/servo)
 target_compile_definitions(operator_sequence_test PRIVATE
   VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")

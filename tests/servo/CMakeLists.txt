@@ -7,13 +7,13 @@
 # its own namespace (tests/dds/harness.h, rover_set.h), and ends it by process id.
 vsr_add_test(servo_node_test
   SOURCES servo_node_test.cpp fresh_camera_test.cpp
-  LIBS vsr_servo_node LABELS closedloop TIMEOUT 300)
+  LIBS vsr_servo_node vsrover::simrover LABELS closedloop TIMEOUT 300)
 target_compile_definitions(servo_node_test PRIVATE
   VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 
 vsr_add_test(servo_multiprocess_test
   SOURCES launch_test.cpp fault_test.cpp loop_faults_test.cpp
-  LIBS vsr_servo_node vsrover::transport nlohmann_json::nlohmann_json
+  LIBS vsr_servo_node vsrover::simrover vsrover::transport nlohmann_json::nlohmann_json
   LABELS multiprocess TIMEOUT 600)
 target_include_directories(servo_multiprocess_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/dds)
 target_compile_definitions(servo_multiprocess_test PRIVATE

@@ -15,7 +15,7 @@
 #include "vsrover/robot/interfaces.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover/sim/simulator.h"
-#include "vsrover_servo/sim_calibration.h"
+#include "vsrover/simrover/sim_calibration.h"
 
 namespace vsr::servotest {
 
@@ -25,9 +25,11 @@ inline std::string scenarioFile(const std::string& name) {
 
 /// The default controller's calibration of the scenario's cameras (once per process).
 inline const StereoCalibration& calibrationFor(const sim::Scenario& s, const std::string& preset) {
-  static const StereoCalibration c = servoapp::calibrateScenario(
-      s, control::ServoOptions::preset(preset).range,
-      std::filesystem::temp_directory_path() / ("vsr_servo_test_calib_" + std::to_string(::getpid())));
+  static const StereoCalibration c =
+      simrover::calibrateSimCameras(
+          s.sim, s.dataPath, control::ServoOptions::preset(preset).range, s.seed,
+          std::filesystem::temp_directory_path() / ("vsr_servo_test_calib_" + std::to_string(::getpid())))
+          .calibration;
   return c;
 }
 

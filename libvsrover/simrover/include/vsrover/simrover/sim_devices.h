@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
 /// The simulated rover's devices as robot/ interfaces over one vsr::sim::Simulator, in the same
-/// process (vsr-sim run, vsr-demo, the closed-loop tests). Time is the simulator's: the caller
-/// advances it with SimRobot::step() between control cycles, so a run is deterministic.
+/// process (vsr-sim run, vsr-demo, the closed-loop tests), and the drive, head and camera model
+/// that vsr-world serves over DDS. Time is the simulator's: the caller advances it
+/// (SimRobot::step() between control cycles in one process), so a run is deterministic. Not
+/// thread-safe: one loop calls them.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +13,7 @@
 #include "vsrover/robot/interfaces.h"
 #include "vsrover/sim/simulator.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 
 /// The simulator's clock.
 class SimClock : public robot::Clock {
@@ -58,6 +60,17 @@ class SimPanTilt : public robot::PanTilt {
 
 /// The simulated base (Simulator::setDriveCommand: its latency, acceleration and wheel limits
 /// apply); the state is the simulator's truth.
+///
+/// When it reports `stopped` (robot::BaseState: "not moving and not accepting motion until a
+/// fresh command"): after stop() (or before the first command), once the simulated wheels have
+/// come to rest; any command() ends it, command(0, 0) included, because a command is what the
+/// base accepts motion from: a zero command is a commanded standstill, not a stop. The reason
+/// is "command" after a stop() and empty before the first command (nothing stopped it).
+///
+/// One rule for every host of the simulator. vsr-world puts this base behind a
+/// transport::DriveServer, which sends zero commands as stop() and reports `stopped` and its
+/// reason from its own state (watchdog, zero command, rejected command), so there only v, w,
+/// odometer and time come from here.
 class SimDriveBase : public robot::DriveBase {
  public:
   explicit SimDriveBase(sim::Simulator& sim) : sim_(sim) {}
@@ -114,4 +127,4 @@ class SimRobot {
 /// The camera model of the simulator's stereo rig.
 robot::CameraModel cameraModel(const sim::Simulator& sim);
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

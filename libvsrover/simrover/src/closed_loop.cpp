@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_closedloop/closed_loop.h"
+#include "vsrover/simrover/closed_loop.h"
 
 #include <algorithm>
 #include <chrono>
@@ -7,7 +7,6 @@
 #include <deque>
 #include <limits>
 #include <numbers>
-#include <random>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
@@ -19,12 +18,11 @@
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/progress.h"
-#include "vsrover/sim/capture.h"
 #include "vsrover/sim/map.h"
-#include "vsrover/stereo/capture_set.h"
-#include "vsrover_closedloop/sim_devices.h"
+#include "vsrover/simrover/sim_calibration.h"
+#include "vsrover/simrover/sim_devices.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 
 constexpr double kRad = 180.0 / std::numbers::pi;
@@ -43,23 +41,6 @@ std::string fmt(double v, int decimals = 2) {
   s << v;
   return s.str();
 }
-
-// A scratch folder removed when it goes out of scope.
-struct TempDir {
-  std::filesystem::path path;
-  TempDir() {
-    std::random_device rd;
-    path = std::filesystem::temp_directory_path() /
-           ("vsr-calib-" + std::to_string(rd()) + "-" + std::to_string(rd()));
-    std::filesystem::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    std::filesystem::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
 
 // Recent history for judging loss causes.
 struct Sample {
@@ -127,19 +108,6 @@ std::string markdownReport(const RunSummary& s, const sim::Scenario& scenario,
 }
 
 }  // namespace
-
-CalibrationResult calibrateSimCameras(const sim::SimulatorOptions& options, const DataPath& path,
-                                      const RangeCorrelatorOptions& correlator,
-                                      std::uint64_t seed) {
-  const TempDir dir;
-  sim::CaptureOptions capture;
-  capture.maxOffsetPixels = 0.0;  // target points at the centre: the 128x120 window fits the board
-  capture.seed = seed;
-  sim::writeCaptureSet(dir.path, capture, options, path);
-  CalibrationOptions o;
-  o.correlator = correlator;
-  return calibrate(loadCaptureSet(dir.path), o);
-}
 
 nlohmann::json RunSummary::toJson() const {
   nlohmann::json tr = nlohmann::json::array();
@@ -507,4 +475,4 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
   return sum;
 }
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

@@ -13,9 +13,9 @@
 #include <vector>
 
 #include "vsrover/sim/scenario.h"
-#include "vsrover_closedloop/closed_loop.h"
+#include "vsrover/simrover/closed_loop.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 
 /// What the generated scenarios vary.
 struct MonteCarloOptions {
@@ -107,4 +107,4 @@ BatchResult runBatch(const BatchOptions& options);
 /// (Monte Carlo) and the figure batch.png (final range and fixation per run) into options.out.
 void writeBatch(const BatchResult& result);
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
-#include "vsrover_closedloop/batch.h"
+#include "vsrover/simrover/batch.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 
 TEST(MonteCarlo, ScenariosAreValidReproducibleAndInRange) {
@@ -49,4 +49,4 @@ TEST(MonteCarlo, OptionsValidate) {
 }
 
 }  // namespace
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_closedloop/sim_devices.h"
+#include "vsrover/simrover/sim_devices.h"
 
 #include <numbers>
 #include <utility>
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }
@@ -128,4 +128,4 @@ robot::CameraModel cameraModel(const sim::Simulator& sim) {
       k.width, k.height, k.px, k.py, k.u0, k.v0, sim.rig().options().baseline};
 }
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

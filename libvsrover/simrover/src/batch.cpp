@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_closedloop/batch.h"
+#include "vsrover/simrover/batch.h"
 
 #include <algorithm>
 #include <atomic>
@@ -18,8 +18,9 @@
 #include "vsrover/report/files.h"
 #include "vsrover/report/plot.h"
 #include "vsrover/report/progress.h"
+#include "vsrover/simrover/sim_calibration.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -504,4 +505,4 @@ void writeBatch(const BatchResult& result) {
   fig.save(o.out / "batch.png", Size{800, 500});
 }
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

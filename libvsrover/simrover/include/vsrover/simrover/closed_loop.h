@@ -29,14 +29,14 @@
 #include "vsrover/sim/scenario.h"
 #include "vsrover/stereo/calibrate.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 
 /// How to run.
 struct RunOptions {
   std::string preset = "default";  ///< Name of the controller options (for reports).
   control::ServoOptions servo;     ///< The controller.
   /// The stereo calibration; std::nullopt: calibrate the scenario's cameras first on a
-  /// simulated twelve-target capture set (calibrateSimCameras()).
+  /// simulated twelve-target capture set (calibrateSimCameras() in sim_calibration.h).
   std::optional<StereoCalibration> calibration;
   /// Give the controller the chassis attitude sensor. Default true (the default preset uses
   /// it for roll hints and feed-forward; the paper preset ignores it).
@@ -149,17 +149,9 @@ struct TelemetryRow {
   std::string limited;
 };
 
-/// Renders a simulated twelve-target capture set with the cameras of \p options (target points
-/// at the image centre), and calibrates it for the correlator settings \p correlator. The
-/// capture images go to a temporary folder that is removed afterwards.
-/// \throws what sim::writeCaptureSet() and vsr::calibrate() throw.
-CalibrationResult calibrateSimCameras(const sim::SimulatorOptions& options, const DataPath& path,
-                                      const RangeCorrelatorOptions& correlator,
-                                      std::uint64_t seed = 1);
-
 /// Runs \p scenario closed-loop. \p telemetry (optional) receives every row.
 /// \throws vsr::Exception for invalid options or scenario files; a failed approach is a summary.
 RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& options,
                          std::vector<TelemetryRow>* telemetry = nullptr);
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

@@ -8,9 +8,9 @@
 
 #include "vsrover/core/geometry.h"
 #include "vsrover/report/rgb_image.h"
-#include "vsrover_closedloop/closed_loop.h"
+#include "vsrover/simrover/closed_loop.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 
 struct PlotContext {
   std::string title;
@@ -26,4 +26,4 @@ struct PlotContext {
 void writePlots(const std::filesystem::path& dir, const PlotContext& c,
                 const std::vector<TelemetryRow>& rows, const report::RgbImage& map);
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

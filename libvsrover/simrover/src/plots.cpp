@@ -9,7 +9,7 @@
 #include "vsrover/report/plot.h"
 #include "vsrover/report/png.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -145,4 +145,4 @@ void writePlots(const std::filesystem::path& dir, const PlotContext& c,
   }
 }
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

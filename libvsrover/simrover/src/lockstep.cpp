@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "lockstep.h"
+#include "vsrover/simrover/lockstep.h"
 
 #include <algorithm>
 #include <sstream>
@@ -7,7 +7,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/transport/topics.h"
 
-namespace vsr::worldapp {
+namespace vsr::simrover {
 namespace {
 
 namespace tr = vsr::transport;
@@ -73,4 +73,66 @@ bool Lockstep::statesAt(double time) {
   return driveOk && headOk;
 }
 
-}  // namespace vsr::worldapp
+LockstepStep Lockstep::poll(double time, const tr::DriveServer& drive) {
+  // Take every waiting sample each pass (a waiting sample keeps the WaitSet triggered).
+  const bool statesNow = statesAt(time);
+  const bool answerNow = answered(time);
+  LockstepStep next;
+  switch (phase_) {
+    case Phase::kStates:
+      if (statesNow || inPhase() >= options_.stateWait) {
+        next.action = LockstepAction::kPublishFrame;
+      } else {
+        next.wait = options_.stateWait - inPhase();
+      }
+      break;
+    case Phase::kAnswer:
+      if (answerNow) {
+        ++answers_;
+        enter(Phase::kCommand);
+      } else if (inPhase() >= options_.timeout) {
+        ++timeouts_;  // nobody answered: advance at once
+        next.action = LockstepAction::kAdvance;
+      } else {
+        next.wait = options_.timeout - inPhase();
+      }
+      break;
+    case Phase::kCommand: {
+      const tr::DriveReport r = drive.report();
+      if ((r.commandedV == answerV_ && r.commandedW == answerW_) ||
+          inPhase() >= options_.commandWait) {
+        enter(Phase::kGrace);
+      } else {
+        next.wait = std::min(0.001, options_.commandWait - inPhase());
+      }
+      break;
+    }
+    case Phase::kGrace:
+      if (inPhase() >= options_.grace) {
+        next.action = LockstepAction::kAdvance;
+      } else {
+        next.wait = options_.grace - inPhase();
+      }
+      break;
+  }
+  return next;
+}
+
+void Lockstep::framePublished() {
+  enter(Phase::kAnswer);
+}
+
+void Lockstep::advanced() {
+  enter(Phase::kStates);
+}
+
+void Lockstep::enter(Phase phase) {
+  phase_ = phase;
+  phaseStart_ = Clock::now();
+}
+
+double Lockstep::inPhase() const {
+  return std::chrono::duration<double>(Clock::now() - phaseStart_).count();
+}
+
+}  // namespace vsr::simrover

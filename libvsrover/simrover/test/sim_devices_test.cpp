@@ -1,17 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The robot/ interfaces over the simulator: time, frames, head, base and attitude follow the
 // simulator's truth.
-#include "vsrover_closedloop/sim_devices.h"
+#include "vsrover/simrover/sim_devices.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-#include "short_scenario.h"
-
 #include "vsrover/sim/scenario.h"
+#include "vsrover_test/short_scenario.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 namespace {
 
 sim::Scenario scenario(const std::string& rocks = "") {
@@ -96,4 +95,4 @@ TEST(SimDevices, AttitudeFollowsTheChassisOverARock) {
 }
 
 }  // namespace
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover

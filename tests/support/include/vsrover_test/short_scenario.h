@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// A short approach for the closed-loop tests: a textured ledge 5.5 m ahead on gravel.
+// A short approach for the simulated rover's tests (the simrover unit tests, the closed-loop
+// suite): a textured ledge 5.5 m ahead on gravel.
 #pragma once
 
 #include <string>
 
-namespace vsr::closedloop::test {
+namespace vsr::test {
 
 inline std::string shortScenarioYaml(double distance = 5.5, const std::string& extraRocks = "") {
   return "name: short-ledge\n"
@@ -37,4 +38,4 @@ inline std::string shortScenarioYaml(double distance = 5.5, const std::string& e
          "route: {speed: 0.07, stop_distance: 2.0, max_time_s: 300}\n";
 }
 
-}  // namespace vsr::closedloop::test
+}  // namespace vsr::test

@@ -1,0 +1,20 @@
+# simrover/: the simulated rover, the top layer. The rover's devices as robot/ interfaces over one
+# vsr::sim::Simulator (the one set used in one process and by vsr-world), the one recipe for
+# calibrating the simulated cameras, the closed loop in one process (the controller on those
+# devices, its summary, telemetry and figures), Monte Carlo and scenario-file batches, and the
+# world's side of lockstep time across processes (DDS). Depends on every layer it puts together.
+vsr_add_layer(simrover
+  SOURCES src/sim_devices.cpp src/sim_calibration.cpp src/closed_loop.cpp src/plots.cpp
+          src/batch.cpp src/lockstep.cpp
+  DEPENDS vsrover::control vsrover::sim vsrover::stereo vsrover::report vsrover::transport
+          nlohmann_json::nlohmann_json
+  PRIVATE_DEPENDS yaml-cpp)
+
+if(VSR_BUILD_TESTS)
+  vsr_add_test(simrover_test
+    SOURCES test/sim_devices_test.cpp test/sim_calibration_test.cpp test/monte_carlo_test.cpp
+            test/lockstep_test.cpp
+    LIBS vsrover::simrover LABELS unit TIMEOUT 120)
+  # The DDS test domain and namespace of the transport layer's tests.
+  target_include_directories(simrover_test PRIVATE ${PROJECT_SOURCE_DIR}/libvsrover/transport/test)
+endif()
