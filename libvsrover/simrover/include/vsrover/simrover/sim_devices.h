@@ -61,16 +61,16 @@ class SimPanTilt : public robot::PanTilt {
 /// The simulated base (Simulator::setDriveCommand: its latency, acceleration and wheel limits
 /// apply); the state is the simulator's truth.
 ///
-/// When it reports `stopped` (robot::BaseState: "not moving and not accepting motion until a
-/// fresh command"): after stop() (or before the first command), once the simulated wheels have
-/// come to rest; any command() ends it, command(0, 0) included, because a command is what the
-/// base accepts motion from: a zero command is a commanded standstill, not a stop. The reason
-/// is "command" after a stop() and empty before the first command (nothing stopped it).
+/// `stopped` follows robot::BaseState ("not moving and not accepting motion until a fresh
+/// command"): stop() (or no command yet) makes the base stopped once its wheels are at rest, and
+/// the next command() of any value is the fresh command that ends it. command(0, 0) included: a
+/// zero command is a commanded standstill of a base that accepts motion, not a stop. stopReason
+/// is "command" after a stop(), empty before the first command.
 ///
-/// One rule for every host of the simulator. vsr-world puts this base behind a
-/// transport::DriveServer, which sends zero commands as stop() and reports `stopped` and its
-/// reason from its own state (watchdog, zero command, rejected command), so there only v, w,
-/// odometer and time come from here.
+/// One rule for every host of the simulator. Behind a transport::DriveServer (vsr-world) it never
+/// shows: the server sends zero commands as stop() and reports `stopped` and its reason from its
+/// own state (watchdog, zero command, rejected command); only time, v, w and the odometer come
+/// from here.
 class SimDriveBase : public robot::DriveBase {
  public:
   explicit SimDriveBase(sim::Simulator& sim) : sim_(sim) {}
