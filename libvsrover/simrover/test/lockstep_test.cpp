@@ -43,8 +43,10 @@ class LockstepTest : public ::testing::Test {
     while (secondsSince(start) < limit) {
       const LockstepStep next = lockstep.poll(time, drive_);
       if (next.action != LockstepAction::kWait) return next.action;
+      // A wait never outlasts the longest of the bounds.
+      const LockstepOptions& o = lockstep.options();
       EXPECT_GE(next.wait, 0.0);
-      EXPECT_LE(next.wait, lockstep.options().timeout + 1e-9);
+      EXPECT_LE(next.wait, std::max({o.timeout, o.stateWait, o.commandWait, o.grace}) + 1e-9);
       if (next.wait > 0.0) waitset_.wait(std::min(next.wait, 0.01));
     }
     return LockstepAction::kWait;

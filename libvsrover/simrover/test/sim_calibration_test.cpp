@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/sim/capture.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover_test/short_scenario.h"
 
@@ -38,7 +39,9 @@ TEST(SimCalibration, MatchesThePinholeCamerasAndLeavesNoImages) {
     EXPECT_NEAR(m.rangeAt(fB / z), z, 0.02 * z) << "at " << z << " m";
   }
   EXPECT_NEAR(r.calibration.rollDeg, 0.0, 0.1);
-  EXPECT_EQ(r.targets.size(), 12U);
+  // Twelve near boards and a distant one (the roll), as the capture set's defaults say.
+  const sim::CaptureOptions capture;
+  EXPECT_EQ(r.targets.size(), static_cast<std::size_t>(capture.targets + capture.distantTargets));
 }
 
 TEST(SimCalibration, TheScratchFolderGoesAlsoWhenTheCalibrationThrows) {
