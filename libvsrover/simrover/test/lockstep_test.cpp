@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <memory>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -52,6 +53,18 @@ class LockstepTest : public ::testing::Test {
     return LockstepAction::kWait;
   }
 
+  // A lockstep on \p o with its frame at \p time published (no device process publishes states
+  // in the namespace, so the frame goes out at once): it now waits for the controller's answer.
+  std::unique_ptr<Lockstep> frameOut(const LockstepOptions& o, double time) {
+    auto lockstep = std::make_unique<Lockstep>(participant_, ns_, o);
+    lockstep->attach(waitset_);
+    EXPECT_TRUE(status_.waitForReaders(1, 5.0));
+    lockstep->advanced();
+    EXPECT_EQ(lockstep->poll(time, drive_).action, LockstepAction::kPublishFrame);
+    lockstep->framePublished();
+    return lockstep;
+  }
+
   void answer(double stamp, double v) {
     tr::Owned<tr::ServoStatusMsg> m;
     m->header.stamp = tr::toTimeMsg(stamp);
@@ -75,56 +88,41 @@ class LockstepTest : public ::testing::Test {
 TEST_F(LockstepTest, WithoutAnAnswerTheWorldAdvancesAfterTheTimeout) {
   LockstepOptions o;
   o.timeout = 0.15;
-  Lockstep lockstep(participant_, ns_, o);
-  lockstep.attach(waitset_);
-  lockstep.advanced();
-  // No device process publishes states in the namespace: the frame goes out at once.
-  EXPECT_EQ(lockstep.poll(0.0, drive_).action, LockstepAction::kPublishFrame);
-  lockstep.framePublished();
+  const std::unique_ptr<Lockstep> lockstep = frameOut(o, 0.0);
   const auto published = Clock::now();
-  EXPECT_EQ(pollUntilAction(lockstep, 0.0, 5.0), LockstepAction::kAdvance);
+  EXPECT_EQ(pollUntilAction(*lockstep, 0.0, 5.0), LockstepAction::kAdvance);
   EXPECT_GE(secondsSince(published), o.timeout - 1e-3);
-  EXPECT_EQ(lockstep.timeouts(), 1U);
-  EXPECT_EQ(lockstep.answers(), 0U);
+  EXPECT_EQ(lockstep->timeouts(), 1U);
+  EXPECT_EQ(lockstep->answers(), 0U);
 }
 
 TEST_F(LockstepTest, AnAnswerStampedWithTheFrameAdvancesItOnceTheDriveHasTheCommand) {
   LockstepOptions o;
   o.timeout = 10.0;  // an advance well before this is the answer's doing
-  Lockstep lockstep(participant_, ns_, o);
-  lockstep.attach(waitset_);
-  ASSERT_TRUE(status_.waitForReaders(1, 5.0));
-  lockstep.advanced();
-  ASSERT_EQ(lockstep.poll(2.0, drive_).action, LockstepAction::kPublishFrame);
-  lockstep.framePublished();
+  const std::unique_ptr<Lockstep> lockstep = frameOut(o, 2.0);
   // An answer to an earlier frame is no answer to this one.
   answer(1.9, 0.0);
-  EXPECT_EQ(pollUntilAction(lockstep, 2.0, 0.3), LockstepAction::kWait);
+  EXPECT_EQ(pollUntilAction(*lockstep, 2.0, 0.3), LockstepAction::kWait);
   // The answer to this frame commands a standstill, which the world's drive already has.
   const auto answered = Clock::now();
   answer(2.0, 0.0);
-  EXPECT_EQ(pollUntilAction(lockstep, 2.0, 5.0), LockstepAction::kAdvance);
+  EXPECT_EQ(pollUntilAction(*lockstep, 2.0, 5.0), LockstepAction::kAdvance);
   EXPECT_LT(secondsSince(answered), 3.0);
-  EXPECT_EQ(lockstep.answers(), 1U);
-  EXPECT_EQ(lockstep.timeouts(), 0U);
+  EXPECT_EQ(lockstep->answers(), 1U);
+  EXPECT_EQ(lockstep->timeouts(), 0U);
 }
 
 TEST_F(LockstepTest, ACommandThatNeverReachesTheDriveIsWaitedForAtMostCommandWait) {
   LockstepOptions o;
   o.timeout = 10.0;
   o.commandWait = 0.2;
-  Lockstep lockstep(participant_, ns_, o);
-  lockstep.attach(waitset_);
-  ASSERT_TRUE(status_.waitForReaders(1, 5.0));
-  lockstep.advanced();
-  ASSERT_EQ(lockstep.poll(3.0, drive_).action, LockstepAction::kPublishFrame);
-  lockstep.framePublished();
+  const std::unique_ptr<Lockstep> lockstep = frameOut(o, 3.0);
   const auto answered = Clock::now();
   answer(3.0, 0.05);  // the world's drive never gets 0.05 m/s: nobody sends it
-  EXPECT_EQ(pollUntilAction(lockstep, 3.0, 5.0), LockstepAction::kAdvance);
+  EXPECT_EQ(pollUntilAction(*lockstep, 3.0, 5.0), LockstepAction::kAdvance);
   EXPECT_GE(secondsSince(answered), o.commandWait - 1e-3);
-  EXPECT_EQ(lockstep.answers(), 1U);
-  EXPECT_EQ(lockstep.timeouts(), 0U);
+  EXPECT_EQ(lockstep->answers(), 1U);
+  EXPECT_EQ(lockstep->timeouts(), 0U);
 }
 
 TEST_F(LockstepTest, DeviceStatesBehindTheFrameHoldItBack) {
