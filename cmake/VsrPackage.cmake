@@ -12,4 +12,5 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/vsroverConfigVersio
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/vsroverConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/vsroverConfigVersion.cmake
               ${CMAKE_CURRENT_LIST_DIR}/VsrDependencies.cmake
+              ${CMAKE_CURRENT_LIST_DIR}/VsrWriteIfChanged.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/vsrover)
