@@ -16,8 +16,8 @@
 
 #include "vsrover/core/data_path.h"
 #include "vsrover/sim/scenario.h"
-#include "vsrover_app/cli.h"
 #include "vsrover/simrover/closed_loop.h"
+#include "vsrover_app/cli.h"
 
 namespace {
 

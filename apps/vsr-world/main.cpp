@@ -24,20 +24,20 @@
 // (1/--camera-rate) in one Simulator::step, as `vsr-sim run` does; without an answer within
 // --lockstep-timeout (wall clock) it advances anyway. The loop then runs as fast as the
 // processes allow.
-#include <spdlog/spdlog.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include <spdlog/spdlog.h>
 
 #include "vsrover/sim/scenario.h"
 #include "vsrover/simrover/lockstep.h"
 #include "vsrover/simrover/sim_devices.h"
 #include "vsrover/transport/camera.h"
-#include "vsrover/transport/process.h"
 #include "vsrover/transport/devices.h"
 #include "vsrover/transport/drive.h"
 #include "vsrover/transport/head.h"
+#include "vsrover/transport/process.h"
 #include "vsrover/transport/servo_messages.h"
 #include "vsrover/transport/topics.h"
 #include "vsrover_app/cli.h"
@@ -131,7 +131,10 @@ int main(int argc, char** argv) {
     tr::DriveServer drive(participant, base, driveOptions, common.ns, vsr::ddsapp::logEvents());
     tr::PanTiltServer pantilt(participant, head, headOptions, common.ns, vsr::ddsapp::logEvents());
     std::optional<tr::CameraServer> camera;
-    if (!noCameras) camera.emplace(participant, vsr::simrover::cameraModel(sim), tr::CameraServerOptions{}, common.ns);
+    if (!noCameras) {
+      camera.emplace(participant, vsr::simrover::cameraModel(sim), tr::CameraServerOptions{},
+                     common.ns);
+    }
 
     tr::Topic<tr::ClockMsg> clockTopic(participant, tr::topicName(publicNs, tr::topic::kClock));
     tr::Writer<tr::ClockMsg> clock(participant, clockTopic, tr::sensorQos());
@@ -227,9 +230,10 @@ int main(int argc, char** argv) {
           lastRepeat = Clock::now();
         }
         if (since(lastReport) >= 10.0) {
-          spdlog::info("t = {:.1f} s: {:.1f} frames per wall-clock second, {} answered, {} timed out",
-                       sim.time(), static_cast<double>(frames - reportedFrames) / since(lastReport),
-                       ls.answers(), ls.timeouts());
+          spdlog::info(
+              "t = {:.1f} s: {:.1f} frames per wall-clock second, {} answered, {} timed out",
+              sim.time(), static_cast<double>(frames - reportedFrames) / since(lastReport),
+              ls.answers(), ls.timeouts());
           reportedFrames = frames;
           lastReport = Clock::now();
         }

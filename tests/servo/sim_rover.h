@@ -26,9 +26,10 @@ inline std::string scenarioFile(const std::string& name) {
 /// The default controller's calibration of the scenario's cameras (once per process).
 inline const StereoCalibration& calibrationFor(const sim::Scenario& s, const std::string& preset) {
   static const StereoCalibration c =
-      simrover::calibrateSimCameras(
-          s.sim, s.dataPath, control::ServoOptions::preset(preset).range, s.seed,
-          std::filesystem::temp_directory_path() / ("vsr_servo_test_calib_" + std::to_string(::getpid())))
+      simrover::calibrateSimCameras(s.sim, s.dataPath, control::ServoOptions::preset(preset).range,
+                                    s.seed,
+                                    std::filesystem::temp_directory_path() /
+                                        ("vsr_servo_test_calib_" + std::to_string(::getpid())))
           .calibration;
   return c;
 }
