@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
 /// The simulated rover's devices as robot/ interfaces over one vsr::sim::Simulator, in the same
-/// process (vsr-sim run, vsr-demo, the closed-loop tests). Time is the simulator's: the caller
-/// advances it with SimRobot::step() between control cycles, so a run is deterministic.
+/// process (vsr-sim run, vsr-demo, the closed-loop tests), and the drive, head and camera model
+/// that vsr-world serves over DDS. Time is the simulator's: the caller advances it
+/// (SimRobot::step() between control cycles in one process), so a run is deterministic. Not
+/// thread-safe: one loop calls them.
 #pragma once
 
 #include <cstdint>
@@ -11,7 +13,7 @@
 #include "vsrover/robot/interfaces.h"
 #include "vsrover/sim/simulator.h"
 
-namespace vsr::closedloop {
+namespace vsr::simrover {
 
 /// The simulator's clock.
 class SimClock : public robot::Clock {
@@ -58,6 +60,17 @@ class SimPanTilt : public robot::PanTilt {
 
 /// The simulated base (Simulator::setDriveCommand: its latency, acceleration and wheel limits
 /// apply); the state is the simulator's truth.
+///
+/// `stopped` follows robot::BaseState ("not moving and not accepting motion until a fresh
+/// command"): stop() (or no command yet) makes the base stopped once its wheels are at rest, and
+/// the next command() of any value is the fresh command that ends it. command(0, 0) included: a
+/// zero command is a commanded standstill of a base that accepts motion, not a stop. stopReason
+/// is "command" after a stop(), empty before the first command.
+///
+/// One rule for every host of the simulator. Behind a transport::DriveServer (vsr-world) it never
+/// shows: the server sends zero commands as stop() and reports `stopped` and its reason from its
+/// own state (watchdog, zero command, rejected command); only time, v, w and the odometer come
+/// from here.
 class SimDriveBase : public robot::DriveBase {
  public:
   explicit SimDriveBase(sim::Simulator& sim) : sim_(sim) {}
@@ -114,4 +127,4 @@ class SimRobot {
 /// The camera model of the simulator's stereo rig.
 robot::CameraModel cameraModel(const sim::Simulator& sim);
 
-}  // namespace vsr::closedloop
+}  // namespace vsr::simrover
