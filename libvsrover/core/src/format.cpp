@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/core/format.h"
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cmath>
+
+namespace vsr {
+namespace {
+
+// std::to_chars writes "inf" and "nan" for non-finite values already; a double's shortest form
+// takes at most 24 characters, and a fixed form of up to 17 decimals at most 309 + 1 + 17 + 1.
+constexpr std::size_t kBuffer = 340;
+
+}  // namespace
+
+std::string formatNumber(double v) {
+  std::array<char, kBuffer> buf{};
+  const std::to_chars_result r = std::to_chars(buf.data(), buf.data() + buf.size(), v);
+  return std::string(buf.data(), r.ptr);
+}
+
+std::string formatFixed(double v, int decimals) {
+  if (!std::isfinite(v)) return formatNumber(v);
+  std::array<char, kBuffer> buf{};
+  const std::to_chars_result r =
+      std::to_chars(buf.data(), buf.data() + buf.size(), v, std::chars_format::fixed,
+                    std::clamp(decimals, 0, 17));
+  if (r.ec != std::errc()) return formatNumber(v);  // cannot happen with kBuffer; never truncate
+  return std::string(buf.data(), r.ptr);
+}
+
+}  // namespace vsr

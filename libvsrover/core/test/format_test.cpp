@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/core/format.h"
+
+#include <charconv>
+#include <cmath>
+#include <limits>
+#include <random>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "vsrover/core/units.h"
+
+namespace vsr {
+namespace {
+
+double parse(const std::string& s) {
+  double v = 0.0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  EXPECT_EQ(r.ec, std::errc()) << s;
+  EXPECT_EQ(r.ptr, s.data() + s.size()) << s;
+  return v;
+}
+
+TEST(FormatNumber, ShortestTextOfCommonValues) {
+  EXPECT_EQ(formatNumber(0.1), "0.1");
+  EXPECT_EQ(formatNumber(0.09), "0.09");
+  EXPECT_EQ(formatNumber(2.0), "2");
+  EXPECT_EQ(formatNumber(-0.25), "-0.25");
+  EXPECT_EQ(formatNumber(1e308), "1e+308");  // not 309 digits
+  EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
+  EXPECT_EQ(formatNumber(std::numeric_limits<double>::infinity()), "inf");
+  EXPECT_EQ(formatNumber(-std::numeric_limits<double>::infinity()), "-inf");
+}
+
+TEST(FormatNumber, ReadsBackAsTheSameDouble) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
+  std::uniform_int_distribution<int> exponent(-300, 300);
+  for (int i = 0; i < 2000; ++i) {
+    const double v = std::ldexp(mantissa(rng), exponent(rng));
+    const std::string s = formatNumber(v);
+    EXPECT_EQ(parse(s), v) << s;
+    EXPECT_LE(s.size(), 24U) << s;
+  }
+}
+
+TEST(FormatFixed, DecimalsAsAsked) {
+  EXPECT_EQ(formatFixed(1.23456, 2), "1.23");
+  EXPECT_EQ(formatFixed(2.0, 3), "2.000");
+  EXPECT_EQ(formatFixed(-0.5, 0), "-0");          // to_chars rounds half to even, keeps the sign
+  EXPECT_EQ(formatFixed(1e308, 1).size(), 311U);  // 309 digits, the point, one decimal: whole
+  EXPECT_EQ(formatFixed(std::numeric_limits<double>::quiet_NaN(), 2), "nan");
+  EXPECT_EQ(formatFixed(3.14159, -4), "3");
+  EXPECT_EQ(formatFixed(0.1, 40).size(), 19U);  // clamped to 17 decimals
+}
+
+TEST(Units, DegreesAndRadians) {
+  EXPECT_DOUBLE_EQ(radians(180.0), std::numbers::pi);
+  EXPECT_DOUBLE_EQ(degrees(std::numbers::pi / 2.0), 90.0);
+  EXPECT_DOUBLE_EQ(degrees(radians(37.5)), 37.5);
+  static_assert(radians(0.0) == 0.0);
+}
+
+}  // namespace
+}  // namespace vsr
