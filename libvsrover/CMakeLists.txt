@@ -12,8 +12,8 @@ if(NOT VSR_CORE_ONLY)
   add_subdirectory(stereo)     # range correlator, range models (Ceres), roll, calibration files
   add_subdirectory(trackeval)  # trackers against ground truth: sequences, peers, scoring
   add_subdirectory(sim)        # simulated world, rover, mast, stereo cameras, renderer
-  add_subdirectory(control)    # gaze fixation, drive law, stop, supervisor, the servo (issue 6)
-  add_subdirectory(transport)  # Cyclone DDS: topics, QoS, device servers and clients (issue 7)
+  add_subdirectory(control)    # gaze fixation, drive law, stop, supervisor, the servo node
+  add_subdirectory(transport)  # Cyclone DDS: topics, QoS, device servers and clients, programs
   add_subdirectory(simrover)   # the simulated rover: devices, calibration, closed loop, batches
 endif()
 
