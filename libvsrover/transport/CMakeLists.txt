@@ -38,7 +38,7 @@ vsr_add_layer(transport
           src/entity.cpp src/waitset.cpp src/messages.cpp src/topics.cpp src/parameters.cpp
           src/drive_server.cpp src/drive_client.cpp src/head_server.cpp src/head_client.cpp
           src/camera.cpp src/devices.cpp src/kinematic.cpp src/process.cpp
-          src/servo_messages.cpp
+          src/servo_messages.cpp src/options_yaml.cpp
   DEPENDS vsrover::robot vsrover::config CycloneDDS::ddsc
   PRIVATE_DEPENDS "$<LINK_LIBRARY:WHOLE_ARCHIVE,vsrover_transport_msgs>")
 # The generated types live inside vsrover::transport (whole archive: every descriptor, once);

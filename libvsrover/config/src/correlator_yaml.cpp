@@ -13,18 +13,96 @@ bool parseInt(std::string_view s, int& out) {
   return ec == std::errc() && p == end;
 }
 
-// Re-throws a validation error as a ConfigError located at \p n.
-template <class F>
-void validated(const Node& n, F&& validate) {
-  try {
-    validate();
-  } catch (const InvalidArgument& e) {
-    throw ConfigError(n.where() + ": in '" + (n.path().empty() ? "<root>" : n.path()) +
-                      "': " + e.what());
+// FrontEndOptions::subsample: [width, height], or "none" for full resolution.
+struct SubsampleCodec {
+  void read(const Node& n, std::optional<Size>& s) const {
+    if (n.yaml().IsScalar() && n.as<std::string>() == "none") {
+      s = std::nullopt;
+      return;
+    }
+    const std::vector<int> v = n.as<std::vector<int>>();
+    if (v.size() != 2) n.fail("must be [width, height] or none");
+    s = Size{v[0], v[1]};
   }
+  void write(YAML::Emitter& out, const std::optional<Size>& s) const {
+    if (s) {
+      config::write(out, *s);
+    } else {
+      out << "none";
+    }
+  }
+};
+
+// The windows are checked by the options that hold them (which name the field in their message).
+const Fields<DogOptions>& dogFields() {
+  static const Fields<DogOptions> table(
+      {
+          field("inner", &DogOptions::inner),
+          field("outer", &DogOptions::outer),
+      },
+      nullptr);
+  return table;
 }
 
 }  // namespace
+
+void DogCodec::read(const Node& n, DogOptions& d) const {
+  if (n.isMap()) {
+    dogFields().read(n, d);
+    return;
+  }
+  const std::vector<int> v = fixedList<int>(n, 2, "[inner, outer]");
+  d = DogOptions{v[0], v[1]};
+}
+
+void DogCodec::write(YAML::Emitter& out, const DogOptions& d) const {
+  out << YAML::Flow << YAML::BeginSeq << d.inner << d.outer << YAML::EndSeq;
+}
+
+const Fields<FrontEndOptions>& frontEndFields() {
+  static const Fields<FrontEndOptions> table{
+      field("subsample", &FrontEndOptions::subsample, SubsampleCodec{}),
+      field("dog", &FrontEndOptions::dog, DogCodec{}),
+      field("weak_threshold", &FrontEndOptions::weakThreshold),
+      field("weak_mask", &FrontEndOptions::weakMask),
+  };
+  return table;
+}
+
+const Fields<SearchOptions>& searchFields() {
+  static const Fields<SearchOptions> table{
+      field("exclusion_radius", &SearchOptions::exclusionRadius),
+      field("subpixel", &SearchOptions::subpixel, subpixelByName),
+  };
+  return table;
+}
+
+const Fields<TextureOptions>& textureFields() {
+  static const Fields<TextureOptions> table{
+      field("min_strong_fraction", &TextureOptions::minStrongFraction),
+      field("min_sign_balance", &TextureOptions::minSignBalance),
+  };
+  return table;
+}
+
+void read(const Node& n, FrontEndOptions& o) {
+  frontEndFields().read(n, o);
+}
+void read(const Node& n, SearchOptions& o) {
+  searchFields().read(n, o);
+}
+void read(const Node& n, TextureOptions& o) {
+  textureFields().read(n, o);
+}
+void write(YAML::Emitter& out, const FrontEndOptions& o) {
+  frontEndFields().write(out, o);
+}
+void write(YAML::Emitter& out, const SearchOptions& o) {
+  searchFields().write(out, o);
+}
+void write(YAML::Emitter& out, const TextureOptions& o) {
+  textureFields().write(out, o);
+}
 
 Size parseSize(const std::string& text) {
   const auto x = text.find('x');
@@ -50,68 +128,6 @@ DogOptions parseDog(const std::string& text) {
   }
   d.validate();
   return d;
-}
-
-void read(const Node& n, FrontEndOptions& o) {
-  n.allowOnly({"subsample", "dog", "weak_threshold", "weak_mask"});
-  if (n.has("subsample")) {
-    const Node s = n.child("subsample");
-    if (s.yaml().IsScalar() && s.as<std::string>() == "none") {
-      o.subsample = std::nullopt;
-    } else {
-      const std::vector<int> v = s.as<std::vector<int>>();
-      if (v.size() != 2) s.fail("must be [width, height] or none");
-      o.subsample = Size{v[0], v[1]};
-    }
-  }
-  if (n.has("dog")) {
-    const Node d = n.child("dog");
-    if (d.isMap()) {
-      d.allowOnly({"inner", "outer"});
-      d.read("inner", o.dog.inner);
-      d.read("outer", o.dog.outer);
-    } else {
-      const std::vector<int> v = d.as<std::vector<int>>();
-      if (v.size() != 2) d.fail("must be [inner, outer]");
-      o.dog = DogOptions{v[0], v[1]};
-    }
-  }
-  n.read("weak_threshold", o.weakThreshold);
-  n.read("weak_mask", o.weakMask);
-  validated(n, [&] { o.validate(); });
-}
-
-void read(const Node& n, SearchOptions& o) {
-  n.allowOnly({"exclusion_radius", "subpixel"});
-  n.read("exclusion_radius", o.exclusionRadius);
-  if (n.has("subpixel")) {
-    const Node s = n.child("subpixel");
-    validated(s, [&] { o.subpixel = parseSubpixelMethod(s.as<std::string>()); });
-  }
-  validated(n, [&] { o.validate(); });
-}
-
-void read(const Node& n, TextureOptions& o) {
-  n.allowOnly({"min_strong_fraction", "min_sign_balance"});
-  n.read("min_strong_fraction", o.minStrongFraction);
-  n.read("min_sign_balance", o.minSignBalance);
-  validated(n, [&] { o.validate(); });
-}
-
-void write(YAML::Emitter& out, const FrontEndOptions& o) {
-  out << YAML::BeginMap;
-  out << YAML::Key << "subsample";
-  if (o.subsample) {
-    out << YAML::Value << YAML::Flow << YAML::BeginSeq << o.subsample->width
-        << o.subsample->height << YAML::EndSeq;
-  } else {
-    out << YAML::Value << "none";
-  }
-  out << YAML::Key << "dog" << YAML::Value << YAML::Flow << YAML::BeginSeq << o.dog.inner
-      << o.dog.outer << YAML::EndSeq;
-  out << YAML::Key << "weak_threshold" << YAML::Value << o.weakThreshold;
-  out << YAML::Key << "weak_mask" << YAML::Value << o.weakMask;
-  out << YAML::EndMap;
 }
 
 }  // namespace vsr::config

@@ -74,6 +74,10 @@ std::vector<std::string> Node::keys() const {
 }
 
 void Node::allowOnly(std::initializer_list<std::string_view> allowed) const {
+  allowOnly(std::span<const std::string_view>(allowed.begin(), allowed.size()));
+}
+
+void Node::allowOnly(std::span<const std::string_view> allowed) const {
   if (isNull()) return;
   if (!node_.IsMap()) fail("must be a map, got " + text(node_));
   for (const auto& kv : node_) {
@@ -133,11 +137,21 @@ std::vector<std::string> Node::as<std::vector<std::string>>() const {
   return out;
 }
 
+void validated(const Node& n, const std::function<void()>& check) {
+  try {
+    check();
+  } catch (const InvalidArgument& e) {
+    throw ConfigError(n.where() + ": in '" + (n.path().empty() ? std::string("<root>") : n.path()) +
+                      "': " + e.what());
+  }
+}
+
 Node parse(const std::string& text, const std::string& source) {
   try {
     return Node(YAML::Load(text), source, "");
   } catch (const YAML::Exception& e) {
-    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw ConfigError(source + ":" + std::to_string(e.mark.line + 1) +
+                      ": not valid YAML: " + e.msg);
   }
 }
 

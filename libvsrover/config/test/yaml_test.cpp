@@ -1,20 +1,15 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/config/yaml.h"
+
 #include <gtest/gtest.h>
 
 #include "vsrover/config/correlator_yaml.h"
-#include "vsrover/config/yaml.h"
+#include "vsrover_test/errors.h"
 
 namespace vsr::config {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 TEST(Yaml, ReadsFrontEndOptionsKeepingDefaultsForAbsentFields) {
   const Node root = parse("front_end:\n  dog: [8, 12]\n  weak_threshold: 2.5\n", "t.yaml");

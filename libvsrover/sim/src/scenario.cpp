@@ -2,9 +2,11 @@
 #include "vsrover/sim/scenario.h"
 
 #include <cmath>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "vsrover/config/fields.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
 
@@ -20,372 +22,424 @@ std::string num(double v) {
   return s;
 }
 
-// Re-throws a range error as a ConfigError located at \p n.
-template <class F>
-void validated(const Node& n, F&& validate) {
-  try {
-    validate();
-  } catch (const InvalidArgument& e) {
-    throw ConfigError(n.where() + ": in '" + (n.path().empty() ? std::string("<root>") : n.path()) +
-                      "': " + e.what());
+using config::custom;
+using config::field;
+using config::Fields;
+using config::listOf;
+using config::oneOf;
+using config::required;
+using config::section;
+using config::spread;
+
+// A seed: an integer >= 0 (only read).
+struct SeedCodec {
+  void read(const Node& n, std::uint64_t& seed) const {
+    const int v = n.as<int>();
+    if (v < 0) n.fail("must be >= 0, got " + std::to_string(v));
+    seed = static_cast<std::uint64_t>(v);
   }
+};
+
+const Fields<TextureSpec>& textureFields() {
+  static const Fields<TextureSpec> table{
+      field("file", &TextureSpec::file),
+      custom<TextureSpec>("procedural",
+                          [](const Node& n, TextureSpec& t) {
+                            t.file.clear();
+                            t.procedural = n.as<std::string>();
+                          }),
+      field("size", &TextureSpec::size),
+      field("mean", &TextureSpec::mean),
+      field("contrast", &TextureSpec::contrast),
+      field("scale", &TextureSpec::scale),
+      field("octaves", &TextureSpec::octaves),
+      field("seed", &TextureSpec::seed, SeedCodec{}),
+      field("seamless", &TextureSpec::seamless),
+      field("highpass", &TextureSpec::highpass),
+  };
+  return table;
 }
 
-// A list of exactly `count` numbers.
-std::vector<double> numbers(const Node& n, std::size_t count) {
-  std::vector<double> v = n.as<std::vector<double>>();
-  if (v.size() != count) {
-    n.fail("must be a list of " + std::to_string(count) + " numbers, got " +
-           std::to_string(v.size()));
+// A texture is a file or a procedural texture, never neither (an empty section) nor both. Whether
+// the file exists is checked once the scenario's data path is known (checkTextures).
+struct TextureCodec {
+  void read(const Node& n, TextureSpec& t) const {
+    if (n.isNull()) n.fail("must be a map (e.g. {file: gravel.png} or {procedural: fbm})");
+    if (n.has("file") && n.has("procedural")) n.fail("has both 'file' and 'procedural'");
+    textureFields().read(n, t);
   }
-  return v;
+};
+
+const Fields<Material>& materialFields() {
+  static const Fields<Material> table{
+      field("texture", &Material::texture, TextureCodec{}),
+      field("texel_m", &Material::texelSize),
+      field("albedo", &Material::albedo),
+  };
+  return table;
 }
 
-void readPair(const Node& n, std::string_view key, double& a, double& b) {
-  if (!n.has(key)) return;
-  const std::vector<double> v = numbers(n.child(key), 2);
-  a = v[0];
-  b = v[1];
+// The `ground` section: the ground material and the world's slow albedo variation.
+const Fields<WorldSpec>& groundFields() {
+  static const Fields<WorldSpec> table =
+      materialFields().at(&WorldSpec::ground) +
+      Fields<WorldSpec>({field("albedo_variation", &WorldSpec::albedoVariation),
+                         field("albedo_wavelength", &WorldSpec::albedoWavelength)},
+                        nullptr);
+  return table;
 }
 
-void readSeed(const Node& n, std::string_view key, std::uint64_t& seed) {
-  if (!n.has(key)) return;
-  const Node c = n.child(key);
-  const int v = c.as<int>();
-  if (v < 0) c.fail("must be >= 0, got " + std::to_string(v));
-  seed = static_cast<std::uint64_t>(v);
+const Fields<TerrainComponent>& rollingFields() {
+  static const Fields<TerrainComponent> table{
+      field("amplitude", &TerrainComponent::amplitude),
+      field("wavelength", &TerrainComponent::wavelength),
+  };
+  return table;
 }
 
-void readTexture(const Node& n, TextureSpec& t, const DataPath& path) {
-  n.allowOnly({"file", "procedural", "size", "mean", "contrast", "scale", "octaves", "seed",
-               "seamless", "highpass"});
-  if (!n.isMap()) n.fail("must be a map (e.g. {file: gravel.png} or {procedural: fbm})");
-  if (n.has("file") && n.has("procedural")) n.fail("has both 'file' and 'procedural'");
-  n.read("file", t.file);
-  if (n.has("procedural")) {
-    t.file.clear();
-    n.read("procedural", t.procedural);
-  }
-  n.read("size", t.size);
-  n.read("mean", t.mean);
-  n.read("contrast", t.contrast);
-  n.read("scale", t.scale);
-  n.read("octaves", t.octaves);
-  readSeed(n, "seed", t.seed);
-  n.read("seamless", t.seamless);
-  n.read("highpass", t.highpass);
-  validated(n, [&] { t.validate(); });
-  if (!t.file.empty()) {
-    try {
-      (void)path.find(t.file);
-    } catch (const IoError& e) {
-      n.child("file").fail(std::string("names a texture that cannot be found: ") + e.what());
-    }
-  }
+const Fields<TerrainComponent>& rampFields() {
+  static const Fields<TerrainComponent> table{
+      field("angle_deg", &TerrainComponent::angleDeg),
+      field("direction_deg", &TerrainComponent::directionDeg),
+      field("start", &TerrainComponent::start),
+      field("length", &TerrainComponent::length),
+      field("blend", &TerrainComponent::blend),
+  };
+  return table;
 }
 
-void readMaterial(const Node& n, Material& m, const DataPath& path, bool ground, WorldSpec* world) {
-  if (ground) {
-    n.allowOnly({"texture", "texel_m", "albedo", "albedo_variation", "albedo_wavelength"});
-    n.read("albedo_variation", world->albedoVariation);
-    n.read("albedo_wavelength", world->albedoWavelength);
-  } else {
-    n.allowOnly({"texture", "texel_m", "albedo"});
-  }
-  if (n.has("texture")) readTexture(n.child("texture"), m.texture, path);
-  n.read("texel_m", m.texelSize);
-  n.read("albedo", m.albedo);
-  validated(n, [&] { m.validate(); });
-}
-
-void readTerrain(const Node& n, TerrainOptions& t) {
-  n.allowOnly({"origin", "size", "spacing", "rolling", "ramps", "rocks", "random_rocks"});
-  readPair(n, "origin", t.originX, t.originY);
-  readPair(n, "size", t.sizeX, t.sizeY);
-  n.read("spacing", t.spacing);
-  if (n.has("rolling")) {
-    for (const Node& e : n.child("rolling").elements()) {
-      e.allowOnly({"amplitude", "wavelength"});
+// Rolling terms and ramps are listed apart but summed in one list of components.
+std::function<void(const Node&, TerrainOptions&)> components(
+    TerrainComponent::Type type, const Fields<TerrainComponent>& table) {
+  return [type, &table](const Node& n, TerrainOptions& t) {
+    for (const Node& e : n.elements()) {
       TerrainComponent c;
-      c.type = TerrainComponent::Type::kRolling;
-      e.read("amplitude", c.amplitude);
-      e.read("wavelength", c.wavelength);
-      validated(e, [&] { c.validate(); });
+      c.type = type;
+      table.read(e, c);
       t.components.push_back(c);
     }
-  }
-  if (n.has("ramps")) {
-    for (const Node& e : n.child("ramps").elements()) {
-      e.allowOnly({"angle_deg", "direction_deg", "start", "length", "blend"});
-      TerrainComponent c;
-      c.type = TerrainComponent::Type::kRamp;
-      e.read("angle_deg", c.angleDeg);
-      e.read("direction_deg", c.directionDeg);
-      e.read("start", c.start);
-      e.read("length", c.length);
-      e.read("blend", c.blend);
-      validated(e, [&] { c.validate(); });
-      t.components.push_back(c);
-    }
-  }
-  if (n.has("rocks")) {
-    for (const Node& e : n.child("rocks").elements()) {
-      e.allowOnly({"x", "y", "height", "radius"});
-      Rock r;
-      r.x = e.child("x").as<double>();
-      r.y = e.child("y").as<double>();
-      e.read("height", r.height);
-      e.read("radius", r.radius);
-      if (!(r.height > 0.0 && r.radius > 0.0)) e.fail("height and radius must be > 0");
-      t.rocks.push_back(r);
-    }
-  }
-  if (n.has("random_rocks")) {
-    const Node r = n.child("random_rocks");
-    r.allowOnly({"density", "height", "radius", "keep_clear"});
-    RandomRocks& rr = t.randomRocks;
-    r.read("density", rr.density);
-    readPair(r, "height", rr.minHeight, rr.maxHeight);
-    readPair(r, "radius", rr.minRadius, rr.maxRadius);
-    if (r.has("keep_clear")) {
-      for (const Node& e : r.child("keep_clear").elements()) {
-        e.allowOnly({"x", "y", "radius"});
-        ClearDisc d;
-        e.read("x", d.x);
-        e.read("y", d.y);
-        e.read("radius", d.radius);
-        rr.keepClear.push_back(d);
-      }
-    }
-    validated(r, [&] { rr.validate(); });
-  }
-  validated(n, [&] { t.validate(); });
+  };
 }
 
-void readFeature(const Node& n, FeatureSpec& f, const DataPath& path) {
-  n.allowOnly({"name", "shape", "position", "z", "yaw_deg", "tilt_deg", "size", "relief",
-               "relief_scale", "texture", "texel_m", "albedo", "distractor"});
-  f.name = n.child("name").as<std::string>();
-  const Node shape = n.child("shape");
-  const std::string s = shape.as<std::string>();
-  if (s == "patch") {
-    f.shape = FeatureSpec::Shape::kPatch;
-  } else if (s == "box") {
-    f.shape = FeatureSpec::Shape::kBox;
-  } else if (s == "dome") {
-    f.shape = FeatureSpec::Shape::kDome;
-  } else {
-    shape.fail("must be one of patch, box, dome, got '" + s + "'");
+const Fields<Rock>& rockFields() {
+  static const Fields<Rock> table{
+      required(field("x", &Rock::x)),
+      required(field("y", &Rock::y)),
+      field("height", &Rock::height),
+      field("radius", &Rock::radius),
+  };
+  return table;
+}
+
+struct RockCodec {
+  void read(const Node& n, Rock& r) const {
+    rockFields().read(n, r);
+    if (!(r.height > 0.0 && r.radius > 0.0)) n.fail("height and radius must be > 0");
   }
-  const std::vector<double> pos = numbers(n.child("position"), 2);
-  f.x = pos[0];
-  f.y = pos[1];
-  n.read("z", f.z);
-  n.read("yaw_deg", f.yawDeg);
-  n.read("tilt_deg", f.tiltDeg);
+};
+
+const Fields<ClearDisc>& clearDiscFields() {
+  static const Fields<ClearDisc> table{
+      field("x", &ClearDisc::x),
+      field("y", &ClearDisc::y),
+      field("radius", &ClearDisc::radius),
+  };
+  return table;
+}
+
+const Fields<RandomRocks>& randomRocksFields() {
+  static const Fields<RandomRocks> table{
+      field("density", &RandomRocks::density),
+      spread("height", "[min, max]", &RandomRocks::minHeight, &RandomRocks::maxHeight),
+      spread("radius", "[min, max]", &RandomRocks::minRadius, &RandomRocks::maxRadius),
+      field("keep_clear", &RandomRocks::keepClear, listOf(clearDiscFields())),
+  };
+  return table;
+}
+
+const Fields<TerrainOptions>& terrainFields() {
+  static const Fields<TerrainOptions> table{
+      spread("origin", "[x, y]", &TerrainOptions::originX, &TerrainOptions::originY),
+      spread("size", "[x, y]", &TerrainOptions::sizeX, &TerrainOptions::sizeY),
+      field("spacing", &TerrainOptions::spacing),
+      custom<TerrainOptions>("rolling",
+                             components(TerrainComponent::Type::kRolling, rollingFields())),
+      custom<TerrainOptions>("ramps", components(TerrainComponent::Type::kRamp, rampFields())),
+      field("rocks", &TerrainOptions::rocks, listOf(RockCodec{})),
+      field("random_rocks", &TerrainOptions::randomRocks, randomRocksFields()),
+  };
+  return table;
+}
+
+// A patch is [width, height]; a box or dome [depth, width, height].
+void readFeatureSize(const Node& n, FeatureSpec& f) {
   if (f.shape == FeatureSpec::Shape::kPatch) {
-    const std::vector<double> size = numbers(n.child("size"), 2);  // width, height
+    const std::vector<double> size = config::fixedList<double>(n, 2, "[width, height]");
     f.width = size[0];
     f.height = size[1];
   } else {
-    const std::vector<double> size = numbers(n.child("size"), 3);  // depth, width, height
+    const std::vector<double> size = config::fixedList<double>(n, 3, "[depth, width, height]");
     f.depth = size[0];
     f.width = size[1];
     f.height = size[2];
   }
-  n.read("relief", f.relief);
-  n.read("relief_scale", f.reliefScale);
-  if (n.has("texture")) readTexture(n.child("texture"), f.texture, path);
-  n.read("texel_m", f.texelSize);
-  n.read("albedo", f.albedo);
-  n.read("distractor", f.distractor);
-  validated(n, [&] { f.validate(); });
 }
 
-void readRover(const Node& n, SimulatorOptions& o) {
-  n.allowOnly({"start", "max_speed", "max_turn_rate", "max_wheel_speed", "max_accel",
-               "max_turn_accel", "latency_s", "turn_slip", "track", "axle_spacing",
-               "wheel_radius"});
-  if (n.has("start")) {
-    const Node s = n.child("start");
-    s.allowOnly({"x", "y", "yaw_deg"});
-    s.read("x", o.start.x);
-    s.read("y", o.start.y);
-    s.read("yaw_deg", o.start.yawDeg);
+const Fields<FeatureSpec>& featureFields() {
+  using Shape = FeatureSpec::Shape;
+  static const Fields<FeatureSpec> table{
+      required(field("name", &FeatureSpec::name)),
+      required(field(
+          "shape", &FeatureSpec::shape,
+          oneOf<Shape>({{"patch", Shape::kPatch}, {"box", Shape::kBox}, {"dome", Shape::kDome}}))),
+      required(spread("position", "[x, y]", &FeatureSpec::x, &FeatureSpec::y)),
+      field("z", &FeatureSpec::z),
+      field("yaw_deg", &FeatureSpec::yawDeg),
+      field("tilt_deg", &FeatureSpec::tiltDeg),
+      required(custom<FeatureSpec>("size", readFeatureSize)),  // after shape
+      field("relief", &FeatureSpec::relief),
+      field("relief_scale", &FeatureSpec::reliefScale),
+      field("texture", &FeatureSpec::texture, TextureCodec{}),
+      field("texel_m", &FeatureSpec::texelSize),
+      field("albedo", &FeatureSpec::albedo),
+      field("distractor", &FeatureSpec::distractor),
+  };
+  return table;
+}
+
+void readFeatures(const Node& n, WorldSpec& w) {
+  for (const Node& e : n.elements()) {
+    FeatureSpec f;
+    featureFields().read(e, f);
+    for (const FeatureSpec& g : w.features) {
+      if (g.name == f.name) e.child("name").fail("'" + f.name + "' is used by two features");
+    }
+    w.features.push_back(f);
   }
-  DriveOptions& d = o.drive;
-  n.read("max_speed", d.maxSpeed);
-  n.read("max_turn_rate", d.maxTurnRate);
-  n.read("max_wheel_speed", d.maxWheelSpeed);
-  n.read("max_accel", d.maxAccel);
-  n.read("max_turn_accel", d.maxTurnAccel);
-  n.read("latency_s", d.latency);
-  n.read("turn_slip", d.turnSlip);
-  n.read("track", d.track);
-  n.read("axle_spacing", d.axleSpacing);
-  n.read("wheel_radius", d.wheelRadius);
-  validated(n, [&] { d.validate(); });
 }
 
-void readHead(const Node& n, SimulatorOptions& o) {
-  n.allowOnly({"pan_deg", "tilt_deg", "fixate_target", "mast", "pan_range_deg", "tilt_range_deg",
-               "max_rate_deg_s", "resolution_arcmin", "latency_s"});
-  n.read("pan_deg", o.start.panDeg);
-  n.read("tilt_deg", o.start.tiltDeg);
-  n.read("fixate_target", o.start.fixateTarget);
-  PanTiltOptions& h = o.head;
-  if (n.has("mast")) {
-    const std::vector<double> m = numbers(n.child("mast"), 3);
-    h.mastX = m[0];
-    h.mastY = m[1];
-    h.mastZ = m[2];
+const Fields<SceneLight>& lightFields() {
+  static const Fields<SceneLight> table{
+      field("sun_azimuth_deg", &SceneLight::sunAzimuthDeg),
+      field("sun_elevation_deg", &SceneLight::sunElevationDeg),
+      field("ambient", &SceneLight::ambient),
+      field("sky_horizon", &SceneLight::skyHorizon),
+      field("sky_zenith", &SceneLight::skyZenith),
+  };
+  return table;
+}
+
+const Fields<WorldSpec>& worldFields() {
+  static const Fields<WorldSpec> table(
+      {
+          field("terrain", &WorldSpec::terrain, terrainFields()),
+          section("ground", groundFields()),
+          field("rock_material", &WorldSpec::rock, materialFields()),
+          field("light", &WorldSpec::light, lightFields()),
+          custom<WorldSpec>("features", readFeatures),
+      },
+      nullptr);  // the whole world is validated with the scenario
+  return table;
+}
+
+const Fields<DriveOptions>& driveFields() {
+  static const Fields<DriveOptions> table{
+      field("max_speed", &DriveOptions::maxSpeed),
+      field("max_turn_rate", &DriveOptions::maxTurnRate),
+      field("max_wheel_speed", &DriveOptions::maxWheelSpeed),
+      field("max_accel", &DriveOptions::maxAccel),
+      field("max_turn_accel", &DriveOptions::maxTurnAccel),
+      field("latency_s", &DriveOptions::latency),
+      field("turn_slip", &DriveOptions::turnSlip),
+      field("track", &DriveOptions::track),
+      field("axle_spacing", &DriveOptions::axleSpacing),
+      field("wheel_radius", &DriveOptions::wheelRadius),
+  };
+  return table;
+}
+
+// The `rover` section: the start position and the drive base.
+const Fields<SimulatorOptions>& roverFields() {
+  static const Fields<StartPose> start{
+      field("x", &StartPose::x),
+      field("y", &StartPose::y),
+      field("yaw_deg", &StartPose::yawDeg),
+  };
+  static const Fields<SimulatorOptions> table =
+      Fields<SimulatorOptions>({field("start", &SimulatorOptions::start, start)}, nullptr) +
+      driveFields().at(&SimulatorOptions::drive);
+  return table;
+}
+
+const Fields<PanTiltOptions>& panTiltFields() {
+  static const Fields<PanTiltOptions> table{
+      spread("mast", "[x, y, z]", &PanTiltOptions::mastX, &PanTiltOptions::mastY,
+             &PanTiltOptions::mastZ),
+      spread("pan_range_deg", "[min, max]", &PanTiltOptions::panMinDeg, &PanTiltOptions::panMaxDeg),
+      spread("tilt_range_deg", "[min, max]", &PanTiltOptions::tiltMinDeg,
+             &PanTiltOptions::tiltMaxDeg),
+      field("max_rate_deg_s", &PanTiltOptions::maxRateDegS),
+      field("resolution_arcmin", &PanTiltOptions::resolutionArcmin),
+      field("latency_s", &PanTiltOptions::latency),
+  };
+  return table;
+}
+
+// The `head` section: the head's start angles and the pan-tilt unit.
+const Fields<SimulatorOptions>& headFields() {
+  static const Fields<StartPose> start(
+      {
+          field("pan_deg", &StartPose::panDeg),
+          field("tilt_deg", &StartPose::tiltDeg),
+          field("fixate_target", &StartPose::fixateTarget),
+      },
+      nullptr);
+  static const Fields<SimulatorOptions> table =
+      start.at(&SimulatorOptions::start) + panTiltFields().at(&SimulatorOptions::head);
+  return table;
+}
+
+const Fields<StereoOptions>& cameraFields() {
+  static const Fields<StereoOptions> table{
+      field("width", &StereoOptions::width),
+      field("height", &StereoOptions::height),
+      field("hfov_deg", &StereoOptions::hfovDeg),
+      field("vfov_deg", &StereoOptions::vfovDeg),
+      field("baseline", &StereoOptions::baseline),
+      field("forward_offset", &StereoOptions::forwardOffset),
+      field("up_offset", &StereoOptions::upOffset),
+      field("noise_sigma", &StereoOptions::noiseSigma),
+      field("right_roll_deg", &StereoOptions::rightRollDeg),
+      field("right_vertical_deg", &StereoOptions::rightVerticalDeg),
+  };
+  return table;
+}
+
+const Fields<LightingOptions>& lightingFields() {
+  static const Fields<LightingOptions> table{
+      field("gain", &LightingOptions::gain),
+      field("offset", &LightingOptions::offset),
+      field("gain_drift_per_min", &LightingOptions::gainDriftPerMin),
+      field("offset_drift_per_min", &LightingOptions::offsetDriftPerMin),
+      field("gain_jitter", &LightingOptions::gainJitter),
+      field("right_gain", &LightingOptions::rightGain),
+      field("right_offset", &LightingOptions::rightOffset),
+  };
+  return table;
+}
+
+const Fields<RenderOptions>& renderFields() {
+  using Filter = RenderOptions::Filter;
+  static const Fields<RenderOptions> table{
+      field("filter", &RenderOptions::filter,
+            oneOf<Filter>({{"trilinear", Filter::kTrilinear},
+                           {"bilinear", Filter::kBilinear},
+                           {"nearest", Filter::kNearest}})),
+      field("trilinear_band", &RenderOptions::trilinearBand),
+      field("lod_bias", &RenderOptions::lodBias),
+      field("max_anisotropy", &RenderOptions::maxAnisotropy),
+      field("near_clip", &RenderOptions::nearClip),
+      field("terrain_cell_ratio", &RenderOptions::terrainCellRatio),
+      field("terrain_error_px", &RenderOptions::terrainErrorPixels),
+      field("rock_min_px", &RenderOptions::rockMinPixels),
+      field("kernel", &RenderOptions::kernel,
+            oneOf<RasterKernel>({{"auto", RasterKernel::kAuto},
+                                 {"scalar", RasterKernel::kScalar},
+                                 {"avx2", RasterKernel::kAvx2},
+                                 {"avx512", RasterKernel::kAvx512}})),
+  };
+  return table;
+}
+
+const Fields<SimulatorOptions>& simulatorFields() {
+  static const Fields<SimulatorOptions> table(
+      {
+          section("rover", roverFields()),
+          section("head", headFields()),
+          field("cameras", &SimulatorOptions::cameras, cameraFields()),
+          field("lighting", &SimulatorOptions::lighting, lightingFields()),
+          field("render", &SimulatorOptions::render, renderFields()),
+      },
+      nullptr);  // validated with the scenario
+  return table;
+}
+
+const Fields<RouteSpec>& routeFields() {
+  static const Fields<RouteSpec> table{
+      field("speed", &RouteSpec::speed),
+      field("stop_distance", &RouteSpec::stopDistance),
+      field("control_rate_hz", &RouteSpec::controlRate),
+      field("max_time_s", &RouteSpec::maxTime),
+      field("pan_offset_deg", &RouteSpec::panOffsetDeg),
+  };
+  return table;
+}
+
+// The target names a feature listed before it.
+void readTarget(const Node& n, Scenario& s) {
+  static const Fields<TargetSpec> table(
+      {
+          required(field("feature", &TargetSpec::feature)),
+          spread("point", "[y, z]", &TargetSpec::y, &TargetSpec::z),
+      },
+      nullptr);
+  table.read(n, s.target);
+  bool found = false;
+  for (const FeatureSpec& f : s.world.features) found = found || f.name == s.target.feature;
+  if (!found) {
+    n.child("feature").fail("names no feature of this scenario: '" + s.target.feature + "'");
   }
-  readPair(n, "pan_range_deg", h.panMinDeg, h.panMaxDeg);
-  readPair(n, "tilt_range_deg", h.tiltMinDeg, h.tiltMaxDeg);
-  n.read("max_rate_deg_s", h.maxRateDegS);
-  n.read("resolution_arcmin", h.resolutionArcmin);
-  n.read("latency_s", h.latency);
-  validated(n, [&] { h.validate(); });
 }
 
-void readCameras(const Node& n, StereoOptions& c) {
-  n.allowOnly({"width", "height", "hfov_deg", "vfov_deg", "baseline", "forward_offset", "up_offset",
-               "noise_sigma", "right_roll_deg", "right_vertical_deg"});
-  n.read("width", c.width);
-  n.read("height", c.height);
-  n.read("hfov_deg", c.hfovDeg);
-  n.read("vfov_deg", c.vfovDeg);
-  n.read("baseline", c.baseline);
-  n.read("forward_offset", c.forwardOffset);
-  n.read("up_offset", c.upOffset);
-  n.read("noise_sigma", c.noiseSigma);
-  n.read("right_roll_deg", c.rightRollDeg);
-  n.read("right_vertical_deg", c.rightVerticalDeg);
-  validated(n, [&] { c.validate(); });
+const Fields<Scenario>& scenarioFields() {
+  static const Fields<Scenario> table =
+      Fields<Scenario>(
+          {required(custom<Scenario>("name",
+                                     [](const Node& n, Scenario& s) {
+                                       s.name = n.as<std::string>();
+                                       if (s.name.empty()) n.fail("must not be empty");
+                                     })),
+           field("description", &Scenario::description), field("paper", &Scenario::paper),
+           field("seed", &Scenario::seed, SeedCodec{})},
+          nullptr) +
+      worldFields().at(&Scenario::world) +
+      Fields<Scenario>({required(custom<Scenario>("target", readTarget))}, nullptr) +
+      simulatorFields().at(&Scenario::sim) +
+      Fields<Scenario>({field("route", &Scenario::route, routeFields())}, nullptr);
+  return table;
 }
 
-void readLighting(const Node& n, LightingOptions& l) {
-  n.allowOnly({"gain", "offset", "gain_drift_per_min", "offset_drift_per_min", "gain_jitter",
-               "right_gain", "right_offset"});
-  n.read("gain", l.gain);
-  n.read("offset", l.offset);
-  n.read("gain_drift_per_min", l.gainDriftPerMin);
-  n.read("offset_drift_per_min", l.offsetDriftPerMin);
-  n.read("gain_jitter", l.gainJitter);
-  n.read("right_gain", l.rightGain);
-  n.read("right_offset", l.rightOffset);
-  validated(n, [&] { l.validate(); });
+// A texture file must be found on the scenario's data path (error at its `file` key).
+void checkTexture(const Node& owner, const TextureSpec& t, const DataPath& path) {
+  if (!owner.has("texture") || !owner.child("texture").has("file") || t.file.empty()) return;
+  try {
+    (void)path.find(t.file);
+  } catch (const IoError& e) {
+    owner.child("texture").child("file").fail(
+        std::string("names a texture that cannot be found: ") + e.what());
+  }
 }
 
-void readLight(const Node& n, SceneLight& l) {
-  n.allowOnly({"sun_azimuth_deg", "sun_elevation_deg", "ambient", "sky_horizon", "sky_zenith"});
-  n.read("sun_azimuth_deg", l.sunAzimuthDeg);
-  n.read("sun_elevation_deg", l.sunElevationDeg);
-  n.read("ambient", l.ambient);
-  n.read("sky_horizon", l.skyHorizon);
-  n.read("sky_zenith", l.skyZenith);
-  validated(n, [&] { l.validate(); });
-}
-
-void readRender(const Node& n, RenderOptions& r) {
-  n.allowOnly({"filter", "trilinear_band", "lod_bias", "max_anisotropy", "near_clip",
-               "terrain_cell_ratio", "terrain_error_px", "rock_min_px", "kernel"});
-  if (n.has("filter")) {
-    const Node f = n.child("filter");
-    const std::string s = f.as<std::string>();
-    if (s == "trilinear") {
-      r.filter = RenderOptions::Filter::kTrilinear;
-    } else if (s == "bilinear") {
-      r.filter = RenderOptions::Filter::kBilinear;
-    } else if (s == "nearest") {
-      r.filter = RenderOptions::Filter::kNearest;
-    } else {
-      f.fail("must be one of trilinear, bilinear, nearest, got '" + s + "'");
+void checkTextures(const Node& root, const Scenario& s) {
+  if (root.has("ground")) checkTexture(root.child("ground"), s.world.ground.texture, s.dataPath);
+  if (root.has("rock_material")) {
+    checkTexture(root.child("rock_material"), s.world.rock.texture, s.dataPath);
+  }
+  if (root.has("features")) {
+    const std::vector<Node> features = root.child("features").elements();
+    for (std::size_t i = 0; i < features.size(); ++i) {
+      checkTexture(features[i], s.world.features[i].texture, s.dataPath);
     }
   }
-  if (n.has("kernel")) {
-    const Node k = n.child("kernel");
-    const std::string s = k.as<std::string>();
-    if (s == "auto") {
-      r.kernel = RasterKernel::kAuto;
-    } else if (s == "scalar") {
-      r.kernel = RasterKernel::kScalar;
-    } else if (s == "avx2") {
-      r.kernel = RasterKernel::kAvx2;
-    } else if (s == "avx512") {
-      r.kernel = RasterKernel::kAvx512;
-    } else {
-      k.fail("must be one of auto, scalar, avx2, avx512, got '" + s + "'");
-    }
-  }
-  n.read("trilinear_band", r.trilinearBand);
-  n.read("lod_bias", r.lodBias);
-  n.read("max_anisotropy", r.maxAnisotropy);
-  n.read("near_clip", r.nearClip);
-  n.read("terrain_cell_ratio", r.terrainCellRatio);
-  n.read("terrain_error_px", r.terrainErrorPixels);
-  n.read("rock_min_px", r.rockMinPixels);
-  validated(n, [&] { r.validate(); });
-}
-
-void readRoute(const Node& n, RouteSpec& r) {
-  n.allowOnly({"speed", "stop_distance", "control_rate_hz", "max_time_s", "pan_offset_deg"});
-  n.read("speed", r.speed);
-  n.read("stop_distance", r.stopDistance);
-  n.read("control_rate_hz", r.controlRate);
-  n.read("max_time_s", r.maxTime);
-  n.read("pan_offset_deg", r.panOffsetDeg);
-  validated(n, [&] { r.validate(); });
 }
 
 Scenario parseNode(const Node& root, const std::filesystem::path& baseDir) {
-  root.allowOnly({"name", "description", "paper", "seed", "terrain", "ground", "rock_material",
-                  "light", "features", "target", "rover", "head", "cameras", "lighting", "render",
-                  "route"});
-  if (!root.isMap()) root.fail("must be a map of scenario sections");
+  if (root.isNull()) root.fail("must be a map of scenario sections");
   Scenario s;
   s.dataPath = DataPath::standard(baseDir);
-  s.name = root.child("name").as<std::string>();
-  if (s.name.empty()) root.child("name").fail("must not be empty");
-  root.read("description", s.description);
-  root.read("paper", s.paper);
-  readSeed(root, "seed", s.seed);
-  if (root.has("terrain")) readTerrain(root.child("terrain"), s.world.terrain);
-  if (root.has("ground"))
-    readMaterial(root.child("ground"), s.world.ground, s.dataPath, true, &s.world);
-  if (root.has("rock_material")) {
-    readMaterial(root.child("rock_material"), s.world.rock, s.dataPath, false, nullptr);
-  }
-  if (root.has("light")) readLight(root.child("light"), s.world.light);
-  if (root.has("features")) {
-    for (const Node& e : root.child("features").elements()) {
-      FeatureSpec f;
-      readFeature(e, f, s.dataPath);
-      for (const FeatureSpec& g : s.world.features) {
-        if (g.name == f.name) e.child("name").fail("'" + f.name + "' is used by two features");
-      }
-      s.world.features.push_back(f);
-    }
-  }
-  const Node target = root.child("target");
-  target.allowOnly({"feature", "point"});
-  s.target.feature = target.child("feature").as<std::string>();
-  bool found = false;
-  for (const FeatureSpec& f : s.world.features) found = found || f.name == s.target.feature;
-  if (!found)
-    target.child("feature").fail("names no feature of this scenario: '" + s.target.feature + "'");
-  if (target.has("point")) {
-    const std::vector<double> p = numbers(target.child("point"), 2);
-    s.target.y = p[0];
-    s.target.z = p[1];
-  }
-  if (root.has("rover")) readRover(root.child("rover"), s.sim);
-  if (root.has("head")) readHead(root.child("head"), s.sim);
-  if (root.has("cameras")) readCameras(root.child("cameras"), s.sim.cameras);
-  if (root.has("lighting")) readLighting(root.child("lighting"), s.sim.lighting);
-  if (root.has("render")) readRender(root.child("render"), s.sim.render);
-  if (root.has("route")) readRoute(root.child("route"), s.route);
-  validated(root, [&] { s.validate(); });
+  scenarioFields().read(root, s);
+  checkTextures(root, s);
+  config::validated(root, [&] { s.validate(); });
   return s;
 }
 

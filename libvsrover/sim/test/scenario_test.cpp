@@ -10,18 +10,12 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/sim/simulator.h"
+#include "vsrover_test/errors.h"
 
 namespace vsr::sim {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 constexpr const char* kMinimalText =
     "name: tiny\n"

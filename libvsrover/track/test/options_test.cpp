@@ -7,18 +7,12 @@
 #include "vsrover/core/error.h"
 #include "vsrover/track/tracker_options.h"
 #include "vsrover/track/tracker_yaml.h"
+#include "vsrover_test/errors.h"
 
 namespace vsr {
 namespace {
 
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Exception& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 
 TEST(TrackerOptions, DefaultsAndPaperPresetValidate) {
   EXPECT_NO_THROW(TrackerOptions{}.validate());

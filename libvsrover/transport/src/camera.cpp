@@ -25,22 +25,6 @@ void CameraServerOptions::validate() const {
   }
 }
 
-void readCameraRuntimeParameters(const config::Node& n, CameraServerOptions& o) {
-  for (const char* fixed : {"left_frame_id", "right_frame_id"}) {
-    if (n.isMap() && n.has(fixed)) n.child(fixed).fail("cannot change while vsr-camera runs");
-  }
-  n.allowOnly({"drop_every", "delay", "max_queue"});
-  n.read("drop_every", o.dropEvery);
-  n.read("delay", o.delay);
-  n.read("max_queue", o.maxQueue);
-  o.validate();
-}
-
-std::string toYaml(const CameraServerOptions& o) {
-  return "drop_every: " + std::to_string(o.dropEvery) + "\ndelay: " + detail::num(o.delay) +
-         "\nmax_queue: " + std::to_string(o.maxQueue) + "\n";
-}
-
 CameraServer::CameraServer(const Participant& participant, const robot::CameraModel& model,
                            const CameraServerOptions& options, std::string_view ns)
     : model_(model),

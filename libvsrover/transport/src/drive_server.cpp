@@ -30,46 +30,6 @@ void DriveServerOptions::validate() const {
   checkRange("drive", "backend_period", backendPeriod, 0.005, 1.0, " s");
 }
 
-void readDriveOptions(const config::Node& n, DriveServerOptions& o) {
-  n.allowOnly({"max_speed", "max_turn_rate", "command_timeout", "require_deadline",
-               "max_command_age", "state_period", "backend_period", "stop_on_rejected"});
-  n.read("max_speed", o.maxSpeed);
-  n.read("max_turn_rate", o.maxTurnRate);
-  n.read("command_timeout", o.commandTimeout);
-  n.read("require_deadline", o.requireDeadline);
-  n.read("max_command_age", o.maxCommandAge);
-  n.read("state_period", o.statePeriod);
-  n.read("backend_period", o.backendPeriod);
-  n.read("stop_on_rejected", o.stopOnRejected);
-  o.validate();
-}
-
-void readDriveRuntimeParameters(const config::Node& n, DriveServerOptions& o) {
-  for (const char* fixed : {"command_timeout", "require_deadline", "backend_period"}) {
-    if (n.isMap() && n.has(fixed)) {
-      n.child(fixed).fail("cannot change while vsr-drive runs (it sets the command reader's QoS)");
-    }
-  }
-  n.allowOnly({"max_speed", "max_turn_rate", "max_command_age", "state_period", "stop_on_rejected"});
-  n.read("max_speed", o.maxSpeed);
-  n.read("max_turn_rate", o.maxTurnRate);
-  n.read("max_command_age", o.maxCommandAge);
-  n.read("state_period", o.statePeriod);
-  n.read("stop_on_rejected", o.stopOnRejected);
-  o.validate();
-}
-
-std::string toYaml(const DriveServerOptions& o) {
-  std::ostringstream s;
-  s << "max_speed: " << num(o.maxSpeed) << "\nmax_turn_rate: " << num(o.maxTurnRate)
-    << "\ncommand_timeout: " << num(o.commandTimeout)
-    << "\nrequire_deadline: " << (o.requireDeadline ? "true" : "false")
-    << "\nmax_command_age: " << num(o.maxCommandAge) << "\nstate_period: " << num(o.statePeriod)
-    << "\nbackend_period: " << num(o.backendPeriod)
-    << "\nstop_on_rejected: " << (o.stopOnRejected ? "true" : "false") << "\n";
-  return s.str();
-}
-
 std::string checkTwist(const TwistMsg& t, const DriveServerOptions& o) {
   const double values[6] = {t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
   const char* names[6] = {"linear.x", "linear.y", "linear.z", "angular.x", "angular.y", "angular.z"};

@@ -68,62 +68,6 @@ robot::HeadLimits PanTiltServerOptions::effectiveLimits(const robot::HeadLimits&
   return l;
 }
 
-namespace {
-
-void readLimits(const config::Node& n, PanTiltServerOptions& o) {
-  auto opt = [&](const char* key, std::optional<double>& v) {
-    if (n.isMap() && n.has(key)) v = n.child(key).as<double>();
-  };
-  opt("pan_min", o.panMin);
-  opt("pan_max", o.panMax);
-  opt("tilt_min", o.tiltMin);
-  opt("tilt_max", o.tiltMax);
-  opt("max_rate", o.maxRate);
-}
-
-}  // namespace
-
-void readPanTiltOptions(const config::Node& n, PanTiltServerOptions& o) {
-  n.allowOnly({"rate_timeout", "max_command_age", "state_period", "status_period",
-               "backend_period", "pan_min", "pan_max", "tilt_min", "tilt_max", "max_rate"});
-  n.read("rate_timeout", o.rateTimeout);
-  n.read("max_command_age", o.maxCommandAge);
-  n.read("state_period", o.statePeriod);
-  n.read("status_period", o.statusPeriod);
-  n.read("backend_period", o.backendPeriod);
-  readLimits(n, o);
-  o.validate();
-}
-
-void readPanTiltRuntimeParameters(const config::Node& n, PanTiltServerOptions& o) {
-  for (const char* fixed : {"rate_timeout", "backend_period"}) {
-    if (n.isMap() && n.has(fixed)) n.child(fixed).fail("cannot change while vsr-pantilt runs");
-  }
-  n.allowOnly({"max_command_age", "state_period", "status_period", "pan_min", "pan_max",
-               "tilt_min", "tilt_max", "max_rate"});
-  n.read("max_command_age", o.maxCommandAge);
-  n.read("state_period", o.statePeriod);
-  n.read("status_period", o.statusPeriod);
-  readLimits(n, o);
-  o.validate();
-}
-
-std::string toYaml(const PanTiltServerOptions& o) {
-  std::ostringstream s;
-  s << "rate_timeout: " << num(o.rateTimeout) << "\nmax_command_age: " << num(o.maxCommandAge)
-    << "\nstate_period: " << num(o.statePeriod) << "\nstatus_period: " << num(o.statusPeriod)
-    << "\nbackend_period: " << num(o.backendPeriod) << "\n";
-  auto opt = [&](const char* key, const std::optional<double>& v) {
-    if (v) s << key << ": " << num(*v) << "\n";
-  };
-  opt("pan_min", o.panMin);
-  opt("pan_max", o.panMax);
-  opt("tilt_min", o.tiltMin);
-  opt("tilt_max", o.tiltMax);
-  opt("max_rate", o.maxRate);
-  return s.str();
-}
-
 std::optional<HeadCommand> parseHeadCommand(const JointStateMsg& m, const robot::HeadLimits& limits,
                                             std::string& why) {
   const uint32_t n = m.name._length;

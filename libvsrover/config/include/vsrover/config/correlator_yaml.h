@@ -14,12 +14,28 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "vsrover/config/fields.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/correlate/texture.h"
 #include "vsrover/signal/sign_front_end.h"
 
 namespace vsr::config {
+
+/// The field tables (vsrover/config/fields.h), for tables that nest these options.
+const Fields<FrontEndOptions>& frontEndFields();
+const Fields<SearchOptions>& searchFields();
+const Fields<TextureOptions>& textureFields();
+
+/// Codec of DoG windows: [inner, outer] or {inner: 10, outer: 14}; written as [inner, outer]. The
+/// windows are validated with the options that hold them.
+struct DogCodec {
+  void read(const Node& n, DogOptions& d) const;
+  void write(YAML::Emitter& out, const DogOptions& d) const;
+};
+
+/// Codec of a SubpixelMethod by name (equiangular, parabola, none).
+inline constexpr auto subpixelByName = byName(parseSubpixelMethod, subpixelMethodName);
 
 /// Overrides the fields of \p o present in map \p n, then validates (vsr::ConfigError naming the
 /// field for a bad value).
@@ -37,5 +53,7 @@ DogOptions parseDog(const std::string& text);
 
 /// Writes \p o as a YAML map (the same keys read() accepts).
 void write(YAML::Emitter& out, const FrontEndOptions& o);
+void write(YAML::Emitter& out, const SearchOptions& o);
+void write(YAML::Emitter& out, const TextureOptions& o);
 
 }  // namespace vsr::config

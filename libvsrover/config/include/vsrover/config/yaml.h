@@ -16,13 +16,15 @@
 /// \endcode
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <filesystem>
+#include <functional>
 #include <initializer_list>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <yaml-cpp/yaml.h>
 
 #include "vsrover/core/error.h"
 
@@ -67,6 +69,7 @@ class Node {
   /// Throws vsr::ConfigError when the map has a key outside \p allowed (names the key, the
   /// allowed set and the line). A null node (an empty section) passes.
   void allowOnly(std::initializer_list<std::string_view> allowed) const;
+  void allowOnly(std::span<const std::string_view> allowed) const;
 
   /// Throws vsr::ConfigError "<where>: field '<path>' <message>" (for range checks).
   [[noreturn]] void fail(const std::string& message) const;
@@ -91,6 +94,10 @@ template <>
 std::vector<int> Node::as<std::vector<int>>() const;
 template <>
 std::vector<std::string> Node::as<std::vector<std::string>>() const;
+
+/// Runs \p check (an Options struct's validate()) and re-throws its vsr::InvalidArgument as
+/// vsr::ConfigError "<file>:<line>: in '<path>': <message>", located at \p n.
+void validated(const Node& n, const std::function<void()>& check);
 
 /// Parses a YAML file. \throws vsr::IoError when it cannot be read, vsr::ConfigError (with the
 /// line) when it is not valid YAML.

@@ -39,10 +39,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "vsrover/config/fields.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/control/servo.h"
 
 namespace vsr::config {
+
+/// The field table (vsrover/config/fields.h), for tables that nest the controller's options.
+const Fields<control::ServoOptions>& servoFields();
 
 /// Override the fields present in map \p n, then validate.
 void read(const Node& n, control::GazeOptions& o);

@@ -26,10 +26,16 @@
 /// \endcode
 #pragma once
 
+#include <yaml-cpp/yaml.h>
+
+#include "vsrover/config/fields.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/stereo/calibrate.h"
 
 namespace vsr::config {
+
+/// The field table of the `correlator` map (vsrover/config/fields.h), for tables that nest it.
+const Fields<RangeCorrelatorOptions>& rangeCorrelatorFields();
 
 /// Overrides the fields of \p o present in map \p n, then validates.
 void read(const Node& n, RangeCorrelatorOptions& o);
@@ -37,5 +43,8 @@ void read(const Node& n, RangeFitOptions& o);
 void read(const Node& n, RollOptions& o);
 /// Keys: correlator, fit, roll, models, preferred, recommended_targets.
 void read(const Node& n, CalibrationOptions& o);
+
+/// Writes \p o as a YAML map that read() accepts.
+void write(YAML::Emitter& out, const RangeCorrelatorOptions& o);
 
 }  // namespace vsr::config

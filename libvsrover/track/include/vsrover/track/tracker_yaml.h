@@ -28,10 +28,14 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "vsrover/config/fields.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/track/tracker_options.h"
 
 namespace vsr::config {
+
+/// The field table (vsrover/config/fields.h), for tables that nest the tracker's options.
+const Fields<TrackerOptions>& trackerFields();
 
 /// Reads \p n onto \p o. A `preset` key first replaces \p o by that preset; the other keys then
 /// override its fields. Validates the result. \throws vsr::ConfigError naming file, line and field.
