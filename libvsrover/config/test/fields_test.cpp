@@ -273,6 +273,10 @@ TEST(Fields, RequiredKeys) {
   EXPECT_EQ(missing, "r.yaml:1: missing field 'from'");
   table.read(parse("from: 3\n"), b);
   EXPECT_DOUBLE_EQ(b.from, 3.0);
+  const std::string empty =
+      errorOf([&] { table.read(parse("band:\n", "e.yaml").child("band"), b); });
+  EXPECT_NE(empty.find("field 'band' must be a map with a field 'from'"), std::string::npos)
+      << empty;
 }
 
 TEST(Fields, TablesComposeIntoSections) {

@@ -31,26 +31,6 @@ const Fields<GazeOptions>& gazeFields() {
   return table;
 }
 
-const Fields<SpeedBand>& bandFields() {
-  static const Fields<SpeedBand> table{
-      field("min_range", &SpeedBand::minRange),
-      field("speed", &SpeedBand::speed),
-      field("max_turn_rate", &SpeedBand::maxTurnRate),
-  };
-  return table;
-}
-
-const Fields<TiltCueOptions>& tiltCueFields() {
-  static const Fields<TiltCueOptions> table{
-      field("enabled", &TiltCueOptions::enabled),
-      field("tolerance", &TiltCueOptions::tolerance),
-      field("min_drop", &TiltCueOptions::minDrop),
-      field("learn_rate", &TiltCueOptions::learnRate),
-      field("learn_above", &TiltCueOptions::learnAbove),
-  };
-  return table;
-}
-
 const Fields<DriveLawOptions>& driveFields() {
   static const Fields<DriveLawOptions> table{
       field("pan_offset_deg", &DriveLawOptions::panOffsetDeg),
@@ -58,12 +38,24 @@ const Fields<DriveLawOptions>& driveFields() {
       field("steer_gain", &DriveLawOptions::steerGain),
       field("turn_in_place_deg", &DriveLawOptions::turnInPlaceDeg),
       field("turn_in_place_rate", &DriveLawOptions::turnInPlaceRate),
-      field("bands", &DriveLawOptions::bands, listOf(Flow{bandFields()})),
+      field("bands", &DriveLawOptions::bands,
+            listOf(Flow{Fields<SpeedBand>{
+                field("min_range", &SpeedBand::minRange),
+                field("speed", &SpeedBand::speed),
+                field("max_turn_rate", &SpeedBand::maxTurnRate),
+            }})),
       field("no_range_speed", &DriveLawOptions::noRangeSpeed),
       field("stop_distance", &DriveLawOptions::stopDistance),
       field("stop_sigmas", &DriveLawOptions::stopSigmas),
       field("stop_margin", &DriveLawOptions::stopMargin),
-      field("tilt_cue", &DriveLawOptions::tiltCue, Flow{tiltCueFields()}),
+      field("tilt_cue", &DriveLawOptions::tiltCue,
+            Flow{Fields<TiltCueOptions>{
+                field("enabled", &TiltCueOptions::enabled),
+                field("tolerance", &TiltCueOptions::tolerance),
+                field("min_drop", &TiltCueOptions::minDrop),
+                field("learn_rate", &TiltCueOptions::learnRate),
+                field("learn_above", &TiltCueOptions::learnAbove),
+            }}),
       field("range_period", &DriveLawOptions::rangePeriod),
       field("range_median", &DriveLawOptions::rangeMedian),
       field("predict_range", &DriveLawOptions::predictRange),

@@ -138,25 +138,6 @@ struct RockCodec {
   }
 };
 
-const Fields<ClearDisc>& clearDiscFields() {
-  static const Fields<ClearDisc> table{
-      field("x", &ClearDisc::x),
-      field("y", &ClearDisc::y),
-      field("radius", &ClearDisc::radius),
-  };
-  return table;
-}
-
-const Fields<RandomRocks>& randomRocksFields() {
-  static const Fields<RandomRocks> table{
-      field("density", &RandomRocks::density),
-      spread("height", "[min, max]", &RandomRocks::minHeight, &RandomRocks::maxHeight),
-      spread("radius", "[min, max]", &RandomRocks::minRadius, &RandomRocks::maxRadius),
-      field("keep_clear", &RandomRocks::keepClear, listOf(clearDiscFields())),
-  };
-  return table;
-}
-
 const Fields<TerrainOptions>& terrainFields() {
   static const Fields<TerrainOptions> table{
       spread("origin", "[x, y]", &TerrainOptions::originX, &TerrainOptions::originY),
@@ -166,7 +147,18 @@ const Fields<TerrainOptions>& terrainFields() {
                              components(TerrainComponent::Type::kRolling, rollingFields())),
       custom<TerrainOptions>("ramps", components(TerrainComponent::Type::kRamp, rampFields())),
       field("rocks", &TerrainOptions::rocks, listOf(RockCodec{})),
-      field("random_rocks", &TerrainOptions::randomRocks, randomRocksFields()),
+      field("random_rocks", &TerrainOptions::randomRocks,
+            Fields<RandomRocks>{
+                field("density", &RandomRocks::density),
+                spread("height", "[min, max]", &RandomRocks::minHeight, &RandomRocks::maxHeight),
+                spread("radius", "[min, max]", &RandomRocks::minRadius, &RandomRocks::maxRadius),
+                field("keep_clear", &RandomRocks::keepClear,
+                      listOf(Fields<ClearDisc>{
+                          field("x", &ClearDisc::x),
+                          field("y", &ClearDisc::y),
+                          field("radius", &ClearDisc::radius),
+                      })),
+            }),
   };
   return table;
 }
@@ -218,24 +210,20 @@ void readFeatures(const Node& n, WorldSpec& w) {
   }
 }
 
-const Fields<SceneLight>& lightFields() {
-  static const Fields<SceneLight> table{
-      field("sun_azimuth_deg", &SceneLight::sunAzimuthDeg),
-      field("sun_elevation_deg", &SceneLight::sunElevationDeg),
-      field("ambient", &SceneLight::ambient),
-      field("sky_horizon", &SceneLight::skyHorizon),
-      field("sky_zenith", &SceneLight::skyZenith),
-  };
-  return table;
-}
-
 const Fields<WorldSpec>& worldFields() {
   static const Fields<WorldSpec> table(
       {
           field("terrain", &WorldSpec::terrain, terrainFields()),
           section("ground", groundFields()),
           field("rock_material", &WorldSpec::rock, materialFields()),
-          field("light", &WorldSpec::light, lightFields()),
+          field("light", &WorldSpec::light,
+                Fields<SceneLight>{
+                    field("sun_azimuth_deg", &SceneLight::sunAzimuthDeg),
+                    field("sun_elevation_deg", &SceneLight::sunElevationDeg),
+                    field("ambient", &SceneLight::ambient),
+                    field("sky_horizon", &SceneLight::skyHorizon),
+                    field("sky_zenith", &SceneLight::skyZenith),
+                }),
           custom<WorldSpec>("features", readFeatures),
       },
       nullptr);  // the whole world is validated with the scenario
@@ -299,35 +287,6 @@ const Fields<SimulatorOptions>& headFields() {
   return table;
 }
 
-const Fields<StereoOptions>& cameraFields() {
-  static const Fields<StereoOptions> table{
-      field("width", &StereoOptions::width),
-      field("height", &StereoOptions::height),
-      field("hfov_deg", &StereoOptions::hfovDeg),
-      field("vfov_deg", &StereoOptions::vfovDeg),
-      field("baseline", &StereoOptions::baseline),
-      field("forward_offset", &StereoOptions::forwardOffset),
-      field("up_offset", &StereoOptions::upOffset),
-      field("noise_sigma", &StereoOptions::noiseSigma),
-      field("right_roll_deg", &StereoOptions::rightRollDeg),
-      field("right_vertical_deg", &StereoOptions::rightVerticalDeg),
-  };
-  return table;
-}
-
-const Fields<LightingOptions>& lightingFields() {
-  static const Fields<LightingOptions> table{
-      field("gain", &LightingOptions::gain),
-      field("offset", &LightingOptions::offset),
-      field("gain_drift_per_min", &LightingOptions::gainDriftPerMin),
-      field("offset_drift_per_min", &LightingOptions::offsetDriftPerMin),
-      field("gain_jitter", &LightingOptions::gainJitter),
-      field("right_gain", &LightingOptions::rightGain),
-      field("right_offset", &LightingOptions::rightOffset),
-  };
-  return table;
-}
-
 const Fields<RenderOptions>& renderFields() {
   using Filter = RenderOptions::Filter;
   static const Fields<RenderOptions> table{
@@ -356,8 +315,29 @@ const Fields<SimulatorOptions>& simulatorFields() {
       {
           section("rover", roverFields()),
           section("head", headFields()),
-          field("cameras", &SimulatorOptions::cameras, cameraFields()),
-          field("lighting", &SimulatorOptions::lighting, lightingFields()),
+          field("cameras", &SimulatorOptions::cameras,
+                Fields<StereoOptions>{
+                    field("width", &StereoOptions::width),
+                    field("height", &StereoOptions::height),
+                    field("hfov_deg", &StereoOptions::hfovDeg),
+                    field("vfov_deg", &StereoOptions::vfovDeg),
+                    field("baseline", &StereoOptions::baseline),
+                    field("forward_offset", &StereoOptions::forwardOffset),
+                    field("up_offset", &StereoOptions::upOffset),
+                    field("noise_sigma", &StereoOptions::noiseSigma),
+                    field("right_roll_deg", &StereoOptions::rightRollDeg),
+                    field("right_vertical_deg", &StereoOptions::rightVerticalDeg),
+                }),
+          field("lighting", &SimulatorOptions::lighting,
+                Fields<LightingOptions>{
+                    field("gain", &LightingOptions::gain),
+                    field("offset", &LightingOptions::offset),
+                    field("gain_drift_per_min", &LightingOptions::gainDriftPerMin),
+                    field("offset_drift_per_min", &LightingOptions::offsetDriftPerMin),
+                    field("gain_jitter", &LightingOptions::gainJitter),
+                    field("right_gain", &LightingOptions::rightGain),
+                    field("right_offset", &LightingOptions::rightOffset),
+                }),
           field("render", &SimulatorOptions::render, renderFields()),
       },
       nullptr);  // validated with the scenario
@@ -391,16 +371,22 @@ void readTarget(const Node& n, Scenario& s) {
   }
 }
 
+void readName(const Node& n, Scenario& s) {
+  s.name = n.as<std::string>();
+  if (s.name.empty()) n.fail("must not be empty");
+}
+
+// The root: its keys in document order; the world's and the simulator's sections are read onto
+// those members.
 const Fields<Scenario>& scenarioFields() {
   static const Fields<Scenario> table =
       Fields<Scenario>(
-          {required(custom<Scenario>("name",
-                                     [](const Node& n, Scenario& s) {
-                                       s.name = n.as<std::string>();
-                                       if (s.name.empty()) n.fail("must not be empty");
-                                     })),
-           field("description", &Scenario::description), field("paper", &Scenario::paper),
-           field("seed", &Scenario::seed, SeedCodec{})},
+          {
+              required(custom<Scenario>("name", readName)),
+              field("description", &Scenario::description),
+              field("paper", &Scenario::paper),
+              field("seed", &Scenario::seed, SeedCodec{}),
+          },
           nullptr) +
       worldFields().at(&Scenario::world) +
       Fields<Scenario>({required(custom<Scenario>("target", readTarget))}, nullptr) +

@@ -4,117 +4,90 @@
 #include "vsrover/config/correlator_yaml.h"
 
 namespace vsr::config {
-namespace {
 
-using T = TrackerOptions;
-
-const Fields<T::Accept>& acceptFields() {
-  static const Fields<T::Accept> table{
-      field("min_score", &T::Accept::minScore),
-      field("weak_score", &T::Accept::weakScore),
-      field("max_ratio", &T::Accept::maxRatio),
-      field("reacquire_score", &T::Accept::reacquireScore),
-      field("max_jump", &T::Accept::maxJump),
-      field("prefer_near_margin", &T::Accept::preferNearMargin),
-  };
-  return table;
-}
-
-const Fields<T::Search>& trackerSearchFields() {
-  static const Fields<T::Search> table{
-      field("predict", &T::Search::predict),
-      field("velocity_smoothing", &T::Search::velocitySmoothing),
-      field("radius", &T::Search::radius),
-      field("grow_per_miss", &T::Search::growPerMiss),
-      field("whole_image_fallback", &T::Search::wholeImageFallback),
-      field("bank_decay", &T::Search::bankDecay),
-  };
-  return table;
-}
-
-const Fields<T::Refresh>& refreshFields() {
-  static const Fields<T::Refresh> table{
-      field("policy", &T::Refresh::policy, byName(parseRefreshPolicy, refreshPolicyName)),
-      field("every_n", &T::Refresh::everyN),
-      field("score_decay", &T::Refresh::scoreDecay),
-      field("scale_change", &T::Refresh::scaleChange),
-      field("roll_change_deg", &T::Refresh::rollChangeDeg),
-      field("anchored", &T::Refresh::anchored),
-      field("anchor_min_score", &T::Refresh::anchorMinScore),
-      field("anchor_max_shift", &T::Refresh::anchorMaxShift),
-      field("anchor_weight", &T::Refresh::anchorWeight),
-      field("anchor_min_strong_fraction", &T::Refresh::anchorMinStrongFraction),
-  };
-  return table;
-}
-
-const Fields<T::Roll>& rollFields() {
-  static const Fields<T::Roll> table{
-      field("enabled", &T::Roll::enabled),
-      field("range_deg", &T::Roll::rangeDeg),
-      field("step_deg", &T::Roll::stepDeg),
-  };
-  return table;
-}
-
-const Fields<T::Scale>& scaleFields() {
-  static const Fields<T::Scale> table{
-      field("enabled", &T::Scale::enabled),
-      field("step", &T::Scale::step),
-      field("min_scale", &T::Scale::minScale),
-      field("max_scale", &T::Scale::maxScale),
-  };
-  return table;
-}
-
-const Fields<T::Foveal>& fovealFields() {
-  static const Fields<T::Foveal> table{
-      field("enabled", &T::Foveal::enabled),
-      field("template_size", &T::Foveal::templateSize),
-      field("dog", &T::Foveal::dog, DogCodec{}),
-      field("weak_threshold", &T::Foveal::weakThreshold),
-      field("min_strong_fraction", &T::Foveal::minStrongFraction),
-      field("radius", &T::Foveal::radius),
-      field("max_disagreement", &T::Foveal::maxDisagreement),
-      field("anchor_max_scale", &T::Foveal::anchorMaxScale),
-      field("follow_scale", &T::Foveal::followScale),
-  };
-  return table;
-}
-
-const Fields<SearchPatternOptions>& patternFields() {
-  static const Fields<SearchPatternOptions> table{
-      field("step", &SearchPatternOptions::step),
-      field("rings", &SearchPatternOptions::rings),
-      field("dwell_cycles", &SearchPatternOptions::dwellCycles),
-  };
-  return table;
-}
-
-const Fields<T::Loss>& lossFields() {
-  static const Fields<T::Loss> table{
-      field("loss_count", &T::Loss::lossCount),
-      field("pattern", &T::Loss::pattern, patternFields()),
-  };
-  return table;
-}
-
-}  // namespace
-
+// Each section's table is written where the section is, as in the YAML document.
 const Fields<TrackerOptions>& trackerFields() {
+  using T = TrackerOptions;
+  using Accept = T::Accept;
+  using Search = T::Search;
+  using Refresh = T::Refresh;
+  using Roll = T::Roll;
+  using Scale = T::Scale;
+  using Foveal = T::Foveal;
+  using Loss = T::Loss;
+  using Pattern = SearchPatternOptions;
   static const Fields<T> table{
       preset<T>(),
       field("front_end", &T::frontEnd, frontEndFields()),
       field("template_size", &T::templateSize),
       field("texture", &T::texture, textureFields()),
       field("subpixel", &T::subpixel, subpixelByName),
-      field("accept", &T::accept, acceptFields()),
-      field("search", &T::search, trackerSearchFields()),
-      field("refresh", &T::refresh, refreshFields()),
-      field("roll", &T::roll, rollFields()),
-      field("scale", &T::scale, scaleFields()),
-      field("foveal", &T::foveal, fovealFields()),
-      field("loss", &T::loss, lossFields()),
+      field("accept", &T::accept,
+            Fields<Accept>{
+                field("min_score", &Accept::minScore),
+                field("weak_score", &Accept::weakScore),
+                field("max_ratio", &Accept::maxRatio),
+                field("reacquire_score", &Accept::reacquireScore),
+                field("max_jump", &Accept::maxJump),
+                field("prefer_near_margin", &Accept::preferNearMargin),
+            }),
+      field("search", &T::search,
+            Fields<Search>{
+                field("predict", &Search::predict),
+                field("velocity_smoothing", &Search::velocitySmoothing),
+                field("radius", &Search::radius),
+                field("grow_per_miss", &Search::growPerMiss),
+                field("whole_image_fallback", &Search::wholeImageFallback),
+                field("bank_decay", &Search::bankDecay),
+            }),
+      field("refresh", &T::refresh,
+            Fields<Refresh>{
+                field("policy", &Refresh::policy, byName(parseRefreshPolicy, refreshPolicyName)),
+                field("every_n", &Refresh::everyN),
+                field("score_decay", &Refresh::scoreDecay),
+                field("scale_change", &Refresh::scaleChange),
+                field("roll_change_deg", &Refresh::rollChangeDeg),
+                field("anchored", &Refresh::anchored),
+                field("anchor_min_score", &Refresh::anchorMinScore),
+                field("anchor_max_shift", &Refresh::anchorMaxShift),
+                field("anchor_weight", &Refresh::anchorWeight),
+                field("anchor_min_strong_fraction", &Refresh::anchorMinStrongFraction),
+            }),
+      field("roll", &T::roll,
+            Fields<Roll>{
+                field("enabled", &Roll::enabled),
+                field("range_deg", &Roll::rangeDeg),
+                field("step_deg", &Roll::stepDeg),
+            }),
+      field("scale", &T::scale,
+            Fields<Scale>{
+                field("enabled", &Scale::enabled),
+                field("step", &Scale::step),
+                field("min_scale", &Scale::minScale),
+                field("max_scale", &Scale::maxScale),
+            }),
+      field("foveal", &T::foveal,
+            Fields<Foveal>{
+                field("enabled", &Foveal::enabled),
+                field("template_size", &Foveal::templateSize),
+                field("dog", &Foveal::dog, DogCodec{}),
+                field("weak_threshold", &Foveal::weakThreshold),
+                field("min_strong_fraction", &Foveal::minStrongFraction),
+                field("radius", &Foveal::radius),
+                field("max_disagreement", &Foveal::maxDisagreement),
+                field("anchor_max_scale", &Foveal::anchorMaxScale),
+                field("follow_scale", &Foveal::followScale),
+            }),
+      field("loss", &T::loss,
+            Fields<Loss>{
+                field("loss_count", &Loss::lossCount),
+                field("pattern", &Loss::pattern,
+                      Fields<Pattern>{
+                          field("step", &Pattern::step),
+                          field("rings", &Pattern::rings),
+                          field("dwell_cycles", &Pattern::dwellCycles),
+                      }),
+            }),
   };
   return table;
 }

@@ -5,17 +5,20 @@
 /// table's keys) and writing (every key, through YAML::Emitter).
 ///
 /// \code
-///   const Fields<GazeOptions>& gazeFields() {
-///     static const Fields<GazeOptions> table{
-///         field("lambda_near", &GazeOptions::lambdaNear),    // bool, int, double, string
-///         field("offset", &GazeOptions::offset),             // Point2d: [x, y]
-///         field("tilt_cue", &DriveLawOptions::tiltCue, Flow{tiltCueFields()}),  // nested map
-///         field("bands", &DriveLawOptions::bands, listOf(Flow{bandFields()})),  // list of maps
+///   const Fields<DriveLawOptions>& driveFields() {
+///     static const Fields<DriveLawOptions> table{
+///         field("steer_gain", &DriveLawOptions::steerGain),      // bool, int, double, string
+///         field("bands", &DriveLawOptions::bands,                 // a codec: a list of maps,
+///               listOf(Flow{Fields<SpeedBand>{                     // each one {a: 1, b: 2}
+///                   field("min_range", &SpeedBand::minRange),
+///                   field("speed", &SpeedBand::speed),
+///               }})),
+///         field("tilt_cue", &DriveLawOptions::tiltCue, tiltCueFields()),  // a nested map
 ///     };
 ///     return table;
 ///   }
-///   void read(const Node& n, GazeOptions& o) { gazeFields().read(n, o); }
-///   void write(YAML::Emitter& out, const GazeOptions& o) { gazeFields().write(out, o); }
+///   void read(const Node& n, DriveLawOptions& o) { driveFields().read(n, o); }
+///   void write(YAML::Emitter& out, const DriveLawOptions& o) { driveFields().write(out, o); }
 /// \endcode
 ///
 /// A *codec* converts one value: an object with `read(const Node&, V&) const` (overrides \p V
@@ -85,10 +88,15 @@ class Fields {
   }
 
   /// Refuses keys outside the table (Node::allowOnly), overrides the fields present in map \p n
-  /// in table order, then runs the checks. A null node (an empty section) changes nothing.
-  /// \throws vsr::ConfigError naming the file, line and field.
+  /// in table order, then runs the checks. A null node (an empty section) changes nothing, unless
+  /// the table has a required key. \throws vsr::ConfigError naming the file, line and field.
   void read(const Node& n, S& s) const {
-    if (n.isNull()) return;
+    if (n.isNull()) {
+      for (const Field<S>& f : fields_) {
+        if (f.required) (void)n.child(f.key);  // throws "must be a map with a field ..."
+      }
+      return;
+    }
     const std::vector<std::string_view> allowed = keys();
     n.allowOnly(allowed);
     for (const Field<S>& f : fields_) {
