@@ -276,6 +276,8 @@ struct Flow {
     inner.write(out, v);
   }
 };
+template <class C>
+Flow(C) -> Flow<C>;  // Flow{table}
 /// The member's default codec, written in flow style: field("texture", &X::texture, flow).
 inline constexpr Flow<> flow{};
 
@@ -283,7 +285,7 @@ inline constexpr Flow<> flow{};
 /// element starts from a default-constructed value). Written as a block list.
 template <class C>
 struct ListOf {
-  C element;
+  C element{};
   template <class T>
   void read(const Node& n, std::vector<T>& v) const {
     std::vector<T> out;
@@ -314,8 +316,8 @@ ListOf<C> listOf(C element) {
 /// vsr::ConfigError at the node) and written with its name function.
 template <class Parse, class Name>
 struct ByName {
-  Parse parse;
-  Name name;
+  Parse parse{};
+  Name name{};
   template <class E>
   void read(const Node& n, E& v) const {
     validated(n, [&] { v = parse(n.as<std::string>()); });
