@@ -40,6 +40,7 @@ vsr_add_layer(transport
           src/command_gate.cpp src/drive_server.cpp src/drive_client.cpp src/head_server.cpp
           src/head_client.cpp src/camera.cpp src/devices.cpp src/process.cpp
           src/servo_messages.cpp src/sequence_channel.cpp src/program.cpp src/device_program.cpp
+          src/options_yaml.cpp
   DEPENDS vsrover::robot vsrover::config CycloneDDS::ddsc
   PRIVATE_DEPENDS "$<LINK_LIBRARY:WHOLE_ARCHIVE,vsrover_transport_msgs>" spdlog::spdlog)
 # The generated types live inside vsrover::transport (whole archive: every descriptor, once);
