@@ -22,7 +22,7 @@
 #include "vsrover/sim/scenario.h"
 #include "vsrover/stereo/calibrate.h"
 #include "vsrover/stereo/image_file.h"
-#include "vsrover_calib/synthetic_captures.h"
+#include "vsrover/stereo/synthetic_captures.h"
 
 namespace vsr {
 namespace {

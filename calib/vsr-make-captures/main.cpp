@@ -18,7 +18,7 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover_app/cli.h"
-#include "vsrover_calib/synthetic_captures.h"
+#include "vsrover/stereo/synthetic_captures.h"
 
 namespace {
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// The interim (real-texture) twelve-target capture-set generator, vsr-make-captures. It made
-/// the shipped set before the simulator existed; the shipped set (data/calib/twelve-targets) is
-/// now rendered by `vsr-sim capture-calibration` with the simulator's stereo cameras, and this
+/// Real-texture twelve-target capture sets with exactly known disparities (vsr-make-captures). It
+/// made the shipped set before the simulator existed; the shipped set (data/calib/twelve-targets)
+/// is now rendered by `vsr-sim capture-calibration` with the simulator's stereo cameras, and this
 /// generator remains for capture sets with exactly known disparities (and region manifests).
 ///
 /// Each target is a fronto-parallel board covered with a real texture (Debian-packaged imagery:
@@ -100,9 +100,9 @@ std::vector<SynthTarget> renderTargets(const SynthOptions& options);
 CaptureSet writeCaptureSet(const std::filesystem::path& dir, const SynthOptions& options,
                            const std::string& description);
 
-/// Finds a Debian-packaged data file by name ("gravel.png", "aloeL.jpg"): looks in
-/// $VSR_DEBIAN_DATA_DIR, the build's default cache (.cache/debian-data), then the installed
-/// packages (skimage data, opencv-doc examples). \throws vsr::IoError naming the folders.
+/// Finds a Debian-packaged data file by name ("gravel.png", "aloeL.jpg") on the standard data
+/// path (vsr::DataPath::standard(): $VSR_DEBIAN_DATA_DIR, the build's data cache, the installed
+/// packages). \throws vsr::IoError naming the folders searched.
 std::filesystem::path findDataFile(const std::string& name);
 
 }  // namespace vsr::calib

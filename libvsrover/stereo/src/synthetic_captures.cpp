@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover_calib/synthetic_captures.h"
+#include "vsrover/stereo/synthetic_captures.h"
 
 #include <cmath>
-#include <cstdlib>
 #include <numbers>
 #include <random>
 #include <string>
@@ -12,6 +11,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
 
 namespace vsr::calib {
@@ -252,26 +252,7 @@ CaptureSet writeCaptureSet(const fs::path& dir, const SynthOptions& options,
 }
 
 fs::path findDataFile(const std::string& name) {
-  std::vector<fs::path> roots;
-  if (const char* env = std::getenv("VSR_DEBIAN_DATA_DIR"); env != nullptr && *env != '\0') {
-    roots.emplace_back(env);
-  }
-  roots.emplace_back(VSR_CALIB_DEFAULT_DATA_DIR);
-  roots.emplace_back("/");
-  std::string tried;
-  for (const fs::path& root : roots) {
-    for (const char* sub :
-         {"usr/lib/python3/dist-packages/skimage/data", "usr/share/doc/opencv-doc/examples/data"}) {
-      fs::path candidate = root / sub / name;
-      std::error_code ec;
-      if (fs::is_regular_file(candidate, ec)) return candidate;
-      tried += "\n  " + (root / sub).string();
-    }
-  }
-  throw IoError("data file '" + name +
-                "' not found (it comes from the python3-skimage / opencv-doc packages; "
-                "scripts/setup.sh unpacks them, or set VSR_DEBIAN_DATA_DIR). Searched:" +
-                tried);
+  return DataPath::standard().find(name);
 }
 
 }  // namespace vsr::calib
