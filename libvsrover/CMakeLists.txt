@@ -14,6 +14,7 @@ if(NOT VSR_CORE_ONLY)
   add_subdirectory(sim)        # simulated world, rover, mast, stereo cameras, renderer
   add_subdirectory(control)    # gaze fixation, drive law, stop, supervisor, the servo (issue 6)
   add_subdirectory(transport)  # Cyclone DDS: topics, QoS, device servers and clients (issue 7)
+  add_subdirectory(console)    # the operator console: link delays, view of the rover, commands
   add_subdirectory(simrover)   # the simulated rover: devices, calibration, closed loop, batches
 endif()
 

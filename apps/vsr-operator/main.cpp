@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-operator: the operator console, a web page served on 127.0.0.1 that talks to the rover
-// over DDS (console.h), through a link with configurable delays (link.h).
+// over DDS through a link with configurable delays (vsrover/console/console.h). This file is
+// the command line, the HTTP routes onto the console, and the output of a scripted run.
 //
 //   vsr-operator [--launch SCENARIO.yaml [--launch-out DIR] [--bin-dir DIR]] [--port N]
 //                [--delay S | --uplink-delay S --downlink-delay S] [--image-rate HZ]
@@ -10,18 +11,19 @@
 // With --launch it starts the simulated rover first (vsr-launch SCENARIO --no-designate:
 // vsr-world --lockstep, vsr-drive, vsr-pantilt, vsr-camera, vsr-servo on loopback) and ends it
 // by pid when it stops. It prints the console's URL on stdout. --script sequence is a scripted
-// operator for delayed runs (data/scenarios/table1_delayed.yaml): it waits for the first image
-// to come down, uploads one command sequence (approach the scenario's target where the truth
-// shows it in that image, a panorama, a report), waits for the report to come down, and
-// writes OUT/table.csv, OUT/run.json and OUT/trajectory.png; no browser needed.
+// operator for delayed runs (data/scenarios/table1_delayed.yaml; vsrover/console/
+// scripted_operator.h): it waits for the first image to come down, uploads one command
+// sequence (approach the scenario's target where the truth shows it in that image, a panorama,
+// a report), waits for the report to come down, and writes OUT/table.csv, OUT/run.json and
+// OUT/trajectory.png; no browser needed.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iostream>
-#include <numbers>
 #include <optional>
 #include <random>
 #include <sstream>
@@ -33,9 +35,10 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
-#include "console.h"
 #include "web_assets.h"
 
+#include "vsrover/console/console.h"
+#include "vsrover/console/scripted_operator.h"
 #include "vsrover/core/error.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/plot.h"
@@ -46,13 +49,10 @@ namespace {
 
 namespace fs = std::filesystem;
 namespace tr = vsr::transport;
+namespace con = vsr::console;
 namespace op = vsr::operatorapp;
 using nlohmann::json;
-using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
 void sleepFor(double s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }
@@ -81,7 +81,7 @@ double field(const json& j, const char* key, double fallback = std::nan("")) {
   return j[key].get<double>();
 }
 
-void routes(httplib::Server& svr, op::Console& console) {
+void routes(httplib::Server& svr, con::Console& console) {
   for (const op::WebAsset& a : op::webAssets()) {
     const std::string path = a.path == "index.html" ? "/" : "/" + a.path;
     svr.Get(path, [a](const httplib::Request&, httplib::Response& res) {
@@ -119,10 +119,10 @@ void routes(httplib::Server& svr, op::Console& console) {
           [&, jpeg](const httplib::Request& req, httplib::Response& res) {
             jpeg(res, console.panoramaJpeg(static_cast<std::size_t>(std::stoul(req.matches[1]))));
           });
-  auto post = [&](const char* path, std::function<op::CommandReceipt(const json&)> f) {
+  auto post = [&](const char* path, std::function<con::CommandReceipt(const json&)> f) {
     svr.Post(path, [f](const httplib::Request& req, httplib::Response& res) {
       try {
-        const op::CommandReceipt r = f(body(req));
+        const con::CommandReceipt r = f(body(req));
         sendJson(res, r.toJson(), r.queued ? 200 : 409);
       } catch (const std::exception& e) {
         sendJson(res, {{"queued", false}, {"message", std::string("bad request: ") + e.what()}},
@@ -150,122 +150,87 @@ void routes(httplib::Server& svr, op::Console& console) {
   });
 }
 
-// The scripted operator of a delayed run (see the file comment).
-struct Script {
-  std::vector<double> pans{-60, -30, 0, 30, 60};
-  double tilt = -10.0;
-  fs::path out;
-  double rowEvery = 60.0;  // simulated s between table rows
-  bool check = false;      // exit 1 unless the rover arrived and every panorama frame came down
-};
-
-int runScript(op::Console& console, const Script& script, const std::function<bool()>& failed,
-              double uplink, double downlink) {
-  fs::create_directories(script.out);
-  const auto wall0 = Clock::now();
-  spdlog::info("scripted operator: waiting for the first image to come down (downlink delay {} s)",
-               downlink);
-  json st;
-  for (;;) {
-    if (tr::stopRequested() || failed()) return 1;
-    st = console.state(1e300);
-    // A frame taken while the servo was running (it refuses clicks on frames from before its
-    // start): the first status that came down says when that was.
-    if (st["image"]["seq"].get<std::uint64_t>() > 0 && !console.truth().is_null() &&
-        !st["status"].is_null() &&
-        st["image"]["stamp"].get<double>() >= st["status"]["time"].get<double>()) {
-      break;
-    }
-    sleepFor(0.05);
-  }
-  const json truth = console.truth();
-  if (!truth["target_in_image"].get<bool>()) {
-    spdlog::error("the scenario's target is not in the first image that came down");
-    return 1;
-  }
-  const double stamp = st["image"]["stamp"].get<double>();
-  const double u = truth["target_u"].get<double>(), v = truth["target_v"].get<double>();
-  const double t0 = console.now();
-  const op::CommandReceipt r = console.uploadSequence(u, v, stamp, 0.0, script.pans, script.tilt);
-  spdlog::info("{}", r.message);
-  const double x0 = truth["x"].get<double>(), y0 = truth["y"].get<double>();
-  const double odo0 = truth["odometer"].get<double>();
-  for (;;) {
-    if (tr::stopRequested() || failed()) return 1;
-    st = console.state(1e300);
-    if (!st["reports"].empty()) break;
-    sleepFor(0.1);
-  }
-  const double t1 = console.now();
-  const double wall = since(wall0);
-  const json full = console.state(-1e300);
-  const json& traj = full["trajectory"];
-  // Table 1's columns: time, X, Y, heading, distance (from the start, as the rover moved).
-  std::ofstream csv(script.out / "table.csv");
+// The output of a scripted run: OUT/table.csv (the Table 1 columns), OUT/run.json,
+// OUT/trajectory.png and a line on stdout.
+void writeScriptedRun(const con::ScriptedRun& run, const fs::path& out) {
+  std::ofstream csv(out / "table.csv");
   csv << "time_min,x_m,y_m,heading_deg,distance_m\n";
-  double next = traj["t"].empty() ? 0.0 : traj["t"][0].get<double>();
-  double dist = 0.0, px = x0, py = y0;
-  std::vector<double> xs, ys;
-  json rows = json::array();
-  for (std::size_t i = 0; i < traj["t"].size(); ++i) {
-    const double t = traj["t"][i].get<double>(), x = traj["x"][i].get<double>(),
-                 y = traj["y"][i].get<double>(), yaw = traj["yaw"][i].get<double>();
-    dist += std::hypot(x - px, y - py);
-    px = x;
-    py = y;
-    xs.push_back(x);
-    ys.push_back(y);
-    if (t + 1e-9 >= next || i + 1 == traj["t"].size()) {
-      const double tmin = (t - traj["t"][0].get<double>()) / 60.0;
-      csv << fixed(tmin, 2) << "," << fixed(x, 2) << "," << fixed(y, 2) << ","
-          << fixed(yaw * 180.0 / std::numbers::pi, 1) << "," << fixed(dist, 2) << "\n";
-      rows.push_back({tmin, x, y, yaw * 180.0 / std::numbers::pi, dist});
-      next = t + script.rowEvery;
-    }
+  for (const con::TableRow& r : run.table) {
+    csv << fixed(r.minutes, 2) << "," << fixed(r.x, 2) << "," << fixed(r.y, 2) << ","
+        << fixed(r.headingDeg, 1) << "," << fixed(r.distance, 2) << "\n";
   }
-  json run = {
-      {"uplink_delay_s", uplink},
-      {"downlink_delay_s", downlink},
-      {"sequence_uploaded_at_s", t0},
-      {"report_received_at_s", t1},
-      {"command_cycle_s", t1 - t0},
-      {"wall_time_s", wall},
-      {"distance_driven_m",
-       full["truth"].is_null() ? json() : json(full["truth"]["odometer"].get<double>() - odo0)},
-      {"final_state", full["status"].is_null() ? json() : full["status"]["state"]},
-      {"panorama_images", full["panorama"].size()},
-      {"report", full["reports"].back()},
-      {"table_columns", {"time_min", "x_m", "y_m", "heading_deg", "distance_m"}},
-      {"table", rows},
-      {"log", full["log"]}};
-  vsr::report::writeTextFile(script.out / "run.json", run.dump(2) + "\n");
-  if (!xs.empty()) {
+  vsr::report::writeTextFile(out / "run.json", run.toJson().dump(2) + "\n");
+  if (!run.xs.empty()) {
     vsr::report::Plot plot("Delayed run: trajectory (ground truth, top down)");
     // The same scale on both axes as far as the plot's shape allows: a straight drive looks
     // straight, not like the wiggles of a centimetre-scale y axis.
-    const auto [xlo, xhi] = std::minmax_element(xs.begin(), xs.end());
-    const auto [ylo, yhi] = std::minmax_element(ys.begin(), ys.end());
+    const auto [xlo, xhi] = std::minmax_element(run.xs.begin(), run.xs.end());
+    const auto [ylo, yhi] = std::minmax_element(run.ys.begin(), run.ys.end());
     const double half = std::max({1.0, 0.3 * (*xhi - *xlo), 0.6 * (*yhi - *ylo)});
     const double yc = 0.5 * (*ylo + *yhi);
-    plot.xlabel("x (m)").ylabel("y (m)").yrange(yc - half, yc + half).line("rover", xs, ys);
-    plot.save(script.out / "trajectory.png");
+    plot.xlabel("x (m)").ylabel("y (m)").yrange(yc - half, yc + half).line("rover", run.xs, run.ys);
+    plot.save(out / "trajectory.png");
   }
-  std::cout << "delayed run: uplink " << uplink << " s, downlink " << downlink
-            << " s; one command cycle (sequence up, report down) took " << fixed(t1 - t0, 1)
-            << " s simulated, " << fixed(wall, 1) << " s wall; " << run["distance_driven_m"]
-            << " m driven, final state " << run["final_state"] << ", " << run["panorama_images"]
-            << " panorama images\ntable: " << (script.out / "table.csv").string() << std::endl;
-  if (script.check) {
-    const std::string report = full["reports"].back().get<std::string>();
-    const bool arrived = report.find("outcome: arrived") != std::string::npos;
-    const bool allImages = full["panorama"].size() == script.pans.size();
-    if (!arrived || !allImages) {
-      spdlog::error("--check: the sequence did not arrive with all {} panorama frames (report: {})",
-                    script.pans.size(), report);
-      return 1;
-    }
+  std::cout << "delayed run: uplink " << run.link.uplink << " s, downlink " << run.link.downlink
+            << " s; one command cycle (sequence up, report down) took "
+            << fixed(run.commandCycle(), 1) << " s simulated, " << fixed(run.wallTime, 1)
+            << " s wall; " << run.distanceDriven << " m driven, final state " << run.finalState
+            << ", " << run.panoramaImages
+            << " panorama images\ntable: " << (out / "table.csv").string() << std::endl;
+}
+
+// The scripted operator of a delayed run (see the file comment); 1 when it was abandoned, the
+// target was not in the first frame, or (check) the sequence did not arrive with every frame.
+int runScript(con::Console& console, const con::LinkOptions& link,
+              const con::ScriptedOperatorOptions& options, const fs::path& out, bool check,
+              const std::function<bool()>& abandon) {
+  fs::create_directories(out);
+  con::ScriptedOperator op(console, link, options);
+  spdlog::info("scripted operator: waiting for the first image to come down (downlink delay {} s)",
+               link.downlink);
+  if (!op.waitForFirstFrame(abandon)) return 1;
+  if (!op.targetInFrame()) {
+    spdlog::error("the scenario's target is not in the first image that came down");
+    return 1;
+  }
+  spdlog::info("{}", op.upload().message);
+  if (!op.waitForReport(abandon)) return 1;
+  const con::ScriptedRun run = op.result();
+  writeScriptedRun(run, out);
+  if (check && (!run.arrived() || run.panoramaImages != options.pansDeg.size())) {
+    spdlog::error("--check: the sequence did not arrive with all {} panorama frames (report: {})",
+                  options.pansDeg.size(), run.report);
+    return 1;
   }
   return 0;
+}
+
+// vsr-launch --no-designate for \p scenario: the simulated rover the console talks to. Its log
+// goes to OUT/vsr-launch.log; \p maxDesignationAge < 0 leaves the servo's limit as it is.
+struct RoverLaunch {
+  std::string scenario, out, binDir, time, logLevel, ns;
+  int domain = -1;
+  double maxDesignationAge = -1.0;
+};
+
+tr::Subprocess startRover(const RoverLaunch& l, fs::path& log) {
+  const fs::path out = l.out.empty() ? fs::path("vsr-operator-out") : fs::path(l.out);
+  fs::create_directories(out);
+  std::vector<std::string> args{l.scenario, "-o",   out.string(),  "--no-designate", "-q",
+                                "--time",   l.time, "--log-level", l.logLevel};
+  if (!l.ns.empty()) args.insert(args.end(), {"--namespace", l.ns});
+  if (l.domain >= 0) args.insert(args.end(), {"--domain", std::to_string(l.domain)});
+  if (!l.binDir.empty()) args.insert(args.end(), {"--bin-dir", l.binDir});
+  if (l.maxDesignationAge >= 0.0)
+    args.insert(args.end(), {"--max-designation-age", fixed(l.maxDesignationAge, 3)});
+  tr::SpawnOptions so;
+  so.args = args;
+  log = out / "vsr-launch.log";
+  so.stderrFile = log;
+  so.stdoutFile = out / "vsr-launch.stdout";
+  tr::Subprocess rover = tr::Subprocess::spawn(tr::findProgram(l.binDir, "vsr-launch"), so);
+  spdlog::info("started vsr-launch (pid {}) for {}: log {}", rover.pid(), l.scenario, log.string());
+  return rover;
 }
 
 }  // namespace
@@ -275,21 +240,22 @@ int main(int argc, char** argv) {
       "The operator console: a web page on 127.0.0.1 that shows the rover's camera and "
       "telemetry and sends designations, drive, stop, head and parameter commands over "
       "DDS, through a link with configurable delays."};
-  op::ConsoleOptions options;
-  int domain = -1;
+  con::ConsoleOptions options;
+  RoverLaunch launch;
+  launch.time = "lockstep";
   int port = 0;
   std::string logLevel = "info";
-  std::string launch, launchOut, binDir, urlFile, scriptName, scriptOut;
-  std::string time = "lockstep";
+  std::string urlFile, scriptName, scriptOut;
   double delay = -1.0;
-  double maxDesignationAge = -1.0;
-  Script script;
-  app.add_option("--launch", launch,
+  con::ScriptedOperatorOptions script;
+  bool check = false;
+  app.add_option("--launch", launch.scenario,
                  "start the simulated rover for this scenario first (vsr-launch --no-designate)");
-  app.add_option("--launch-out", launchOut,
+  app.add_option("--launch-out", launch.out,
                  "vsr-launch's output folder (default vsr-operator-out)");
-  app.add_option("--bin-dir", binDir, "folder of the programs (default: next to vsr-operator)");
-  app.add_option("--time", time, "with --launch: lockstep (default) or realtime")
+  app.add_option("--bin-dir", launch.binDir,
+                 "folder of the programs (default: next to vsr-operator)");
+  app.add_option("--time", launch.time, "with --launch: lockstep (default) or realtime")
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--port", port, "HTTP port on 127.0.0.1 (default 0: a free one)");
   app.add_option("--url-file", urlFile, "write the console's URL to this file too");
@@ -299,7 +265,7 @@ int main(int argc, char** argv) {
                  "rover -> operator delay (simulated s)");
   app.add_option("--image-rate", options.imageRate,
                  "camera frames sent down per simulated second (default 5)");
-  app.add_option("--max-designation-age", maxDesignationAge,
+  app.add_option("--max-designation-age", launch.maxDesignationAge,
                  "with --launch: vsr-servo's limit on a designation's age (default: twice the "
                  "round-trip delay + 60 s when delayed, else vsr-servo's 5 s)");
   app.add_option("--script", scriptName,
@@ -307,16 +273,16 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sequence"}));
   app.add_option("--out", scriptOut,
                  "--script's output folder (table.csv, run.json, trajectory.png)");
-  app.add_option("--pan-deg", script.pans, "--script: panorama pan angles (deg)");
-  app.add_option("--tilt-deg", script.tilt, "--script: panorama tilt (deg)");
-  app.add_flag("--check", script.check,
+  app.add_option("--pan-deg", script.pansDeg, "--script: panorama pan angles (deg)");
+  app.add_option("--tilt-deg", script.tiltDeg, "--script: panorama tilt (deg)");
+  app.add_flag("--check", check,
                "--script: exit 1 unless the rover arrived and every panorama frame came down");
   app.add_option("--row-every", script.rowEvery,
                  "--script: simulated seconds between table rows (default 60)");
   bool isolate = false;
   app.add_flag("--isolate", isolate,
                "with --launch: a random DDS domain and a namespace of this process's own (tests)");
-  app.add_option("--domain", domain, "DDS domain id (default: ROS_DOMAIN_ID or 0)");
+  app.add_option("--domain", launch.domain, "DDS domain id (default: ROS_DOMAIN_ID or 0)");
   app.add_option("--namespace", options.ns, "the rover's ROS 2 namespace (default: none)");
   app.add_option("--log-level", logLevel, "log level (default info)");
   CLI11_PARSE(app, argc, argv);
@@ -330,39 +296,26 @@ int main(int argc, char** argv) {
     if (delay >= 0.0) options.link.uplink = options.link.downlink = delay;
     if (isolate) {
       std::random_device rd;
-      domain = 1 + static_cast<int>(rd() % 230U);
+      launch.domain = 1 + static_cast<int>(rd() % 230U);
       options.ns = (options.ns.empty() ? "op" : options.ns + "/op") + std::to_string(::getpid());
-      spdlog::info("isolated: domain {}, namespace '{}'", domain, options.ns);
+      spdlog::info("isolated: domain {}, namespace '{}'", launch.domain, options.ns);
     }
     options.validate();
     if (port < 0 || port > 65535)
       throw vsr::InvalidArgument("--port " + std::to_string(port) + " is outside 0 .. 65535");
-    if (!scriptName.empty() && scriptOut.empty())
-      throw vsr::InvalidArgument("--script needs --out DIR");
+    if (!scriptName.empty()) {
+      if (scriptOut.empty()) throw vsr::InvalidArgument("--script needs --out DIR");
+      script.validate();
+    }
 
     std::optional<tr::Subprocess> rover;
     fs::path roverLog;
-    if (!launch.empty()) {
-      const fs::path out = launchOut.empty() ? fs::path("vsr-operator-out") : fs::path(launchOut);
-      fs::create_directories(out);
-      std::vector<std::string> args{launch,   "-o", out.string(),  "--no-designate", "-q",
-                                    "--time", time, "--log-level", logLevel};
-      if (!options.ns.empty()) args.insert(args.end(), {"--namespace", options.ns});
-      if (domain >= 0) args.insert(args.end(), {"--domain", std::to_string(domain)});
-      if (!binDir.empty()) args.insert(args.end(), {"--bin-dir", binDir});
-      const double roundTrip = options.link.uplink + options.link.downlink;
-      if (maxDesignationAge < 0.0 && roundTrip > 0.0)
-        maxDesignationAge = std::min(3600.0, 2.0 * roundTrip + 60.0);
-      if (maxDesignationAge >= 0.0)
-        args.insert(args.end(), {"--max-designation-age", fixed(maxDesignationAge, 3)});
-      tr::SpawnOptions so;
-      so.args = args;
-      roverLog = out / "vsr-launch.log";
-      so.stderrFile = roverLog;
-      so.stdoutFile = out / "vsr-launch.stdout";
-      rover = tr::Subprocess::spawn(tr::findProgram(binDir, "vsr-launch"), so);
-      spdlog::info("started vsr-launch (pid {}) for {}: log {}", rover->pid(), launch,
-                   roverLog.string());
+    if (!launch.scenario.empty()) {
+      launch.logLevel = logLevel;
+      launch.ns = options.ns;
+      if (launch.maxDesignationAge < 0.0)
+        launch.maxDesignationAge = options.link.designationAgeLimit();
+      rover = startRover(launch, roverLog);
     }
     auto roverFailed = [&] {
       if (rover && !rover->running()) {
@@ -374,9 +327,9 @@ int main(int argc, char** argv) {
     };
 
     tr::DomainOptions dom;
-    dom.domainId = domain;
+    dom.domainId = launch.domain;
     tr::Participant participant(dom);
-    op::Console console(participant, options);
+    con::Console console(participant, options);
 
     httplib::Server svr;
     routes(svr, console);
@@ -403,9 +356,8 @@ int main(int argc, char** argv) {
       }
     });
     if (!scriptName.empty()) {
-      Script s = script;
-      s.out = scriptOut;
-      code = runScript(console, s, roverFailed, options.link.uplink, options.link.downlink);
+      code = runScript(console, options.link, script, scriptOut, check,
+                       [&] { return tr::stopRequested() || roverFailed(); });
     } else {
       while (!tr::stopRequested()) {
         if (roverFailed()) {

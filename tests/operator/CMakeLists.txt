@@ -1,13 +1,11 @@
-# The operator console (issue 8). operator_unit_test: the link's delay lines (unit; the on-board
-# command sequences' parsing is tested in libvsrover/control). operator_sequence_test: a sequence executed by the servo
-# node on the simulated rover in this process (closedloop). operator.browser: the console in a
-# real headless Chromium through chromedriver (Debian's chromium and chromium-driver, node for
-# the WebDriver client), against the simulated rover that vsr-operator --launch starts; the
-# test starts everything itself on 127.0.0.1 and ends it by pid (multiprocess).
-vsr_add_test(operator_unit_test
-  SOURCES link_test.cpp
-  LIBS vsr_operator_console LABELS unit)
-
+# The operator console; its unit tests (the link's delay lines, the view of the rover,
+# the commands over DDS, the scripted operator's table) are in libvsrover/console, the on-board
+# command sequences' parsing in libvsrover/control. operator_sequence_test: a sequence executed
+# by the servo node on the simulated rover in this process (closedloop). operator.browser: the
+# console in a real headless Chromium through chromedriver (Debian's chromium and
+# chromium-driver, node for the WebDriver client), against the simulated rover that
+# vsr-operator --launch starts; the test starts everything itself on 127.0.0.1 and ends it by
+# pid (multiprocess).
 vsr_add_test(operator_sequence_test
   SOURCES sequence_test.cpp
   LIBS vsrover::simrover LABELS closedloop TIMEOUT 300)

@@ -7,12 +7,11 @@
 /// clock otherwise. The delays are what the paper's operators lived with (6 min each way).
 #pragma once
 
+#include <cstddef>
 #include <deque>
-#include <string>
 #include <utility>
-#include <vector>
 
-namespace vsr::operatorapp {
+namespace vsr::console {
 
 /// Delays of the link (simulated seconds).
 struct LinkOptions {
@@ -20,6 +19,12 @@ struct LinkOptions {
   double downlink = 0.0;  ///< Rover -> operator (s, 0 .. 7200). Default 0.
   /// \throws vsr::InvalidArgument naming the field and its range.
   void validate() const;
+  /// The age a designation may reach on the rover over this link (s), or a negative value when
+  /// there is no delay (the servo's own limit then holds). A click is on a frame that is a
+  /// downlink old when the operator sees it and an uplink older when the rover gets it: twice
+  /// the round trip plus a minute for the operator, at most an hour. The rover stands still
+  /// while idle, so the old frame still shows what it sees.
+  [[nodiscard]] double designationAgeLimit() const;
 };
 
 /// Items in the order they entered, each released once its delay has passed. An item released
@@ -28,13 +33,16 @@ struct LinkOptions {
 template <class T>
 class DelayLine {
  public:
+  /// One item on the line.
   struct Entry {
     double entered = 0.0;  ///< Time it entered the line.
     double due = 0.0;      ///< Time it leaves.
-    T item;
+    T item;                ///< What travels.
   };
 
+  /// A line that holds every item for \p delay (s, >= 0).
   explicit DelayLine(double delay = 0.0) : delay_(delay) {}
+  /// How long an item stays on the line (s).
   [[nodiscard]] double delay() const { return delay_; }
   /// Adds \p item at time \p now; it leaves at now + delay().
   void push(double now, T item) { q_.push_back(Entry{now, now + delay_, std::move(item)}); }
@@ -50,8 +58,11 @@ class DelayLine {
     }
     return n;
   }
+  /// Items on the line.
   [[nodiscard]] std::size_t size() const { return q_.size(); }
+  /// Whether nothing is on the line.
   [[nodiscard]] bool empty() const { return q_.empty(); }
+  /// The items on the line, oldest first.
   [[nodiscard]] const std::deque<Entry>& entries() const { return q_; }
 
  private:
@@ -59,4 +70,4 @@ class DelayLine {
   std::deque<Entry> q_;
 };
 
-}  // namespace vsr::operatorapp
+}  // namespace vsr::console

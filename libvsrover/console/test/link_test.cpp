@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The operator's link: delay lines in simulated time and their options.
-#include "link.h"
+#include "vsrover/console/link.h"
 
 #include <string>
 #include <vector>
@@ -9,7 +9,7 @@
 
 #include "vsrover/core/error.h"
 
-namespace vsr::operatorapp {
+namespace vsr::console {
 namespace {
 
 TEST(DelayLine, ReleasesEachItemOnceAfterItsDelayInOrder) {
@@ -62,5 +62,15 @@ TEST(LinkOptions, NamesTheBadDelay) {
   EXPECT_THROW(o.validate(), InvalidArgument);
 }
 
+TEST(LinkOptions, DesignationAgeLimitCoversTwoRoundTripsAndAMinute) {
+  LinkOptions o;
+  EXPECT_LT(o.designationAgeLimit(), 0.0);  // no delay: the servo's own limit
+  o.uplink = 15.0;
+  o.downlink = 15.0;
+  EXPECT_DOUBLE_EQ(o.designationAgeLimit(), 120.0);
+  o.uplink = o.downlink = 1800.0;
+  EXPECT_DOUBLE_EQ(o.designationAgeLimit(), 3600.0);  // at most an hour
+}
+
 }  // namespace
-}  // namespace vsr::operatorapp
+}  // namespace vsr::console

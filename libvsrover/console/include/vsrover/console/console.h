@@ -1,48 +1,46 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// The operator console's link to the rover over DDS: what the page sees (the left image,
-/// the servo's status and its history, the head, the trajectory, parameter answers, the
-/// on-board sequences' panoramas and reports, a log) and what it sends (designations, approach,
-/// stop, emergency stop, head angles, parameter sets, command sequences), both through the
-/// link delay (link.h).
-///
-/// Topics (docs/topics.md, docs/operator.md), namespace NS:
-///  - in: rt/NS/camera/left/image_raw, rt/NS/vsrover/servo/status, rt/NS/head/joint_states,
-///    rt/NS/clock, rt/NS/vsrover/{servo,drive,sequence}/parameter_status,
-///    rt/NS/vsrover/sequence/report, rt/NS/vsrover/sequence/panorama, rt/NS/sim/truth (the
-///    simulator's ground truth: the top-down trajectory; absent on a real rover);
-///  - out: rt/NS/vsrover/designation, rt/NS/head/command,
-///  rt/NS/vsrover/{servo,drive,sequence}/parameters.
+/// The operator console's model, without its web page: the link to the rover over DDS and its
+/// delays (link.h), the console's view of the rover (rover_view.h: the left image, the servo's
+/// status and its history, the head, the trajectory, parameter answers, the on-board
+/// sequences' panoramas and reports, a log), and the commands it sends (designations,
+/// approach, stop, emergency stop, head angles, parameter sets, command sequences), each on
+/// the uplink. vsr-operator serves it over HTTP (docs/operator.md).
 ///
 /// The emergency stop cancels the designation (the servo stops the base and holds the head
 /// every cycle) and sets vsr-drive's max_speed and max_turn_rate to 0, so that the drive
 /// refuses every motion command, whoever sends it, until the operator resets it. It travels on
 /// the uplink like every command: with a delay, it reaches the rover after the delay.
+///
+/// \code
+///   Console console(participant, options);
+///   ... one thread: for (;;) { console.poll(); sleep 5 ms; }
+///   ... others: console.state(since), console.designate(u, v, stamp, false, 0.0), ...
+/// \endcode
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <memory>
-#include <mutex>
-#include <optional>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
-#include "link.h"
-
+#include "vsrover/console/link.h"
 #include "vsrover/transport/participant.h"
 
-namespace vsr::operatorapp {
+namespace vsr::console {
 
+/// What the console reads, how it sends it down, and how much it keeps.
 struct ConsoleOptions {
   std::string ns;       ///< Namespace of the rover's topics (vsr-launch --namespace).
   std::string worldNs;  ///< Namespace of the simulator's truth (default: ns + "/sim").
-  LinkOptions link;
+  LinkOptions link;     ///< The link's delays.
   /// Camera frames sent down per simulated second (0.1 .. 30). Default 5: enough to watch,
   /// and a 6-minute downlink holds 1800 JPEG frames.
   double imageRate = 5.0;
-  int jpegQuality = 85;  ///< 10 .. 100.
+  int jpegQuality = 85;  ///< JPEG quality of the frames sent down (10 .. 100). Default 85.
   /// Points kept in the time series and trajectory (100 .. 100000). Default 20000.
   int historyLimit = 20000;
   /// \throws vsr::InvalidArgument naming the field and its range.
@@ -51,9 +49,10 @@ struct ConsoleOptions {
 
 /// What a command from the page became: queued on the uplink, or refused by the console.
 struct CommandReceipt {
-  bool queued = false;
-  std::string message;
-  double due = 0.0;  ///< When it reaches the rover (rover time).
+  bool queued = false;  ///< On the uplink; false: refused (message says why).
+  std::string message;  ///< What the console logged.
+  double due = 0.0;     ///< When it reaches the rover (rover time).
+  /// {"queued", "message", "due"} (due null when not finite).
   [[nodiscard]] nlohmann::json toJson() const;
 };
 
@@ -70,7 +69,8 @@ class Console {
   /// Takes what arrived, moves it into the downlink, releases what is due on both links.
   void poll();
 
-  /// The page's view: GET /api/state. \p since: history points after this time only.
+  /// The page's view: GET /api/state (RoverView::toJson, the time, the link and its uplink,
+  /// the emergency stop). \p since: history points after this time only.
   [[nodiscard]] nlohmann::json state(double since) const;
   /// The latest left image that came down (JPEG), its sequence number and capture time; empty
   /// before one.
@@ -88,8 +88,9 @@ class Console {
   CommandReceipt approach();
   /// Stop: cancel the designation (base stopped, head holding).
   CommandReceipt stop();
-  /// Emergency stop (see the file comment); reset undoes the drive's limits.
+  /// Emergency stop (see the file comment).
   CommandReceipt emergencyStop();
+  /// Undoes the emergency stop: restores vsr-drive's start-up speed and turn-rate limits.
   CommandReceipt resetEmergencyStop();
   /// Point the head (degrees); a finished designation is released first (the servo leaves the
   /// head alone when idle).
@@ -111,4 +112,11 @@ class Console {
   std::unique_ptr<Impl> impl_;
 };
 
-}  // namespace vsr::operatorapp
+/// The parameter set of node `sequence` that uploads sequence \p id: approach the pixel
+/// (\p u, \p v) of the image stamped \p stamp (stopping distance \p stoppingDistance, 0 when
+/// not finite), a panorama of \p pansDeg at \p tiltDeg, a report (docs/operator.md).
+[[nodiscard]] std::string sequenceYaml(std::uint32_t id, double u, double v, double stamp,
+                                       double stoppingDistance, const std::vector<double>& pansDeg,
+                                       double tiltDeg);
+
+}  // namespace vsr::console

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// The console: the link's two delay lines between the DDS side and the view of the rover, and
+// what the page reads.
+#include "vsrover/console/console.h"
+
+#include <exception>
+#include <utility>
+#include <vector>
+
+#include "console_impl.h"
+#include "format.h"
+#include "jpeg.h"
+
+#include "vsrover/core/error.h"
+#include "vsrover/transport/topics.h"
+
+namespace vsr::console {
+namespace {
+
+using detail::fixed;
+using detail::num;
+using nlohmann::json;
+
+detail::RoverLinkOptions linkOptions(const ConsoleOptions& o) {
+  detail::RoverLinkOptions l;
+  l.ns = o.ns;
+  l.worldNs = !o.worldNs.empty() ? o.worldNs : o.ns.empty() ? "sim" : o.ns + "/sim";
+  l.imageRate = o.imageRate;
+  l.jpegQuality = o.jpegQuality;
+  return l;
+}
+
+}  // namespace
+
+void ConsoleOptions::validate() const {
+  link.validate();
+  transport::validateNamespace(ns);
+  if (!worldNs.empty()) transport::validateNamespace(worldNs);
+  if (!(imageRate >= 0.1 && imageRate <= 30.0)) {
+    throw InvalidArgument("console image_rate " + fixed(imageRate) + " Hz is outside 0.1 .. 30 Hz");
+  }
+  if (jpegQuality < 10 || jpegQuality > 100) {
+    throw InvalidArgument("console jpeg_quality " + std::to_string(jpegQuality) +
+                          " is outside 10 .. 100");
+  }
+  if (historyLimit < 100 || historyLimit > 100000) {
+    throw InvalidArgument("console history_limit " + std::to_string(historyLimit) +
+                          " is outside 100 .. 100000");
+  }
+}
+
+json CommandReceipt::toJson() const {
+  return {{"queued", queued}, {"message", message}, {"due", num(due)}};
+}
+
+Console::Impl::Impl(const transport::Participant& participant, const ConsoleOptions& options)
+    : link(participant, linkOptions(options)),
+      uplink(options.link.uplink),
+      downlink(options.link.downlink),
+      view(options.historyLimit) {}
+
+CommandReceipt Console::Impl::queue(const std::string& label, std::function<void()> send) {
+  const double t = link.now();
+  uplink.push(t, Uplinked{label, std::move(send)});
+  CommandReceipt r;
+  r.queued = true;
+  r.due = t + uplink.delay();
+  r.message = label + (uplink.delay() > 0.0
+                           ? ": on the uplink, reaches the rover at t = " + fixed(r.due, 1) + " s"
+                           : ": sent");
+  view.log(t, "console", r.message);
+  return r;
+}
+
+CommandReceipt Console::Impl::refused(const std::string& message) {
+  CommandReceipt r;
+  r.message = message;
+  return r;
+}
+
+Console::Console(const transport::Participant& participant, const ConsoleOptions& options) {
+  options.validate();
+  impl_ = std::make_unique<Impl>(participant, options);
+}
+
+Console::~Console() = default;
+
+void Console::poll() {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  Impl& m = *impl_;
+  m.link.receive(m.downlink);
+  const double now = m.link.now();
+  m.downlink.release(now, [&](Down&& d, double) { m.view.deliver(std::move(d), now); });
+  std::vector<Uplinked> due;
+  m.uplink.release(now, [&](Uplinked&& u, double) { due.push_back(std::move(u)); });
+  for (Uplinked& u : due) {
+    try {
+      u.send();
+      m.view.log(now, "link", u.label + ": reached the rover");
+    } catch (const std::exception& e) {
+      m.view.log(now, "link", u.label + ": could not be sent: " + e.what());
+    }
+  }
+}
+
+double Console::now() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->link.now();
+}
+
+json Console::truth() const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  return impl_->view.truthJson();
+}
+
+json Console::state(double since) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const Impl& m = *impl_;
+  json s = m.view.toJson(since);
+  s["time"] = num(m.link.now());
+  s["sim_clock"] = m.link.simulated();
+  json up = json::array();
+  for (const auto& e : m.uplink.entries()) {
+    up.push_back({{"label", e.item.label}, {"sent", e.entered}, {"due", e.due}});
+  }
+  s["link"] = {{"uplink_delay", m.uplink.delay()},
+               {"downlink_delay", m.downlink.delay()},
+               {"uplink", up},
+               {"downlink_items", m.downlink.size()}};
+  s["emergency_stop"] = m.emergency;
+  return s;
+}
+
+std::string Console::imageJpeg(std::uint64_t* seq, double* stamp) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  if (seq) *seq = impl_->view.imageSeq();
+  if (stamp) *stamp = impl_->view.image().stamp;
+  return impl_->view.image().jpeg;
+}
+
+std::string Console::templateJpeg() const {
+  std::optional<TemplateWindow> w;
+  {
+    std::lock_guard<std::mutex> lock(impl_->mutex);
+    w = impl_->view.templateWindow();
+  }
+  // Decoded and cropped outside the lock: the DDS side keeps going meanwhile.
+  return w ? detail::cropJpeg(w->jpeg, w->u, w->v, w->width, w->height) : std::string();
+}
+
+std::string Console::panoramaJpeg(std::size_t index) const {
+  std::lock_guard<std::mutex> lock(impl_->mutex);
+  const std::vector<DownPanorama>& p = impl_->view.panorama();
+  return index < p.size() ? p[index].jpeg : std::string();
+}
+
+}  // namespace vsr::console
