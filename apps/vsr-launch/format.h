@@ -1,0 +1,41 @@
+// SPDX-License-Identifier: GPL-2.0-or-later
+// vsr-launch's small helpers: number formatting, the wall clock, waiting.
+#pragma once
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <nlohmann/json.hpp>
+
+namespace vsr::launch {
+
+using Clock = std::chrono::steady_clock;
+
+/// Wall-clock seconds since \p t.
+inline double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
+
+inline void sleepFor(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
+
+/// \p v with \p decimals digits after the point; "n/a" when it is not finite.
+inline std::string fmt(double v, int decimals = 2) {
+  if (!std::isfinite(v)) return "n/a";
+  std::ostringstream s;
+  s.setf(std::ios::fixed);
+  s.precision(decimals);
+  s << v;
+  return s.str();
+}
+
+/// \p v as JSON, null when it is not finite.
+inline nlohmann::json num(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
+
+}  // namespace vsr::launch
