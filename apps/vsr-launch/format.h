@@ -4,11 +4,12 @@
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 #include <string>
 #include <thread>
 
 #include <nlohmann/json.hpp>
+
+#include "vsrover/core/format.h"
 
 namespace vsr::launch {
 
@@ -25,12 +26,7 @@ inline void sleepFor(double s) {
 
 /// \p v with \p decimals digits after the point; "n/a" when it is not finite.
 inline std::string fmt(double v, int decimals = 2) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
+  return std::isfinite(v) ? formatFixed(v, decimals) : "n/a";
 }
 
 /// \p v as JSON, null when it is not finite.

@@ -26,7 +26,6 @@
 #include <iostream>
 #include <optional>
 #include <random>
-#include <sstream>
 #include <thread>
 #include <unistd.h>
 
@@ -40,6 +39,7 @@
 #include "vsrover/console/console.h"
 #include "vsrover/console/scripted_operator.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/plot.h"
 #include "vsrover/transport/process.h"
@@ -55,14 +55,6 @@ using nlohmann::json;
 
 void sleepFor(double s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(s));
-}
-
-std::string fixed(double v, int decimals) {
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(decimals);
-  s << v;
-  return s.str();
 }
 
 void sendJson(httplib::Response& res, const json& j, int status = 200) {
@@ -109,7 +101,7 @@ void routes(httplib::Server& svr, con::Console& console) {
     double stamp = 0.0;
     const std::string data = console.imageJpeg(&seq, &stamp);
     res.set_header("X-Image-Seq", std::to_string(seq));
-    res.set_header("X-Image-Stamp", fixed(stamp, 9));
+    res.set_header("X-Image-Stamp", vsr::formatFixed(stamp, 9));
     jpeg(res, data);
   });
   svr.Get("/api/template.jpg", [&, jpeg](const httplib::Request&, httplib::Response& res) {
@@ -156,8 +148,9 @@ void writeScriptedRun(const con::ScriptedRun& run, const fs::path& out) {
   std::ofstream csv(out / "table.csv");
   csv << "time_min,x_m,y_m,heading_deg,distance_m\n";
   for (const con::TableRow& r : run.table) {
-    csv << fixed(r.minutes, 2) << "," << fixed(r.x, 2) << "," << fixed(r.y, 2) << ","
-        << fixed(r.headingDeg, 1) << "," << fixed(r.distance, 2) << "\n";
+    csv << vsr::formatFixed(r.minutes, 2) << "," << vsr::formatFixed(r.x, 2) << ","
+        << vsr::formatFixed(r.y, 2) << "," << vsr::formatFixed(r.headingDeg, 1) << ","
+        << vsr::formatFixed(r.distance, 2) << "\n";
   }
   vsr::report::writeTextFile(out / "run.json", run.toJson().dump(2) + "\n");
   if (!run.xs.empty()) {
@@ -173,9 +166,9 @@ void writeScriptedRun(const con::ScriptedRun& run, const fs::path& out) {
   }
   std::cout << "delayed run: uplink " << run.link.uplink << " s, downlink " << run.link.downlink
             << " s; one command cycle (sequence up, report down) took "
-            << fixed(run.commandCycle(), 1) << " s simulated, " << fixed(run.wallTime, 1)
-            << " s wall; " << run.distanceDriven << " m driven, final state " << run.finalState
-            << ", " << run.panoramaImages
+            << vsr::formatFixed(run.commandCycle(), 1) << " s simulated, "
+            << vsr::formatFixed(run.wallTime, 1) << " s wall; " << run.distanceDriven
+            << " m driven, final state " << run.finalState << ", " << run.panoramaImages
             << " panorama images\ntable: " << (out / "table.csv").string() << std::endl;
 }
 
@@ -222,7 +215,7 @@ tr::Subprocess startRover(const RoverLaunch& l, fs::path& log) {
   if (l.domain >= 0) args.insert(args.end(), {"--domain", std::to_string(l.domain)});
   if (!l.binDir.empty()) args.insert(args.end(), {"--bin-dir", l.binDir});
   if (l.maxDesignationAge >= 0.0)
-    args.insert(args.end(), {"--max-designation-age", fixed(l.maxDesignationAge, 3)});
+    args.insert(args.end(), {"--max-designation-age", vsr::formatFixed(l.maxDesignationAge, 3)});
   tr::SpawnOptions so;
   so.args = args;
   log = out / "vsr-launch.log";

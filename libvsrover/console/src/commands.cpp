@@ -3,22 +3,19 @@
 // (the rover validates the rest).
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <sstream>
 
 #include <yaml-cpp/yaml.h>
 
 #include "console_impl.h"
-#include "format.h"
 
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 #include "vsrover/transport/sequence_channel.h"
 
 namespace vsr::console {
 namespace {
 
-using detail::fixed;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr const char* kInEmergency =
     "refused by the console: emergency stop in force (reset it first)";
 const std::string kSequence(transport::kSequenceNode);
@@ -54,8 +51,8 @@ CommandReceipt Console::designate(double u, double v, double stamp, bool approac
   d.v = v;
   d.stoppingDistance = std::isfinite(stoppingDistance) ? stoppingDistance : 0.0;
   m.view.designationSent(d.id, u, v, stamp, approach ? "approach" : "fixate");
-  return m.queue("designation " + std::to_string(d.id) + " (" + fixed(u, 1) + ", " + fixed(v, 1) +
-                     ") " + (approach ? "approach" : "fixate"),
+  return m.queue("designation " + std::to_string(d.id) + " (" + formatFixed(u, 1) + ", " +
+                     formatFixed(v, 1) + ") " + (approach ? "approach" : "fixate"),
                  [&m, d] { m.link.writeDesignation(d); });
 }
 
@@ -130,9 +127,10 @@ CommandReceipt Console::lookAt(double panDeg, double tiltDeg) {
       m.link.sendParameters(kSequence, "id: " + std::to_string(id) + "\nrelease: true\n");
     });
   }
-  const double pan = panDeg * kDeg, tilt = tiltDeg * kDeg;
-  return m.queue("head to pan " + fixed(panDeg, 1) + " deg, tilt " + fixed(tiltDeg, 1) + " deg",
-                 [&m, pan, tilt] { m.link.commandHead(pan, tilt); });
+  const double pan = radians(panDeg), tilt = radians(tiltDeg);
+  return m.queue(
+      "head to pan " + formatFixed(panDeg, 1) + " deg, tilt " + formatFixed(tiltDeg, 1) + " deg",
+      [&m, pan, tilt] { m.link.commandHead(pan, tilt); });
 }
 
 CommandReceipt Console::setServoParameters(const std::string& yaml) {
@@ -163,8 +161,8 @@ CommandReceipt Console::uploadSequence(double u, double v, double stamp, double 
   const std::uint32_t id = m.nextId++;
   const std::string yaml = sequenceYaml(id, u, v, stamp, stoppingDistance, pansDeg, tiltDeg);
   m.view.designationSent(id, u, v, stamp, "sequence");
-  return m.queue("sequence " + std::to_string(id) + ": approach (" + fixed(u, 1) + ", " +
-                     fixed(v, 1) + "), panorama of " + std::to_string(pansDeg.size()) +
+  return m.queue("sequence " + std::to_string(id) + ": approach (" + formatFixed(u, 1) + ", " +
+                     formatFixed(v, 1) + "), panorama of " + std::to_string(pansDeg.size()) +
                      " images, report",
                  [&m, yaml] { m.link.sendParameters(kSequence, yaml); });
 }

@@ -8,36 +8,24 @@
 #include <vector>
 
 #include "console_impl.h"
-#include "format.h"
 #include "jpeg.h"
+#include "json_number.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::console {
-namespace {
-
-using detail::fixed;
 using detail::num;
 using nlohmann::json;
-
-detail::RoverLinkOptions linkOptions(const ConsoleOptions& o) {
-  detail::RoverLinkOptions l;
-  l.ns = o.ns;
-  l.worldNs = !o.worldNs.empty() ? o.worldNs : o.ns.empty() ? "sim" : o.ns + "/sim";
-  l.imageRate = o.imageRate;
-  l.jpegQuality = o.jpegQuality;
-  return l;
-}
-
-}  // namespace
 
 void ConsoleOptions::validate() const {
   link.validate();
   transport::validateNamespace(ns);
   if (!worldNs.empty()) transport::validateNamespace(worldNs);
   if (!(imageRate >= 0.1 && imageRate <= 30.0)) {
-    throw InvalidArgument("console image_rate " + fixed(imageRate) + " Hz is outside 0.1 .. 30 Hz");
+    throw InvalidArgument("console image_rate " + formatFixed(imageRate, 2) +
+                          " Hz is outside 0.1 .. 30 Hz");
   }
   if (jpegQuality < 10 || jpegQuality > 100) {
     throw InvalidArgument("console jpeg_quality " + std::to_string(jpegQuality) +
@@ -54,7 +42,7 @@ json CommandReceipt::toJson() const {
 }
 
 Console::Impl::Impl(const transport::Participant& participant, const ConsoleOptions& options)
-    : link(participant, linkOptions(options)),
+    : link(participant, options),
       uplink(options.link.uplink),
       downlink(options.link.downlink),
       view(options.historyLimit) {}
@@ -65,9 +53,10 @@ CommandReceipt Console::Impl::queue(const std::string& label, std::function<void
   CommandReceipt r;
   r.queued = true;
   r.due = t + uplink.delay();
-  r.message = label + (uplink.delay() > 0.0
-                           ? ": on the uplink, reaches the rover at t = " + fixed(r.due, 1) + " s"
-                           : ": sent");
+  r.message =
+      label + (uplink.delay() > 0.0
+                   ? ": on the uplink, reaches the rover at t = " + formatFixed(r.due, 1) + " s"
+                   : ": sent");
   view.log(t, "console", r.message);
   return r;
 }

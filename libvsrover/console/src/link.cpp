@@ -3,19 +3,18 @@
 
 #include <algorithm>
 
-#include "format.h"
-
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::console {
 
 void LinkOptions::validate() const {
   if (!(uplink >= 0.0 && uplink <= 7200.0)) {
-    throw InvalidArgument("link uplink delay " + detail::fixed(uplink) +
+    throw InvalidArgument("link uplink delay " + formatFixed(uplink, 2) +
                           " s is outside 0 .. 7200 s");
   }
   if (!(downlink >= 0.0 && downlink <= 7200.0)) {
-    throw InvalidArgument("link downlink delay " + detail::fixed(downlink) +
+    throw InvalidArgument("link downlink delay " + formatFixed(downlink, 2) +
                           " s is outside 0 .. 7200 s");
   }
 }

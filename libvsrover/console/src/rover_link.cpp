@@ -2,6 +2,7 @@
 #include "rover_link.h"
 
 #include <algorithm>
+#include <string>
 
 #include "jpeg.h"
 
@@ -24,6 +25,12 @@ tr::QosProfile deep(tr::QosProfile q) {
 tr::ParameterAnswer toAnswer(const tr::ParameterStatusMsg& m) {
   return tr::ParameterAnswer{m.revision, m.accepted, tr::toString(m.message),
                              tr::toString(m.effective_yaml)};
+}
+
+// Where the simulator's truth is: NS/sim unless given.
+std::string worldNamespace(const ConsoleOptions& o) {
+  if (!o.worldNs.empty()) return o.worldNs;
+  return o.ns.empty() ? "sim" : o.ns + "/sim";
 }
 
 }  // namespace
@@ -52,12 +59,12 @@ struct RoverLink::ParameterChannel {
   }
 };
 
-RoverLink::RoverLink(const tr::Participant& p, const RoverLinkOptions& o)
+RoverLink::RoverLink(const tr::Participant& p, const ConsoleOptions& o)
     : options_(o),
       clockTopic_(p, tr::topicName(o.ns, tr::topic::kClock)),
       imageTopic_(p, tr::topicName(o.ns, tr::topic::kLeftImage)),
       statusTopic_(p, tr::topicName(o.ns, tr::topic::kServoStatus)),
-      truthTopic_(p, tr::topicName(o.worldNs, tr::topic::kTruth)),
+      truthTopic_(p, tr::topicName(worldNamespace(o), tr::topic::kTruth)),
       designationTopic_(p, tr::topicName(o.ns, tr::topic::kDesignation)),
       reportTopic_(p, tr::topicName(o.ns, tr::topic::kSequenceReport)),
       panoramaTopic_(p, tr::topicName(o.ns, tr::topic::kSequencePanorama)),

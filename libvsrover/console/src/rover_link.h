@@ -18,6 +18,7 @@
 #include <memory>
 #include <string>
 
+#include "vsrover/console/console.h"
 #include "vsrover/console/downlink.h"
 #include "vsrover/console/link.h"
 #include "vsrover/transport/entity.h"
@@ -27,19 +28,13 @@
 
 namespace vsr::console::detail {
 
-/// What the rover's side of the link sends down and how often.
-struct RoverLinkOptions {
-  std::string ns;        ///< The rover's namespace.
-  std::string worldNs;   ///< The simulator truth's namespace.
-  double imageRate = 5;  ///< Left frames sent down per second of rover time.
-  int jpegQuality = 85;  ///< JPEG quality of the frames.
-};
-
 /// See the file comment. Not thread-safe: the console locks around it.
 class RoverLink {
  public:
-  /// Creates the readers and writers. \throws transport::DdsError.
-  RoverLink(const transport::Participant& participant, const RoverLinkOptions& options);
+  /// Creates the readers and writers for the rover in options.ns and its truth in
+  /// options.worldNs (ns + "/sim" when empty); frames go down at options.imageRate as JPEG of
+  /// options.jpegQuality. \throws transport::DdsError.
+  RoverLink(const transport::Participant& participant, const ConsoleOptions& options);
   ~RoverLink();
   RoverLink(const RoverLink&) = delete;
   RoverLink& operator=(const RoverLink&) = delete;
@@ -69,7 +64,7 @@ class RoverLink {
   struct ParameterChannel;
   using SteadyClock = std::chrono::steady_clock;
 
-  RoverLinkOptions options_;
+  ConsoleOptions options_;
   transport::Topic<transport::ClockMsg> clockTopic_;
   transport::Topic<transport::ImageMsg> imageTopic_;
   transport::Topic<transport::ServoStatusMsg> statusTopic_;

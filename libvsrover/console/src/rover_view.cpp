@@ -4,20 +4,19 @@
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
-#include <numbers>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
 
-#include "format.h"
+#include "json_number.h"
+
+#include "vsrover/core/units.h"
 
 namespace vsr::console {
 namespace {
 
 using detail::num;
 using nlohmann::json;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // The points of every series of \p series after time `since` (its "t" series).
 json tail(const json& series, double since) {
@@ -172,7 +171,7 @@ json RoverView::toJson(double since) const {
                 {"height", image_.height}};
   s["status"] = status_ ? statusJson(*status_) : json();
   if (head_) {
-    s["head"] = {{"pan_deg", head_->pan / kDeg}, {"tilt_deg", head_->tilt / kDeg}};
+    s["head"] = {{"pan_deg", head_->pan / kRadPerDeg}, {"tilt_deg", head_->tilt / kRadPerDeg}};
   } else {
     s["head"] = nullptr;
   }

@@ -13,8 +13,6 @@ namespace {
 using nlohmann::json;
 using SteadyClock = std::chrono::steady_clock;
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
-
 void sleepFor(double s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }
@@ -51,7 +49,8 @@ std::vector<TableRow> traverseTable(const json& trajectory, double x0, double y0
     px = x;
     py = y;
     if (t + 1e-9 >= next || i + 1 == ts.size()) {
-      rows.push_back({(t - ts[0].get<double>()) / 60.0, x, y, yaw * kRadToDeg, dist});
+      rows.push_back(
+          {(t - ts[0].get<double>()) / 60.0, x, y, yaw * 180.0 / std::numbers::pi, dist});
       next = t + rowEvery;
     }
   }
