@@ -152,7 +152,8 @@ void writeScriptedRun(const con::ScriptedRun& run, const fs::path& out) {
         << vsr::formatFixed(r.y, 2) << "," << vsr::formatFixed(r.headingDeg, 1) << ","
         << vsr::formatFixed(r.distance, 2) << "\n";
   }
-  vsr::report::writeTextFile(out / "run.json", run.toJson().dump(2) + "\n");
+  const json record = run.toJson();
+  vsr::report::writeTextFile(out / "run.json", record.dump(2) + "\n");
   if (!run.xs.empty()) {
     vsr::report::Plot plot("Delayed run: trajectory (ground truth, top down)");
     // The same scale on both axes as far as the plot's shape allows: a straight drive looks
@@ -167,8 +168,8 @@ void writeScriptedRun(const con::ScriptedRun& run, const fs::path& out) {
   std::cout << "delayed run: uplink " << run.link.uplink << " s, downlink " << run.link.downlink
             << " s; one command cycle (sequence up, report down) took "
             << vsr::formatFixed(run.commandCycle(), 1) << " s simulated, "
-            << vsr::formatFixed(run.wallTime, 1) << " s wall; " << run.distanceDriven
-            << " m driven, final state " << run.finalState << ", " << run.panoramaImages
+            << vsr::formatFixed(run.wallTime, 1) << " s wall; " << record["distance_driven_m"]
+            << " m driven, final state " << record["final_state"] << ", " << run.panoramaImages
             << " panorama images\ntable: " << (out / "table.csv").string() << std::endl;
 }
 

@@ -18,7 +18,6 @@ namespace {
 
 constexpr const char* kInEmergency =
     "refused by the console: emergency stop in force (reset it first)";
-const std::string kSequence(transport::kSequenceNode);
 
 }  // namespace
 
@@ -124,7 +123,8 @@ CommandReceipt Console::lookAt(double panDeg, double tiltDeg) {
     // The servo still fixates (arrived) or holds (aborted) the head: release it first.
     const std::uint32_t id = m.nextId++;
     m.queue("sequence " + std::to_string(id) + ": release the head", [&m, id] {
-      m.link.sendParameters(kSequence, "id: " + std::to_string(id) + "\nrelease: true\n");
+      m.link.sendParameters(transport::kSequenceNode,
+                            "id: " + std::to_string(id) + "\nrelease: true\n");
     });
   }
   const double pan = radians(panDeg), tilt = radians(tiltDeg);
@@ -164,7 +164,7 @@ CommandReceipt Console::uploadSequence(double u, double v, double stamp, double 
   return m.queue("sequence " + std::to_string(id) + ": approach (" + formatFixed(u, 1) + ", " +
                      formatFixed(v, 1) + "), panorama of " + std::to_string(pansDeg.size()) +
                      " images, report",
-                 [&m, yaml] { m.link.sendParameters(kSequence, yaml); });
+                 [&m, yaml] { m.link.sendParameters(transport::kSequenceNode, yaml); });
 }
 
 }  // namespace vsr::console

@@ -112,10 +112,12 @@ void RoverLink::receive(DelayLine<Down>& downlink) {
   truthReader_.take([&](const tr::SimTruthMsg& m, const tr::SampleMeta&) {
     downlink.push(t, tr::fromMessage(m));
   });
-  for (auto& [node, channel] : parameters_) {
-    channel->reader.take([&](const tr::ParameterStatusMsg& m, const tr::SampleMeta&) {
+  for (auto& entry : parameters_) {
+    const std::string& node = entry.first;
+    ParameterChannel& channel = *entry.second;
+    channel.reader.take([&](const tr::ParameterStatusMsg& m, const tr::SampleMeta&) {
       const tr::ParameterAnswer a = toAnswer(m);
-      channel->seen = std::max(channel->seen, a.revision);
+      channel.seen = std::max(channel.seen, a.revision);
       if (node == "drive" && a.revision == 0) driveStartupYaml_ = a.effectiveYaml;
       downlink.push(t, DownAnswer{node, a});
     });
@@ -142,8 +144,8 @@ void RoverLink::writeDesignation(const robot::Designation& d) {
   designationWriter_.write(*m);
 }
 
-void RoverLink::sendParameters(const std::string& node, const std::string& yaml) {
-  parameters_.at(node)->send(yaml);
+void RoverLink::sendParameters(std::string_view node, const std::string& yaml) {
+  parameters_.at(std::string(node))->send(yaml);
 }
 
 void RoverLink::commandHead(double pan, double tilt) {

@@ -17,6 +17,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <string_view>
 
 #include "vsrover/console/console.h"
 #include "vsrover/console/downlink.h"
@@ -53,7 +54,7 @@ class RoverLink {
   void writeDesignation(const robot::Designation& d);
   /// Writes a parameter set (YAML) to \p node ("servo", "drive" or "sequence") with the next
   /// revision after every one written or answered. \throws std::out_of_range for another node.
-  void sendParameters(const std::string& node, const std::string& yaml);
+  void sendParameters(std::string_view node, const std::string& yaml);
   /// Points the head (rad).
   void commandHead(double pan, double tilt);
   /// vsr-drive's start-up parameters (its revision 0 answer; empty before it came). Seen as it

@@ -64,19 +64,24 @@ bool ScriptedRun::arrived() const {
 json ScriptedRun::toJson() const {
   json rows = json::array();
   for (const TableRow& r : table) rows.push_back({r.minutes, r.x, r.y, r.headingDeg, r.distance});
+  json logJson = json::array();
+  for (const LogLine& l : log) {
+    logJson.push_back(
+        {{"t", std::isfinite(l.t) ? json(l.t) : json()}, {"source", l.source}, {"text", l.text}});
+  }
   return {{"uplink_delay_s", link.uplink},
           {"downlink_delay_s", link.downlink},
           {"sequence_uploaded_at_s", uploadedAt},
           {"report_received_at_s", reportAt},
           {"command_cycle_s", commandCycle()},
           {"wall_time_s", wallTime},
-          {"distance_driven_m", distanceDriven},
-          {"final_state", finalState},
+          {"distance_driven_m", distanceDriven ? json(*distanceDriven) : json()},
+          {"final_state", finalState ? json(*finalState) : json()},
           {"panorama_images", panoramaImages},
           {"report", report},
           {"table_columns", {"time_min", "x_m", "y_m", "heading_deg", "distance_m"}},
           {"table", rows},
-          {"log", log}};
+          {"log", logJson}};
 }
 
 ScriptedOperator::ScriptedOperator(Console& console, const LinkOptions& link,
@@ -136,11 +141,11 @@ ScriptedRun ScriptedOperator::result() const {
   run.uploadedAt = uploadedAt_;
   run.reportAt = reportAt_;
   run.wallTime = wallTime_;
-  run.distanceDriven =
-      full["truth"].is_null()
-          ? json()
-          : json(full["truth"]["odometer"].get<double>() - frameTruth_["odometer"].get<double>());
-  run.finalState = full["status"].is_null() ? json() : full["status"]["state"];
+  if (!full["truth"].is_null()) {
+    run.distanceDriven =
+        full["truth"]["odometer"].get<double>() - frameTruth_["odometer"].get<double>();
+  }
+  if (!full["status"].is_null()) run.finalState = full["status"]["state"].get<std::string>();
   run.panoramaImages = full["panorama"].size();
   run.report = full["reports"].back().get<std::string>();
   const json& trajectory = full["trajectory"];
@@ -149,7 +154,10 @@ ScriptedRun ScriptedOperator::result() const {
     run.xs.push_back(trajectory["x"][i].get<double>());
     run.ys.push_back(trajectory["y"][i].get<double>());
   }
-  run.log = full["log"];
+  for (const json& l : full["log"]) {
+    run.log.push_back(LogLine{l["t"].is_null() ? std::nan("") : l["t"].get<double>(),
+                              l["source"].get<std::string>(), l["text"].get<std::string>()});
+  }
   return run;
 }
 

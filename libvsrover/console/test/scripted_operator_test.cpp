@@ -61,12 +61,15 @@ TEST(ScriptedRun, RecordsTheCommandCycleAndTheTable) {
   run.distanceDriven = 6.5;
   run.finalState = "arrived";
   run.report = "sequence: 1\noutcome: arrived\n";
+  run.log = {{12.5, "rover", "approaching -> arrived"}};
   run.table = traverseTable(trajectory(3), 0.0, 0.0, 10.0);
   EXPECT_TRUE(run.arrived());
   const json j = run.toJson();
   EXPECT_DOUBLE_EQ(j["command_cycle_s"].get<double>(), 122.5);
   EXPECT_DOUBLE_EQ(j["downlink_delay_s"].get<double>(), 20.0);
   EXPECT_EQ(j["final_state"], "arrived");
+  EXPECT_EQ(j["log"][0]["text"], "approaching -> arrived");
+  EXPECT_TRUE(ScriptedRun{}.toJson()["distance_driven_m"].is_null());
   ASSERT_EQ(j["table"].size(), 3U);
   EXPECT_EQ(j["table"][2].size(), j["table_columns"].size());
   EXPECT_DOUBLE_EQ(j["table"][2][4].get<double>(), 2.0);

@@ -20,6 +20,7 @@
 #include <chrono>
 #include <cstddef>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -55,27 +56,34 @@ struct TableRow {
 [[nodiscard]] std::vector<TableRow> traverseTable(const nlohmann::json& trajectory, double x0,
                                                   double y0, double rowEvery);
 
+/// A line of the console's log.
+struct LogLine {
+  double t = 0.0;      ///< Console time (s).
+  std::string source;  ///< "console", "link" or "rover".
+  std::string text;    ///< What happened.
+};
+
 /// What a scripted run produced.
 struct ScriptedRun {
   LinkOptions link;         ///< The link's delays.
   double uploadedAt = 0.0;  ///< Rover time the sequence went on the uplink (s).
   double reportAt = 0.0;    ///< Rover time its report came down (s).
   double wallTime = 0.0;    ///< Wall-clock seconds from the start of the wait to the report.
-  /// Odometer from the first frame's truth to the end (m); null without truth at the end.
-  nlohmann::json distanceDriven;
-  nlohmann::json finalState;       ///< The servo's last state; null without a status.
-  std::size_t panoramaImages = 0;  ///< Panorama frames that came down.
-  std::string report;              ///< The sequence's report (YAML).
-  std::vector<TableRow> table;     ///< traverseTable() of the whole trajectory.
-  std::vector<double> xs;          ///< The trajectory (m): every point that came down.
-  std::vector<double> ys;          ///< Its y coordinates (m).
-  nlohmann::json log;              ///< The console's latest log lines.
+  /// Odometer from the first frame's truth to the end (m); none without truth at the end.
+  std::optional<double> distanceDriven;
+  std::optional<std::string> finalState;  ///< The servo's last state; none without a status.
+  std::size_t panoramaImages = 0;         ///< Panorama frames that came down.
+  std::string report;                     ///< The sequence's report (YAML).
+  std::vector<TableRow> table;            ///< traverseTable() of the whole trajectory.
+  std::vector<double> xs;                 ///< The trajectory (m): every point that came down.
+  std::vector<double> ys;                 ///< Its y coordinates (m).
+  std::vector<LogLine> log;               ///< The console's latest log lines.
 
   /// One command cycle: from the upload to the report coming down (rover s).
   [[nodiscard]] double commandCycle() const { return reportAt - uploadedAt; }
   /// Whether the report says the approach arrived.
   [[nodiscard]] bool arrived() const;
-  /// The run as vsr-operator writes it to run.json.
+  /// The run as vsr-operator writes it to run.json (null for what is missing).
   [[nodiscard]] nlohmann::json toJson() const;
 };
 
