@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 #include <string>
@@ -22,26 +23,40 @@ double parse(const std::string& s) {
   return v;
 }
 
-TEST(FormatNumber, ShortestTextOfCommonValues) {
+TEST(FormatNumber, SixSignificantDigitsLikePrintf) {
   EXPECT_EQ(formatNumber(0.1), "0.1");
   EXPECT_EQ(formatNumber(0.09), "0.09");
   EXPECT_EQ(formatNumber(2.0), "2");
   EXPECT_EQ(formatNumber(-0.25), "-0.25");
+  EXPECT_EQ(formatNumber(1.23456789), "1.23457");
   EXPECT_EQ(formatNumber(1e308), "1e+308");  // not 309 digits
+  EXPECT_EQ(formatNumber(-2.5e-7), "-2.5e-07");
   EXPECT_EQ(formatNumber(std::numeric_limits<double>::quiet_NaN()), "nan");
   EXPECT_EQ(formatNumber(std::numeric_limits<double>::infinity()), "inf");
   EXPECT_EQ(formatNumber(-std::numeric_limits<double>::infinity()), "-inf");
 }
 
-TEST(FormatNumber, ReadsBackAsTheSameDouble) {
+// The same text as printf's %.*g, the format the messages used before there was one formatter.
+TEST(FormatNumber, EqualsPrintfG) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> mantissa(-1.0, 1.0);
   std::uniform_int_distribution<int> exponent(-300, 300);
   for (int i = 0; i < 2000; ++i) {
     const double v = std::ldexp(mantissa(rng), exponent(rng));
-    const std::string s = formatNumber(v);
-    EXPECT_EQ(parse(s), v) << s;
-    EXPECT_LE(s.size(), 24U) << s;
+    for (int digits : {3, 6, 17}) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.*g", digits, v);
+      EXPECT_EQ(formatNumber(v, digits), buf);
+    }
+  }
+}
+
+TEST(FormatNumber, SeventeenDigitsReadBackAsTheSameDouble) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(-1e6, 1e6);
+  for (int i = 0; i < 500; ++i) {
+    const double v = u(rng);
+    EXPECT_EQ(parse(formatNumber(v, 17)), v);
   }
 }
 
