@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "num.h"
+#include "option_checks.h"
 
 namespace vsr::control {
 namespace {

@@ -6,12 +6,13 @@
 #include <limits>
 #include <numbers>
 
-#include "num.h"
+#include "option_checks.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
@@ -136,7 +137,7 @@ DriveLaw::DriveLaw(const DriveLawOptions& options) : options_(options) {
 
 DriveDecision DriveLaw::decide(const DriveInput& in) const {
   DriveDecision d;
-  d.panError = in.bearing - options_.panOffsetDeg * kDeg;
+  d.panError = in.bearing - options_.panOffsetDeg * kRadPerDeg;
   const bool haveRange = std::isfinite(in.range);
 
   // Stop: the range (less its uncertainty margin) inside the stopping distance, checked every
@@ -149,23 +150,23 @@ DriveDecision DriveLaw::decide(const DriveInput& in) const {
           (in.tiltRange <= limit && !std::isinf(in.tiltRange))) {
         d.stop = true;
         d.reason =
-            "range " + detail::num(in.range) + " m (sigma " + detail::num(in.sigma) +
-            ") under the stopping distance " + detail::num(options_.stopDistance) +
+            "range " + formatNumber(in.range) + " m (sigma " + formatNumber(in.sigma) +
+            ") under the stopping distance " + formatNumber(options_.stopDistance) +
             " m less its margin" +
-            (std::isfinite(in.tiltRange) ? ", tilt cue " + detail::num(in.tiltRange) + " m agrees"
+            (std::isfinite(in.tiltRange) ? ", tilt cue " + formatNumber(in.tiltRange) + " m agrees"
                                          : "");
         return d;
       }
-      d.reason = "range " + detail::num(in.range) +
+      d.reason = "range " + formatNumber(in.range) +
                  " m under the stopping distance but the tilt "
                  "cue says " +
-                 detail::num(in.tiltRange) + " m: not stopping";
+                 formatNumber(in.tiltRange) + " m: not stopping";
     }
   }
 
   const SpeedBand& band = haveRange ? options_.bandFor(in.range) : options_.bandFor(0.0);
   const double vmax = haveRange ? band.speed : options_.noRangeSpeed;
-  const double limit = options_.turnInPlaceDeg * kDeg;
+  const double limit = options_.turnInPlaceDeg * kRadPerDeg;
   const double e = d.panError;
   if (std::abs(e) > limit) {
     d.turnInPlace = true;

@@ -8,7 +8,8 @@
 #include <visp3/robot/vpRobot.h>
 #include <visp3/vs/vpAdaptiveGain.h>
 
-#include "num.h"
+#include "option_checks.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::control {
 
@@ -40,8 +41,8 @@ GazeController::GazeController(const GazeOptions& options, const HeadGeometry& g
   options_.validate();
   geometry_.validate();
   if (!(camera.px > 0.0) || !(camera.py > 0.0)) {
-    throw InvalidArgument("gaze: camera focal lengths px = " + detail::num(camera.px) +
-                          ", py = " + detail::num(camera.py) + " must be > 0");
+    throw InvalidArgument("gaze: camera focal lengths px = " + formatNumber(camera.px) +
+                          ", py = " + formatNumber(camera.py) + " must be > 0");
   }
   task_.setServo(vpServo::EYEINHAND_L_cVe_eJe);
   task_.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);

@@ -8,7 +8,7 @@
 #include <visp3/core/vpRotationMatrix.h>
 #include <visp3/core/vpTranslationVector.h>
 
-#include "num.h"
+#include "option_checks.h"
 
 #include "vsrover/core/error.h"
 

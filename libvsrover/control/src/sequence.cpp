@@ -6,23 +6,19 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "num.h"
+#include "option_checks.h"
 
+#include "vsrover/core/format.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 // An approach whose designation the node neither took nor refused by then is given up (s).
 constexpr double kNotHandled = 30.0;
 // The approach's final state is reported this long before the panorama starts (simulated s).
 constexpr double kShowFinal = 2.0;
-
-// Angles and times in messages and frame labels: tenths unless told otherwise.
-std::string num(double v, int decimals = 1) {
-  return detail::fixed(v, decimals);
-}
 
 void check(const config::Node& n, bool ok, const std::string& what) {
   if (!ok) n.fail(what);
@@ -86,11 +82,11 @@ Sequence parseSequence(const config::Node& root) {
       for (double a : p.panDeg) check(body, std::isfinite(a), "pan_deg must be finite angles");
       check(body, std::isfinite(p.tiltDeg), "tilt_deg must be finite");
       check(body, p.settle >= 0.0 && p.settle <= 10.0,
-            "settle = " + num(p.settle, 3) + " s is outside 0 .. 10 s");
+            "settle = " + formatFixed(p.settle, 3) + " s is outside 0 .. 10 s");
       check(body, p.tolerance >= 0.01 && p.tolerance <= 10.0,
-            "tolerance = " + num(p.tolerance, 3) + " deg is outside 0.01 .. 10 deg");
+            "tolerance = " + formatFixed(p.tolerance, 3) + " deg is outside 0.01 .. 10 deg");
       check(body, p.timeout >= 0.5 && p.timeout <= 300.0,
-            "timeout = " + num(p.timeout, 3) + " s is outside 0.5 .. 300 s");
+            "timeout = " + formatFixed(p.timeout, 3) + " s is outside 0.5 .. 300 s");
       s.panorama = p;
     } else if (kind == "report") {
       check(step, order < 3, "report comes last, once");
@@ -150,7 +146,7 @@ void SequenceExecutor::startPanorama(double now) {
   shot_ = 0;
   shotStart_ = now;
   reachedAt_.reset();
-  devices_.head->commandAngles(seq_.panorama->panDeg[0] * kDeg, seq_.panorama->tiltDeg * kDeg);
+  devices_.head->commandAngles(seq_.panorama->panDeg[0] * kRadPerDeg, seq_.panorama->tiltDeg * kRadPerDeg);
 }
 
 void SequenceExecutor::finish(double now) {
@@ -188,7 +184,7 @@ void SequenceExecutor::afterCycle(const CycleRecord& r) {
         outcome_ = "refused";
         reason_ = refused ? node_.message()
                           : "designation " + std::to_string(seq_.id) + " was not handled in " +
-                                num(kNotHandled, 0) + " s (an id not above the last one used?)";
+                                formatFixed(kNotHandled, 0) + " s (an id not above the last one used?)";
         if (seq_.panorama) {
           startPanorama(now);
         } else {
@@ -218,7 +214,7 @@ void SequenceExecutor::afterCycle(const CycleRecord& r) {
   const robot::HeadState h = r.frame ? r.head : devices_.head->state();
   const double pan = p.panDeg[shot_], tilt = p.tiltDeg;
   const bool there =
-      std::abs(h.pan / kDeg - pan) <= p.tolerance && std::abs(h.tilt / kDeg - tilt) <= p.tolerance;
+      std::abs(h.pan / kRadPerDeg - pan) <= p.tolerance && std::abs(h.tilt / kRadPerDeg - tilt) <= p.tolerance;
   bool next = false;
   if (there && !reachedAt_) reachedAt_ = now;
   if (reachedAt_ && r.frame && now - *reachedAt_ >= p.settle - 1e-9) {
@@ -229,12 +225,12 @@ void SequenceExecutor::afterCycle(const CycleRecord& r) {
                                       "sequence " + std::to_string(seq_.id) + " image " +
                                           std::to_string(shot_ + 1) + "/" +
                                           std::to_string(p.panDeg.size()) + " pan " +
-                                          num(h.pan / kDeg) + " tilt " + num(h.tilt / kDeg),
+                                          formatFixed(h.pan / kRadPerDeg, 1) + " tilt " + formatFixed(h.tilt / kRadPerDeg, 1),
                                       f.left});
       next = true;
     }
   } else if (now - shotStart_ > p.timeout) {
-    skipped_.push_back(num(pan));
+    skipped_.push_back(formatFixed(pan, 1));
     next = true;
   }
   if (next) {
@@ -244,7 +240,7 @@ void SequenceExecutor::afterCycle(const CycleRecord& r) {
     if (shot_ >= p.panDeg.size()) {
       finish(now);
     } else {
-      devices_.head->commandAngles(p.panDeg[shot_] * kDeg, p.tiltDeg * kDeg);
+      devices_.head->commandAngles(p.panDeg[shot_] * kRadPerDeg, p.tiltDeg * kRadPerDeg);
     }
   }
 }

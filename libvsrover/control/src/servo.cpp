@@ -7,8 +7,9 @@
 
 #include <visp3/core/vpCameraParameters.h>
 
-#include "num.h"
+#include "option_checks.h"
 
+#include "vsrover/core/format.h"
 #include "vsrover/core/error.h"
 #include "vsrover/track/sign_correlation_tracker.h"
 
@@ -290,8 +291,8 @@ bool VisualServo::designate(Point2d pixel) {
   m.havePrev = false;
   m.supervisor.designate(
       t, m.cycles,
-      "feature designated at (" + detail::num(pixel.x) + ", " + detail::num(pixel.y) + "), range " +
-          (r.valid ? detail::num(r.estimate.range) + " m" : "unknown (" + r.status + ")"));
+      "feature designated at (" + formatNumber(pixel.x) + ", " + formatNumber(pixel.y) + "), range " +
+          (r.valid ? formatNumber(r.estimate.range) + " m" : "unknown (" + r.status + ")"));
   return true;
 }
 

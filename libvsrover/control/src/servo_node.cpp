@@ -6,9 +6,10 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "num.h"
+#include "option_checks.h"
 
 #include "vsrover/control/control_yaml.h"
+#include "vsrover/core/format.h"
 #include "vsrover/core/error.h"
 
 namespace vsr::control {
@@ -16,11 +17,6 @@ namespace {
 
 // Stamps travel as integer nanoseconds; designations in the same instant as a frame must pass.
 constexpr double kStampTolerance = 1e-6;
-
-// Stamps, ages and distances in messages: ms and mm unless told otherwise.
-std::string num(double v, int decimals = 3) {
-  return detail::fixed(v, decimals);
-}
 
 bool tracked(TrackState s) {
   return s == TrackState::kTracking || s == TrackState::kWeak;
@@ -36,7 +32,7 @@ ServoOptions forNode(ServoOptions o) {
 
 void ServoNodeOptions::validate() const {
   if (!(maxDesignationAge >= 0.0 && maxDesignationAge <= 3600.0)) {
-    throw InvalidArgument("servo node option max_designation_age = " + num(maxDesignationAge) +
+    throw InvalidArgument("servo node option max_designation_age = " + formatFixed(maxDesignationAge, 3) +
                           " s is outside 0 .. 3600 s");
   }
 }
@@ -110,17 +106,17 @@ DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   if (!latestFrame_ || !firstFrame_) return refuse("no camera frame yet");
   if (!std::isfinite(d.time)) return refuse("its stamp is not finite");
   if (d.time < *firstFrame_ - kStampTolerance) {
-    return refuse("stamped t = " + num(d.time) +
-                  " s, before this servo's first frame (t = " + num(*firstFrame_) +
+    return refuse("stamped t = " + formatFixed(d.time, 3) +
+                  " s, before this servo's first frame (t = " + formatFixed(*firstFrame_, 3) +
                   " s): a designation made before the servo (re)started is "
                   "not resumed (the rover may have moved since); designate again");
   }
   const double age = *latestFrame_ - d.time;
   if (std::abs(age) > nodeOptions_.maxDesignationAge + kStampTolerance) {
-    return refuse(std::string("stamped ") + num(std::abs(age)) + " s " +
+    return refuse(std::string("stamped ") + formatFixed(std::abs(age), 3) + " s " +
                   (age > 0.0 ? "before" : "after") +
-                  " the latest frame (t = " + num(*latestFrame_) + " s; max_designation_age " +
-                  num(nodeOptions_.maxDesignationAge) + " s)");
+                  " the latest frame (t = " + formatFixed(*latestFrame_, 3) + " s; max_designation_age " +
+                  formatFixed(nodeOptions_.maxDesignationAge, 3) + " s)");
   }
 
   if (d.action == robot::DesignationAction::kCancel) {
@@ -151,15 +147,15 @@ DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   const robot::CameraModel& cam = servo_->camera();
   if (!std::isfinite(d.u) || !std::isfinite(d.v) || d.u < 0.0 || d.v < 0.0 ||
       d.u > cam.width - 1.0 || d.v > cam.height - 1.0) {
-    return refuse("pixel (" + num(d.u, 1) + ", " + num(d.v, 1) + ") is outside the " +
+    return refuse("pixel (" + formatFixed(d.u, 1) + ", " + formatFixed(d.v, 1) + ") is outside the " +
                   std::to_string(cam.width) + "x" + std::to_string(cam.height) + " image");
   }
   ServoOptions next = options_;
   if (!(std::isfinite(d.stoppingDistance) && d.stoppingDistance >= 0.0)) {
-    return refuse("stopping distance " + num(d.stoppingDistance) +
+    return refuse("stopping distance " + formatFixed(d.stoppingDistance, 3) +
                   " m must be >= 0 (0: the "
                   "parameter's " +
-                  num(options_.drive.stopDistance) + " m)");
+                  formatFixed(options_.drive.stopDistance, 3) + " m)");
   }
   if (d.stoppingDistance > 0.0) next.drive.stopDistance = d.stoppingDistance;
   try {
@@ -184,8 +180,8 @@ DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   if (approach) servo_->approach();
   noteTransitions();
   o.accepted = true;
-  o.message = name + " accepted: " + (approach ? "approach" : "fixate") + " (" + num(d.u, 1) +
-              ", " + num(d.v, 1) + "), stopping distance " + num(next.drive.stopDistance, 2) + " m";
+  o.message = name + " accepted: " + (approach ? "approach" : "fixate") + " (" + formatFixed(d.u, 1) +
+              ", " + formatFixed(d.v, 1) + "), stopping distance " + formatFixed(next.drive.stopDistance, 2) + " m";
   message_ = o.message;
   return o;
 }

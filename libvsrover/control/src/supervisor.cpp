@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/control/supervisor.h"
 
-#include "num.h"
+#include "option_checks.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::control {
 
@@ -71,7 +72,7 @@ SupervisorState Supervisor::update(const SupervisorInput& in) {
   const double t = in.time;
   if (t - designatedAt_ > options_.maxTime) {
     go(S::kAborted, t, in.cycle,
-       "time limit: " + detail::num(options_.maxTime) + " s since the designation");
+       "time limit: " + formatNumber(options_.maxTime) + " s since the designation");
     return state_;
   }
   const bool approach = approachCommanded_ || options_.autoApproach;
@@ -99,12 +100,12 @@ SupervisorState Supervisor::update(const SupervisorInput& in) {
         loseTarget("fixating");
       } else if (centred() && in.haveRange && approach) {
         go(S::kApproaching, t, in.cycle,
-           "fixated within " + detail::num(options_.fixateTolerancePx) + " px for " +
+           "fixated within " + formatNumber(options_.fixateTolerancePx) + " px for " +
                std::to_string(options_.fixateCycles) + " cycles, range known");
       } else if (centredCycles_ == 0 && t - stateSince_ > options_.fixateTimeout) {
         go(S::kAborted, t, in.cycle,
-           "not fixated within " + detail::num(options_.fixateTimeout) + " s (error " +
-               detail::num(in.gazeErrorPx) + " px)");
+           "not fixated within " + formatNumber(options_.fixateTimeout) + " s (error " +
+               formatNumber(in.gazeErrorPx) + " px)");
       }
       break;
     case S::kApproaching:
@@ -126,10 +127,10 @@ SupervisorState Supervisor::update(const SupervisorInput& in) {
       if (in.tracking) {
         ++reacquisitions_;
         go(S::kReacquired, t, in.cycle,
-           "re-acquired after " + detail::num(t - stateSince_) + " s of search");
+           "re-acquired after " + formatNumber(t - stateSince_) + " s of search");
       } else if (t - stateSince_ > options_.searchTimeout) {
         go(S::kAborted, t, in.cycle,
-           "search found nothing in " + detail::num(options_.searchTimeout) + " s");
+           "search found nothing in " + formatNumber(options_.searchTimeout) + " s");
       }
       break;
     case S::kReacquired:
@@ -143,7 +144,7 @@ SupervisorState Supervisor::update(const SupervisorInput& in) {
         }
       } else if (t - stateSince_ > options_.fixateTimeout) {
         go(S::kAborted, t, in.cycle,
-           "not re-centred within " + detail::num(options_.fixateTimeout) + " s");
+           "not re-centred within " + formatNumber(options_.fixateTimeout) + " s");
       }
       break;
     case S::kIdle:

@@ -8,11 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 DriveInput at(double range, double bearing = 0.0) {
@@ -38,23 +38,23 @@ TEST(DriveLaw, SteersToHoldThePanOffsetAndSlowsWithTheError) {
   DriveLawOptions o;
   o.panOffsetDeg = 10.0;
   const DriveLaw law{o};
-  const DriveDecision held = law.decide(at(10.0, 10.0 * kDeg));
+  const DriveDecision held = law.decide(at(10.0, 10.0 * kRadPerDeg));
   EXPECT_NEAR(held.w, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(held.v, 0.08);
-  const DriveDecision left = law.decide(at(10.0, 20.0 * kDeg));  // feature further left: turn left
+  const DriveDecision left = law.decide(at(10.0, 20.0 * kRadPerDeg));  // feature further left: turn left
   EXPECT_GT(left.w, 0.0);
   EXPECT_LT(left.v, held.v);
   const DriveDecision right = law.decide(at(10.0, 0.0));
   EXPECT_LT(right.w, 0.0);
   EXPECT_NEAR(right.v, left.v, 1e-12);
   // Bounded by the band's turn rate.
-  const DriveDecision big = law.decide(at(10.0, 30.0 * kDeg));
+  const DriveDecision big = law.decide(at(10.0, 30.0 * kRadPerDeg));
   EXPECT_LE(std::abs(big.w), o.bands[0].maxTurnRate + 1e-12);
 }
 
 TEST(DriveLaw, TurnsInPlaceBeyondTheLimit) {
   const DriveLaw law{DriveLawOptions{}};
-  const DriveDecision d = law.decide(at(10.0, -40.0 * kDeg));
+  const DriveDecision d = law.decide(at(10.0, -40.0 * kRadPerDeg));
   EXPECT_TRUE(d.turnInPlace);
   EXPECT_EQ(d.v, 0.0);
   EXPECT_LT(d.w, 0.0);

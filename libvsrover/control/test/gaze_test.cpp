@@ -10,16 +10,16 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 robot::CameraModel paperCamera() {
   robot::CameraModel c;
-  c.px = 320.0 / std::tan(14.0 * kDeg);
-  c.py = 240.0 / std::tan(13.0 * kDeg);
+  c.px = 320.0 / std::tan(14.0 * kRadPerDeg);
+  c.py = 240.0 / std::tan(13.0 * kRadPerDeg);
   return c;
 }
 

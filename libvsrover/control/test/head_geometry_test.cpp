@@ -9,16 +9,16 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 robot::CameraModel paperCamera() {
   robot::CameraModel c;
-  c.px = 320.0 / std::tan(14.0 * kDeg);
-  c.py = 240.0 / std::tan(13.0 * kDeg);
+  c.px = 320.0 / std::tan(14.0 * kRadPerDeg);
+  c.py = 240.0 / std::tan(13.0 * kRadPerDeg);
   return c;
 }
 
@@ -53,10 +53,10 @@ TEST(HeadGeometry, CameraLooksAlongTheBodyAtZeroAngles) {
 
 TEST(HeadGeometry, PanLeftAndTiltUpMoveTheOpticalAxis) {
   const HeadGeometry g;
-  const vpHomogeneousMatrix a = g.bMc(20.0 * kDeg, 0.0);
+  const vpHomogeneousMatrix a = g.bMc(20.0 * kRadPerDeg, 0.0);
   EXPECT_GT(a[1][2], 0.3);  // optical axis has a +y (left) component
-  const vpHomogeneousMatrix b = g.bMc(0.0, 15.0 * kDeg);
-  EXPECT_NEAR(b[2][2], std::sin(15.0 * kDeg), 1e-12);  // looks up
+  const vpHomogeneousMatrix b = g.bMc(0.0, 15.0 * kRadPerDeg);
+  EXPECT_NEAR(b[2][2], std::sin(15.0 * kRadPerDeg), 1e-12);  // looks up
 }
 
 // eJe must be the head-frame twist per joint rate: compare with finite differences of bMh.
@@ -89,8 +89,8 @@ TEST(HeadGeometry, ImageRollIsZeroOnLevelGroundAndFollowsTheChassis) {
   const robot::CameraModel cam = paperCamera();
   for (double rollDeg : {-5.0, 2.0, 4.0}) {
     for (double panDeg : {0.0, 30.0}) {
-      const double roll = rollDeg * kDeg;
-      const double pan = panDeg * kDeg;
+      const double roll = rollDeg * kRadPerDeg;
+      const double pan = panDeg * kRadPerDeg;
       // Level frame <- body: Rx(roll); put the points in the level frame, map them to the body.
       vpRotationMatrix lRb(vpThetaUVector(roll, 0.0, 0.0));
       const vpHomogeneousMatrix bMl(vpTranslationVector(0, 0, 0), lRb.inverse());
@@ -111,17 +111,17 @@ TEST(HeadGeometry, ImageRollIsZeroOnLevelGroundAndFollowsTheChassis) {
           << "roll " << rollDeg << " pan " << panDeg;
     }
   }
-  EXPECT_GT(imageRollDeg(g, 2.0 * kDeg, 0.0, 0.0, 0.0), 1.9);  // left side up: counter-clockwise
+  EXPECT_GT(imageRollDeg(g, 2.0 * kRadPerDeg, 0.0, 0.0, 0.0), 1.9);  // left side up: counter-clockwise
 }
 
 TEST(HeadGeometry, LineOfSightElevation) {
   const HeadGeometry g;
   const robot::CameraModel cam = paperCamera();
-  EXPECT_NEAR(lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.3, -10.0 * kDeg, 0.0, 0.0),
-              -10.0 * kDeg, 1e-9);
+  EXPECT_NEAR(lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.3, -10.0 * kRadPerDeg, 0.0, 0.0),
+              -10.0 * kRadPerDeg, 1e-9);
   // Nose up by 3 degrees while looking ahead raises the line of sight by 3 degrees.
-  EXPECT_NEAR(lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.0, -10.0 * kDeg, 0.0, 3.0 * kDeg),
-              -7.0 * kDeg, 1e-9);
+  EXPECT_NEAR(lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.0, -10.0 * kRadPerDeg, 0.0, 3.0 * kRadPerDeg),
+              -7.0 * kRadPerDeg, 1e-9);
   // A pixel below the centre looks further down.
   EXPECT_LT(lineOfSightElevation(g, cam, cam.u0, cam.v0 + 100.0, 0.0, 0.0, 0.0, 0.0), -0.09);
 }

@@ -12,13 +12,13 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 #include "vsrover_test/data.h"
 #include "vsrover_test/warp.h"
 
 namespace vsr::control {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct FakeClock : robot::Clock {
   double t = 0.0;
@@ -32,8 +32,8 @@ struct FakeCamera : robot::StereoCamera {
   std::uint64_t seq = 0;
   const FakeClock* clock = nullptr;
   FakeCamera() {
-    m.px = 320.0 / std::tan(14.0 * kDeg);
-    m.py = 240.0 / std::tan(13.0 * kDeg);
+    m.px = 320.0 / std::tan(14.0 * kRadPerDeg);
+    m.py = 240.0 / std::tan(13.0 * kRadPerDeg);
   }
   robot::CameraModel model() const override { return m; }
   bool grab(robot::StereoFrame& f, double) override {
