@@ -17,4 +17,13 @@ if(VSR_BUILD_TESTS)
     LIBS vsrover::simrover vsrover::devices LABELS unit TIMEOUT 120)
   # The DDS test domain and namespace of the transport layer's tests.
   target_include_directories(simrover_test PRIVATE ${PROJECT_SOURCE_DIR}/libvsrover/transport/test)
+
+  # The servo node and on-board sequences on the simulated rover in this process, without DDS:
+  # what vsr-servo does with designations, parameters, restarts and sequences. Each drives the
+  # rover for tens of simulated seconds (3 to 15 s here), so closedloop, not unit.
+  vsr_add_test(simrover_node_test
+    SOURCES test/servo_node_test.cpp test/sequence_test.cpp
+    LIBS vsrover::simrover LABELS closedloop TIMEOUT 300)
+  target_compile_definitions(simrover_node_test PRIVATE
+    VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 endif()

@@ -1,19 +1,12 @@
 # The operator console (issue 8). operator_unit_test: the link's delay lines (unit; the on-board
-# command sequences' parsing is tested in libvsrover/control). operator_sequence_test: a sequence executed by the servo
-# node on the simulated rover in this process (closedloop). operator.browser: the console in a
+# command sequences' parsing is tested in libvsrover/control, their execution by the servo node
+# on the simulated rover in libvsrover/simrover). operator.browser: the console in a
 # real headless Chromium through chromedriver (Debian's chromium and chromium-driver, node for
 # the WebDriver client), against the simulated rover that vsr-operator --launch starts; the
 # test starts everything itself on 127.0.0.1 and ends it by pid (multiprocess).
 vsr_add_test(operator_unit_test
   SOURCES link_test.cpp
   LIBS vsr_operator_console LABELS unit)
-
-vsr_add_test(operator_sequence_test
-  SOURCES sequence_test.cpp
-  LIBS vsrover::simrover LABELS closedloop TIMEOUT 300)
-target_include_directories(operator_sequence_test PRIVATE ${PROJECT_SOURCE_DIR}/tests/servo)
-target_compile_definitions(operator_sequence_test PRIVATE
-  VSR_SCENARIO_DIR="${PROJECT_SOURCE_DIR}/data/scenarios")
 
 find_program(VSR_NODE node)
 if(NOT VSR_NODE)

@@ -14,7 +14,6 @@
 
 #include "harness.h"
 #include "rover_set.h"
-#include "sim_rover.h"
 
 #include "vsrover/transport/parameters.h"
 #include "vsrover/transport/servo_messages.h"
@@ -36,7 +35,7 @@ constexpr double kDriveDeadline = 0.3;  // vsr-drive's command timeout and reque
 TEST(ServoProcess, ParametersAndKillNineMidTraverse) {
   const sim::Scenario scenario = sim::loadScenario(scenarioFile("ledge_8m.yaml"));
   const fs::path calib = ddstest::logDir() / "fault_calibration.yaml";
-  calibrationFor(scenario, "default").save(calib);
+  calibrationFor(scenario).save(calib);
   const fs::path devices = ddstest::logDir() / "devices.yaml";
   {
     std::ofstream f(devices);

@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "harness.h"
-#include "sim_rover.h"
+#include "scenario_calibration.h"
 
 namespace vsr::servotest {
 namespace {
@@ -18,6 +18,8 @@ using ddstest::Clock;
 using ddstest::since;
 using ddstest::sleepFor;
 using ddstest::slurp;
+using simtest::calibrationFor;
+using simtest::scenarioFile;
 namespace fs = std::filesystem;
 
 fs::path outDir(const std::string& name) {
@@ -49,7 +51,7 @@ const fs::path& sharedCalibration() {
   static const fs::path file = [] {
     const sim::Scenario s = sim::loadScenario(scenarioFile("ledge_8m.yaml"));
     const fs::path f = ddstest::logDir() / "calibration.yaml";
-    calibrationFor(s, "default").save(f);
+    calibrationFor(s).save(f);
     return f;
   }();
   return file;

@@ -18,11 +18,14 @@
 #include <gtest/gtest.h>
 
 #include "harness.h"
-#include "sim_rover.h"
+#include "scenario_calibration.h"
 
 #include "vsrover/transport/servo_messages.h"
 
 namespace vsr::servotest {
+
+using simtest::calibrationFor;
+using simtest::scenarioFile;
 
 /// The world's truth, the servo's status and the drive's states as they arrive (wall clock).
 class Watch {
@@ -128,7 +131,7 @@ class RoverSet {
   void start() {
     const sim::Scenario scenario = sim::loadScenario(scenarioFile("ledge_8m.yaml"));
     calib_ = ddstest::logDir() / "rover_set_calibration.yaml";
-    if (!std::filesystem::exists(calib_)) calibrationFor(scenario, "default").save(calib_);
+    if (!std::filesystem::exists(calib_)) calibrationFor(scenario).save(calib_);
     const std::filesystem::path devices = ddstest::logDir() / "rover_set_devices.yaml";
     {
       std::ofstream f(devices);

@@ -10,12 +10,14 @@
 
 #include <gtest/gtest.h>
 
-#include "sim_rover.h"
+#include "counting_devices.h"
+#include "scenario_calibration.h"
 
 #include "vsrover/config/yaml.h"
+#include "vsrover/control/servo_node.h"
 #include "vsrover/core/error.h"
 
-namespace vsr::servotest {
+namespace vsr::simtest {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
@@ -26,12 +28,12 @@ class SequenceTest : public ::testing::Test {
       : scenario_(sim::loadScenario(scenarioFile("operator_short.yaml"))),
         rover_(scenario_),
         options_(control::ServoOptions::preset("default")),
-        node_(rover_.devices(), calibrationFor(scenario_, "default"), options_),
+        node_(rover_.devices(), calibrationFor(scenario_), options_),
         exec_(node_, rover_.devices()) {}
 
   // One control period: step the world, the controller's cycle, the sequence.
   void cycle() {
-    rover_.sim.step(options_.period);
+    rover_.robot.step(options_.period);
     const control::CycleRecord& r = node_.cycle();
     exec_.afterCycle(r);
     for (control::PanoramaFrame& f : exec_.takeFrames()) {
@@ -48,7 +50,7 @@ class SequenceTest : public ::testing::Test {
   }
 
   sim::Scenario scenario_;
-  SimRover rover_;
+  CountedSimRover rover_;
   control::ServoOptions options_;
   control::ServoNode node_;
   control::SequenceExecutor exec_;
@@ -125,4 +127,4 @@ TEST_F(SequenceTest, RefusedApproachStillTakesThePanoramaAndReportsWhy) {
 }
 
 }  // namespace
-}  // namespace vsr::servotest
+}  // namespace vsr::simtest

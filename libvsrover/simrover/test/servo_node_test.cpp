@@ -1,17 +1,21 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The servo node's rules (designations, parameters, restart) on the simulated rover in this
 // process: what vsr-servo does with each message, without DDS in the way.
-#include <gtest/gtest.h>
+#include "vsrover/control/servo_node.h"
 
 #include <cmath>
 #include <limits>
+#include <memory>
 
-#include "sim_rover.h"
+#include <gtest/gtest.h>
+
+#include "counting_devices.h"
+#include "scenario_calibration.h"
+
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
-#include "vsrover/control/servo_node.h"
 
-namespace vsr::servotest {
+namespace vsr::simtest {
 namespace {
 
 using robot::Designation;
@@ -26,13 +30,13 @@ class ServoNodeTest : public ::testing::Test {
         options_(control::ServoOptions::preset("default")) {}
 
   std::unique_ptr<control::ServoNode> makeNode(const control::ServoNodeOptions& o = {}) {
-    return std::make_unique<control::ServoNode>(rover_.devices(), calibrationFor(scenario_, "default"),
-                                                 options_, o);
+    return std::make_unique<control::ServoNode>(rover_.devices(), calibrationFor(scenario_),
+                                                options_, o);
   }
   // One control period: step the world, then the controller's cycle.
   void cycles(control::ServoNode& node, int n) {
     for (int i = 0; i < n; ++i) {
-      rover_.sim.step(options_.period);
+      rover_.robot.step(options_.period);
       node.cycle();
     }
   }
@@ -49,7 +53,7 @@ class ServoNodeTest : public ::testing::Test {
   static config::Node yaml(const std::string& text) { return config::parse(text, "test"); }
 
   sim::Scenario scenario_;
-  SimRover rover_;
+  CountedSimRover rover_;
   control::ServoOptions options_;
 };
 
@@ -165,7 +169,8 @@ TEST_F(ServoNodeTest, ParametersAreValidatedWhollyAndEchoed) {
     EXPECT_NE(std::string(e.what()).find("stop_distanc"), std::string::npos) << e.what();
   }
   // A valid set applies and is echoed; auto_approach stays off (the designation decides).
-  const std::string now = node->setParameters(yaml("drive: {stop_distance: 3.0}\nsupervisor: {auto_approach: true}"));
+  const std::string now =
+      node->setParameters(yaml("drive: {stop_distance: 3.0}\nsupervisor: {auto_approach: true}"));
   EXPECT_EQ(node->options().drive.stopDistance, 3.0);
   EXPECT_FALSE(node->options().supervisor.autoApproach);
   EXPECT_NE(now.find("stop_distance: 3"), std::string::npos) << now;
@@ -216,4 +221,4 @@ TEST_F(ServoNodeTest, RestartedNodeIsIdleAndDoesNotResumeTheOldDesignation) {
 }
 
 }  // namespace
-}  // namespace vsr::servotest
+}  // namespace vsr::simtest
