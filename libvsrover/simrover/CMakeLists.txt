@@ -5,7 +5,7 @@
 # world's side of lockstep time across processes (DDS). Depends on every layer it puts together.
 vsr_add_layer(simrover
   SOURCES src/sim_devices.cpp src/sim_calibration.cpp src/closed_loop.cpp src/plots.cpp
-          src/batch.cpp src/lockstep.cpp
+          src/batch.cpp src/lockstep.cpp src/world.cpp src/world_publishers.cpp
   DEPENDS vsrover::control vsrover::sim vsrover::stereo vsrover::report vsrover::transport
           nlohmann_json::nlohmann_json
   PRIVATE_DEPENDS yaml-cpp)
@@ -13,7 +13,7 @@ vsr_add_layer(simrover
 if(VSR_BUILD_TESTS)
   vsr_add_test(simrover_test
     SOURCES test/sim_devices_test.cpp test/sim_calibration_test.cpp test/monte_carlo_test.cpp
-            test/lockstep_test.cpp
+            test/lockstep_test.cpp test/world_test.cpp
     LIBS vsrover::simrover vsrover::devices LABELS unit TIMEOUT 120)
   # The DDS test domain and namespace of the transport layer's tests.
   target_include_directories(simrover_test PRIVATE ${PROJECT_SOURCE_DIR}/libvsrover/transport/test)
