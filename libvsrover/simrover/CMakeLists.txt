@@ -2,9 +2,12 @@
 # vsr::sim::Simulator (the one set used in one process and by vsr-world), the one recipe for
 # calibrating the simulated cameras, the closed loop in one process (the controller on those
 # devices, its summary, telemetry and figures), Monte Carlo and scenario-file batches, and the
-# world's side of lockstep time across processes (DDS). Depends on every layer it puts together.
+# world served over DDS (vsr-world: free-running or in lockstep time across processes). Depends on
+# every layer it puts together.
 vsr_add_layer(simrover
-  SOURCES src/sim_devices.cpp src/sim_calibration.cpp src/closed_loop.cpp src/plots.cpp
+  SOURCES src/sim_devices.cpp src/sim_calibration.cpp
+          src/closed_loop.cpp src/run_summary.cpp src/telemetry_rows.cpp src/loss_causes.cpp
+          src/run_report.cpp src/run_outputs.cpp src/plots.cpp
           src/batch.cpp src/lockstep.cpp src/world.cpp src/world_publishers.cpp
   DEPENDS vsrover::control vsrover::sim vsrover::stereo vsrover::report vsrover::transport
           nlohmann_json::nlohmann_json

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "fixed_text.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/figure.h"
@@ -28,15 +30,6 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 std::string f3(double v) {
   std::ostringstream s;
   s << std::setprecision(4) << v;
-  return s.str();
-}
-
-std::string fixed(double v, int d) {
-  if (!std::isfinite(v)) return "n/a";
-  std::ostringstream s;
-  s.setf(std::ios::fixed);
-  s.precision(d);
-  s << v;
   return s.str();
 }
 
@@ -102,15 +95,16 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
   std::ostringstream y;
   y << "# Monte Carlo scenario (vsr-sim batch), seed " << seed << "\n";
   y << "name: mc-" << seed << "\n";
-  y << "description: \"Generated: target " << fixed(dist, 1) << " m away at "
-    << fixed(bearing / kDeg, 1) << " deg, rocky ground, " << o.jolts
+  y << "description: \"Generated: target " << fixedOrNa(dist, 1) << " m away at "
+    << fixedOrNa(bearing / kDeg, 1) << " deg, rocky ground, " << o.jolts
     << " wheel-side rocks, lighting drift, " << o.distractors << " look-alikes.\"\n";
   y << "seed: " << seed << "\n";
   const double xmax = dist + 8.0;
-  y << "terrain:\n  origin: [-6, " << fixed(-(dist * 0.6 + 8.0), 2) << "]\n  size: ["
-    << fixed(xmax + 6.0, 2) << ", " << fixed(2.0 * (dist * 0.6 + 8.0), 2) << "]\n  spacing: 0.2\n";
-  y << "  rolling: [{amplitude: " << fixed(r.uniform(0.03, 0.12), 3)
-    << ", wavelength: " << fixed(r.uniform(4.0, 8.0), 2) << "}]\n";
+  y << "terrain:\n  origin: [-6, " << fixedOrNa(-(dist * 0.6 + 8.0), 2) << "]\n  size: ["
+    << fixedOrNa(xmax + 6.0, 2) << ", " << fixedOrNa(2.0 * (dist * 0.6 + 8.0), 2)
+    << "]\n  spacing: 0.2\n";
+  y << "  rolling: [{amplitude: " << fixedOrNa(r.uniform(0.03, 0.12), 3)
+    << ", wavelength: " << fixedOrNa(r.uniform(4.0, 8.0), 2) << "}]\n";
   // Rocks under one side of the wheels on the way: a rock of height h under the middle wheel
   // rolls the mast by atan(h / track) / 2 (rover.h), so h = track * tan(2 roll).
   y << "  rocks: [";
@@ -123,24 +117,26 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
     const double off = side;
     const double px = s * std::cos(bearing) - off * std::sin(bearing);
     const double py = s * std::sin(bearing) + off * std::cos(bearing);
-    y << (k > 0 ? ", " : "") << "{x: " << fixed(px, 3) << ", y: " << fixed(py, 3)
-      << ", height: " << fixed(h, 3) << ", radius: " << fixed(r.uniform(0.25, 0.32), 3) << "}";
+    y << (k > 0 ? ", " : "") << "{x: " << fixedOrNa(px, 3) << ", y: " << fixedOrNa(py, 3)
+      << ", height: " << fixedOrNa(h, 3) << ", radius: " << fixedOrNa(r.uniform(0.25, 0.32), 3)
+      << "}";
   }
   y << "]\n";
-  y << "  random_rocks: {density: " << fixed(o.rockDensity, 3)
+  y << "  random_rocks: {density: " << fixedOrNa(o.rockDensity, 3)
     << ", height: [0.02, 0.06], radius: [0.08, 0.2],\n"
-    << "                 keep_clear: [{x: 0, y: 0, radius: 1.5}, {x: " << fixed(tx, 2)
-    << ", y: " << fixed(ty, 2) << ", radius: 2.5}]}\n";
+    << "                 keep_clear: [{x: 0, y: 0, radius: 1.5}, {x: " << fixedOrNa(tx, 2)
+    << ", y: " << fixedOrNa(ty, 2) << ", radius: 2.5}]}\n";
   y << "ground: {texture: {file: gravel.png}, texel_m: 0.005}\n";
   y << "features:\n";
   const std::string tex = textureYaml(r, kind, texSeed);
   const auto feature = [&](const std::string& name, double x, double yy, double yaw,
                            bool distractor, const std::string& t) {
     y << "  - name: " << name << "\n    shape: " << (shape == 0 ? "box" : "dome")
-      << "\n    position: [" << fixed(x, 3) << ", " << fixed(yy, 3)
-      << "]\n    yaw_deg: " << fixed(yaw, 1) << "\n    size: [" << fixed(depth, 2) << ", "
-      << fixed(width, 2) << ", " << fixed(height, 2) << "]\n    relief: 0.05\n    texture: " << t
-      << "\n    texel_m: " << fixed(texel, 4) << "\n";
+      << "\n    position: [" << fixedOrNa(x, 3) << ", " << fixedOrNa(yy, 3)
+      << "]\n    yaw_deg: " << fixedOrNa(yaw, 1) << "\n    size: [" << fixedOrNa(depth, 2) << ", "
+      << fixedOrNa(width, 2) << ", " << fixedOrNa(height, 2)
+      << "]\n    relief: 0.05\n    texture: " << t << "\n    texel_m: " << fixedOrNa(texel, 4)
+      << "\n";
     if (distractor) y << "    distractor: true\n";
   };
   // The feature's origin is behind its front face by half its depth (boxes and domes).
@@ -159,15 +155,15 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
     feature("lookalike-" + std::to_string(k + 1), dx, dy, faceYaw + r.uniform(-20.0, 20.0), true,
             k == 0 ? tex : textureYaml(r, kind, texSeed + 17 * (k + 1)));
   }
-  y << "target: {feature: target, point: [" << fixed(r.uniform(-0.2, 0.2) * width, 3) << ", "
-    << fixed(r.uniform(0.35, 0.65) * height, 3) << "]}\n";
+  y << "target: {feature: target, point: [" << fixedOrNa(r.uniform(-0.2, 0.2) * width, 3) << ", "
+    << fixedOrNa(r.uniform(0.35, 0.65) * height, 3) << "]}\n";
   // Start heading within a few degrees of the target (the rover turns at once, before the rocks).
-  y << "rover:\n  start: {x: 0, y: 0, yaw_deg: " << fixed(bearing / kDeg + r.uniform(-4.0, 4.0), 1)
-    << "}\n";
+  y << "rover:\n  start: {x: 0, y: 0, yaw_deg: "
+    << fixedOrNa(bearing / kDeg + r.uniform(-4.0, 4.0), 1) << "}\n";
   y << "lighting: {gain_drift_per_min: "
-    << fixed(r.uniform(-o.maxGainDriftPerMin, o.maxGainDriftPerMin), 4)
+    << fixedOrNa(r.uniform(-o.maxGainDriftPerMin, o.maxGainDriftPerMin), 4)
     << ", offset_drift_per_min: "
-    << fixed(r.uniform(-o.maxOffsetDriftPerMin, o.maxOffsetDriftPerMin), 2)
+    << fixedOrNa(r.uniform(-o.maxOffsetDriftPerMin, o.maxOffsetDriftPerMin), 2)
     << ", gain_jitter: 0.01}\n";
   y << "route: {speed: 0.07, stop_distance: 2.0, max_time_s: 900}\n";
   return y.str();
@@ -193,7 +189,7 @@ std::string BatchResult::markdownTable() const {
   row("**success** (arrived, true range < 2 m, fixated < 3 px at 128x120)",
       [](const BatchTotals& t) {
         return "**" + std::to_string(t.reached) + " / " + std::to_string(t.runs) + " = " +
-               fixed(100.0 * t.rate(), 0) + " %**";
+               fixedOrNa(100.0 * t.rate(), 0) + " %**";
       });
   row("arrived (controller stopped at the feature)",
       [](const BatchTotals& t) { return std::to_string(t.arrived); });
@@ -201,15 +197,15 @@ std::string BatchResult::markdownTable() const {
   row("fixated within 3 px (128x120)",
       [](const BatchTotals& t) { return std::to_string(t.fixated); });
   row("final true range, mean / max (m, arrived runs)", [](const BatchTotals& t) {
-    return fixed(t.meanFinalRange, 2) + " / " + fixed(t.maxFinalRange, 2);
+    return fixedOrNa(t.meanFinalRange, 2) + " / " + fixedOrNa(t.maxFinalRange, 2);
   });
   row("final fixation error, mean / max (px at 128x120)", [](const BatchTotals& t) {
-    return fixed(t.meanFixation128, 2) + " / " + fixed(t.maxFixation128, 2);
+    return fixedOrNa(t.meanFixation128, 2) + " / " + fixedOrNa(t.maxFixation128, 2);
   });
   row("mean approach speed (cm/s)",
-      [](const BatchTotals& t) { return fixed(t.meanSpeed * 100.0, 1); });
+      [](const BatchTotals& t) { return fixedOrNa(t.meanSpeed * 100.0, 1); });
   row("chassis roll met, mean / max (deg)", [](const BatchTotals& t) {
-    return fixed(t.meanMaxRollDeg, 1) + " / " + fixed(t.maxRollDeg, 1);
+    return fixedOrNa(t.meanMaxRollDeg, 1) + " / " + fixedOrNa(t.maxRollDeg, 1);
   });
   row("runs with a target loss",
       [](const BatchTotals& t) { return std::to_string(t.runsWithLoss); });
@@ -262,9 +258,9 @@ std::string BatchResult::runsTable() const {
                 ? "**yes**"
                 : "no (" + m.finalState + (m.arrived && !m.withinRange ? ", beyond 2 m" : "") +
                       (m.arrived && !m.fixated ? ", not fixated" : "") + ")")
-        << " | " << fixed(m.distanceDriven, 2) << " | " << fixed(m.simTime / 60.0, 1) << " | "
-        << fixed(m.meanSpeed * 100.0, 1) << " | " << fixed(m.finalTrueRange, 2) << " | "
-        << fixed(m.fixationError128, 2) << " | " << m.losses << " |";
+        << " | " << fixedOrNa(m.distanceDriven, 2) << " | " << fixedOrNa(m.simTime / 60.0, 1)
+        << " | " << fixedOrNa(m.meanSpeed * 100.0, 1) << " | " << fixedOrNa(m.finalTrueRange, 2)
+        << " | " << fixedOrNa(m.fixationError128, 2) << " | " << m.losses << " |";
     }
     s << "\n";
   }

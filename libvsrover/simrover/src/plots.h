@@ -8,7 +8,7 @@
 
 #include "vsrover/core/geometry.h"
 #include "vsrover/report/rgb_image.h"
-#include "vsrover/simrover/closed_loop.h"
+#include "vsrover/simrover/telemetry.h"
 
 namespace vsr::simrover {
 
