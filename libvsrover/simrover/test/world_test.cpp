@@ -26,8 +26,9 @@ namespace {
 namespace tr = vsr::transport;
 using Clock = std::chrono::steady_clock;
 
-double secondsSince(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
+// The wall-clock bound of a run that should end much sooner (a minute).
+Clock::time_point deadline() {
+  return Clock::now() + std::chrono::minutes(1);
 }
 
 sim::Scenario shortScenario() {
@@ -125,10 +126,10 @@ TEST_F(WorldTest, FreeRunningPublishesClockImuAndTruthInTheirNamespaces) {
   o.cameras = false;
   o.timeScale = 5.0;
   World world(participant_, shortScenario(), o);
-  const auto start = Clock::now();
+  const auto end = deadline();
   world.run([&] {
     poll();
-    return (clockTime >= 1.0 && truths > 0 && imus > 0) || secondsSince(start) > 60.0;
+    return (clockTime >= 1.0 && truths > 0 && imus > 0) || Clock::now() > end;
   });
   ASSERT_GE(clockTime, 1.0) << "no simulated second within 60 s of wall clock";
   ASSERT_GT(truths, 0);
@@ -161,10 +162,10 @@ TEST_F(LockstepWorldTest, WithoutAControllerItAdvancesOneFramePeriodPerTimeout) 
   o.lockstep = true;
   o.lockstepOptions.timeout = 0.02;
   World world(participant_, shortScenario(), o);
-  const auto start = Clock::now();
+  const auto end = deadline();
   world.run([&] {
     poll();
-    return world.simulator().time() >= 0.5 - 1e-9 || secondsSince(start) > 60.0;
+    return world.simulator().time() >= 0.5 - 1e-9 || Clock::now() > end;
   });
   ASSERT_NEAR(world.simulator().time(), 0.5, 1e-9) << "not 5 frame periods within 60 s";
   // The first frame and one per advance.
