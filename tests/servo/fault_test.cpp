@@ -22,7 +22,6 @@ namespace vsr::servotest {
 namespace {
 
 using ddstest::Clock;
-using ddstest::eventually;
 using ddstest::ns;
 using ddstest::Process;
 using ddstest::since;

@@ -16,14 +16,13 @@ namespace {
 
 using ddstest::Clock;
 using ddstest::since;
-using ddstest::sleepFor;
 using ddstest::slurp;
 using simtest::calibrationFor;
 using simtest::scenarioFile;
 namespace fs = std::filesystem;
 
 fs::path outDir(const std::string& name) {
-  const fs::path p = ddstest::logDir() / name;
+  fs::path p = ddstest::logDir() / name;
   fs::remove_all(p);
   return p;
 }
@@ -50,7 +49,7 @@ std::map<std::string, int> startedPids(const std::string& log) {
 const fs::path& sharedCalibration() {
   static const fs::path file = [] {
     const sim::Scenario s = sim::loadScenario(scenarioFile("ledge_8m.yaml"));
-    const fs::path f = ddstest::logDir() / "calibration.yaml";
+    fs::path f = ddstest::logDir() / "calibration.yaml";
     calibrationFor(s).save(f);
     return f;
   }();
