@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// vsr-launch's small helpers: number formatting, the wall clock, waiting.
+// vsr-launch's small helpers: numbers in its JSON, the wall clock, waiting.
 #pragma once
 
 #include <chrono>
@@ -22,11 +22,6 @@ inline double since(Clock::time_point t) {
 
 inline void sleepFor(double s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(s));
-}
-
-/// \p v with \p decimals digits after the point; "n/a" when it is not finite.
-inline std::string fmt(double v, int decimals = 2) {
-  return std::isfinite(v) ? formatFixed(v, decimals) : "n/a";
 }
 
 /// \p v as JSON, null when it is not finite.

@@ -22,20 +22,25 @@ void LaunchOptions::validate() const {
     throw InvalidArgument("vsr-launch: preset '" + preset + "' is not default or paper");
   }
   if (!(timeScale > 0.0 && timeScale <= 100.0)) {
-    throw InvalidArgument("vsr-launch: time scale " + fmt(timeScale) + " must be in (0, 100]");
+    throw InvalidArgument("vsr-launch: time scale " + formatFixedOr(timeScale, 2, "n/a") +
+                          " must be in (0, 100]");
   }
   if (!(lockstepTimeout >= 0.01 && lockstepTimeout <= 10.0)) {
-    throw InvalidArgument("vsr-launch: lockstep timeout " + fmt(lockstepTimeout, 3) +
-                          " s must be in 0.01 .. 10 s");
+    throw InvalidArgument("vsr-launch: lockstep timeout " +
+                          formatFixedOr(lockstepTimeout, 3, "n/a") + " s must be in 0.01 .. 10 s");
   }
   if (!(maxTime >= 0.0))
-    throw InvalidArgument("vsr-launch: max time " + fmt(maxTime) + " s must be >= 0");
+    throw InvalidArgument("vsr-launch: max time " + formatFixedOr(maxTime, 2, "n/a") +
+                          " s must be >= 0");
   if (!(timeout > 0.0))
-    throw InvalidArgument("vsr-launch: timeout " + fmt(timeout) + " s must be > 0");
+    throw InvalidArgument("vsr-launch: timeout " + formatFixedOr(timeout, 2, "n/a") +
+                          " s must be > 0");
   if (!(settleTime >= 0.0))
-    throw InvalidArgument("vsr-launch: settle time " + fmt(settleTime) + " s must be >= 0");
+    throw InvalidArgument("vsr-launch: settle time " + formatFixedOr(settleTime, 2, "n/a") +
+                          " s must be >= 0");
   if (!(goalRange > 0.0))
-    throw InvalidArgument("vsr-launch: goal range " + fmt(goalRange) + " m must be > 0");
+    throw InvalidArgument("vsr-launch: goal range " + formatFixedOr(goalRange, 2, "n/a") +
+                          " m must be > 0");
   if (domain < -1 || domain > 232) {
     throw InvalidArgument("vsr-launch: domain " + std::to_string(domain) + " is outside 0 .. 232");
   }

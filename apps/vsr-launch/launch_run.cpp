@@ -38,8 +38,9 @@ LaunchRun::LaunchRun(const LaunchOptions& options, const LaunchPlan& plan, const
   sum_.scenario = plan.scenario.name;
   sum_.preset =
       options.preset + (options.config.empty() ? "" : "+" + options.config.filename().string());
-  sum_.timeMode =
-      options.time == TimeMode::kLockstep ? "lockstep" : "realtime x" + fmt(options.timeScale, 2);
+  sum_.timeMode = options.time == TimeMode::kLockstep
+                      ? "lockstep"
+                      : "realtime x" + formatFixedOr(options.timeScale, 2, "n/a");
 }
 
 void LaunchRun::fail(const std::string& why) {
@@ -69,7 +70,7 @@ bool LaunchRun::waitFor(const std::function<bool()>& pred, double timeout,
     if (interrupted()) return false;
     sleepFor(0.01);
   }
-  fail("timed out after " + fmt(timeout, 0) + " s waiting for " + what);
+  fail("timed out after " + formatFixedOr(timeout, 0, "n/a") + " s waiting for " + what);
   return false;
 }
 
@@ -92,7 +93,8 @@ bool LaunchRun::designate() {
   obs_.poll();
   if (!obs_.truth.targetInImage) {
     fail("the scenario's target is not in the left image at the start (truth pixel " +
-         fmt(obs_.truth.targetU, 1) + ", " + fmt(obs_.truth.targetV, 1) + ")");
+         formatFixedOr(obs_.truth.targetU, 1, "n/a") + ", " +
+         formatFixedOr(obs_.truth.targetV, 1, "n/a") + ")");
     return false;
   }
   const robot::Designation d = tr::approachTarget(obs_.truth, id_);
@@ -157,11 +159,13 @@ bool LaunchRun::outOfTime(const robot::ServoStatus& s) {
     c.action = robot::DesignationAction::kCancel;
     c.time = s.time;
     obs_.designate(c);
-    sum_.endReason = "time limit of the run: " + fmt(plan_.maxTime, 0) + " simulated s";
+    sum_.endReason =
+        "time limit of the run: " + formatFixedOr(plan_.maxTime, 0, "n/a") + " simulated s";
     return true;
   }
   if (since(wallDesignated_) >= options_.timeout) {
-    sum_.endReason = "timed out after " + fmt(options_.timeout, 0) + " wall-clock s";
+    sum_.endReason =
+        "timed out after " + formatFixedOr(options_.timeout, 0, "n/a") + " wall-clock s";
     return true;
   }
   return false;

@@ -31,7 +31,8 @@ void Observer::poll() {
       if (counting) ++cycles;
     }
     if (s.message != status.message || !haveStatus) {
-      events.push_back("t = " + fmt(s.time, 1) + " s [" + s.state + "] " + s.message);
+      events.push_back("t = " + formatFixedOr(s.time, 1, "n/a") + " s [" + s.state + "] " +
+                       s.message);
     }
     status = s;
     haveStatus = true;

@@ -46,13 +46,15 @@ std::string LaunchSummary::briefReport() const {
   std::ostringstream s;
   s << scenario << " (" << preset << ", " << timeMode
     << ", across processes): " << (reached ? "REACHED" : "NOT REACHED") << ", " << finalState
-    << " after " << fmt(simTime, 1) << " s simulated, " << fmt(distanceDriven) << " m driven\n"
-    << "  final range " << fmt(finalTrueRange) << " m true, " << fmt(finalEstimatedRange)
-    << " m estimated; fixation error " << fmt(fixationErrorPx, 1) << " px, tracker error "
-    << fmt(trackingErrorPx, 1) << " px\n"
-    << "  " << cycles << " control cycles in " << fmt(wallTime, 1) << " s wall ("
-    << fmt(loopRate, 1) << " cycles/s, " << fmt(realTimeFactor, 2) << "x real time; setup "
-    << fmt(setupTime, 1) << " s)\n"
+    << " after " << formatFixedOr(simTime, 1, "n/a") << " s simulated, "
+    << formatFixedOr(distanceDriven, 2, "n/a") << " m driven\n"
+    << "  final range " << formatFixedOr(finalTrueRange, 2, "n/a") << " m true, "
+    << formatFixedOr(finalEstimatedRange, 2, "n/a") << " m estimated; fixation error "
+    << formatFixedOr(fixationErrorPx, 1, "n/a") << " px, tracker error "
+    << formatFixedOr(trackingErrorPx, 1, "n/a") << " px\n"
+    << "  " << cycles << " control cycles in " << formatFixedOr(wallTime, 1, "n/a") << " s wall ("
+    << formatFixedOr(loopRate, 1, "n/a") << " cycles/s, " << formatFixedOr(realTimeFactor, 2, "n/a")
+    << "x real time; setup " << formatFixedOr(setupTime, 1, "n/a") << " s)\n"
     << "  end: " << endReason;
   for (const ProcessRecord& p : processes) {
     s << "\n  " << p.name << " pid " << p.pid << " exit " << p.exitCode << "  log "

@@ -20,6 +20,7 @@
 #include "commands.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/overlay.h"
 #include "vsrover/report/plot.h"
@@ -31,8 +32,6 @@
 
 namespace vsr::simapp {
 namespace {
-
-constexpr double kRad = 180.0 / std::numbers::pi;
 
 struct RenderArgs {
   std::string scenario;
@@ -122,13 +121,13 @@ nlohmann::json truthJson(const sim::Truth& t) {
            {{"x", c.x},
             {"y", c.y},
             {"z", c.z},
-            {"yaw_deg", c.yaw * kRad},
-            {"pitch_deg", c.pitch * kRad},
-            {"roll_deg", c.roll * kRad},
-            {"front_pitch_deg", c.frontPitch * kRad},
-            {"rear_pitch_deg", c.rearPitch * kRad}}},
-          {"pan_deg", t.pan * kRad},
-          {"tilt_deg", t.tilt * kRad},
+            {"yaw_deg", c.yaw * kDegPerRad},
+            {"pitch_deg", c.pitch * kDegPerRad},
+            {"roll_deg", c.roll * kDegPerRad},
+            {"front_pitch_deg", c.frontPitch * kDegPerRad},
+            {"rear_pitch_deg", c.rearPitch * kDegPerRad}}},
+          {"pan_deg", t.pan * kDegPerRad},
+          {"tilt_deg", t.tilt * kDegPerRad},
           {"target", {t.target.x(), t.target.y(), t.target.z()}},
           {"left", cameraJson(t.left)},
           {"right", cameraJson(t.right)},
@@ -213,14 +212,15 @@ int runRender(const RenderArgs& a) {
     const sim::ChassisState& c = t.chassis;
     path.emplace_back(c.x, c.y);
     ts.push_back(t.time);
-    roll.push_back(c.roll * kRad);
-    pitch.push_back(c.pitch * kRad);
-    front.push_back(c.frontPitch * kRad);
-    rear.push_back(c.rearPitch * kRad);
-    csv.row(t.time, c.x, c.y, c.z, c.yaw * kRad, c.pitch * kRad, c.roll * kRad, c.frontPitch * kRad,
-            c.rearPitch * kRad, t.pan * kRad, t.tilt * kRad, t.drive.v, t.drive.w, t.left.pixel.x,
-            t.left.pixel.y, t.right.pixel.x, t.right.pixel.y, t.disparity, t.range,
-            t.groundDistance, t.left.inImage, t.right.inImage, t.odometer);
+    roll.push_back(c.roll * kDegPerRad);
+    pitch.push_back(c.pitch * kDegPerRad);
+    front.push_back(c.frontPitch * kDegPerRad);
+    rear.push_back(c.rearPitch * kDegPerRad);
+    csv.row(t.time, c.x, c.y, c.z, c.yaw * kDegPerRad, c.pitch * kDegPerRad, c.roll * kDegPerRad,
+            c.frontPitch * kDegPerRad, c.rearPitch * kDegPerRad, t.pan * kDegPerRad,
+            t.tilt * kDegPerRad, t.drive.v, t.drive.w, t.left.pixel.x, t.left.pixel.y,
+            t.right.pixel.x, t.right.pixel.y, t.disparity, t.range, t.groundDistance,
+            t.left.inImage, t.right.inImage, t.odometer);
     while (next < at.size() && at[next] == cycle) {
       sim.renderStereo(frame);
       char name[64];

@@ -33,4 +33,8 @@ std::string formatFixed(double v, int decimals) {
   return std::string(buf.data(), r.ptr);
 }
 
+std::string formatFixedOr(double v, int decimals, std::string_view notFinite) {
+  return std::isfinite(v) ? formatFixed(v, decimals) : std::string(notFinite);
+}
+
 }  // namespace vsr

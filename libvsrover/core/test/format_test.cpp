@@ -70,6 +70,12 @@ TEST(FormatFixed, DecimalsAsAsked) {
   EXPECT_EQ(formatFixed(0.1, 40).size(), 19U);  // clamped to 17 decimals
 }
 
+TEST(FormatFixedOr, NotFiniteGivesTheText) {
+  EXPECT_EQ(formatFixedOr(1.5, 1, "n/a"), "1.5");
+  EXPECT_EQ(formatFixedOr(std::numeric_limits<double>::quiet_NaN(), 1, "n/a"), "n/a");
+  EXPECT_EQ(formatFixedOr(-std::numeric_limits<double>::infinity(), 1, "-"), "-");
+}
+
 TEST(Units, DegreesAndRadians) {
   EXPECT_DOUBLE_EQ(radians(180.0), std::numbers::pi);
   EXPECT_DOUBLE_EQ(degrees(std::numbers::pi / 2.0), 90.0);

@@ -5,15 +5,10 @@
 #include <cstdio>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr {
 namespace {
-
-std::string fixed(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
 
 void checkFraction(const char* name, double v) {
   if (!std::isfinite(v) || v < 0.0 || v > 1.0) {
@@ -32,13 +27,14 @@ void TextureOptions::validate() const {
 TextureVerdict assessTexture(const TextureReport& report, const TextureOptions& options) {
   options.validate();
   if (report.strongFraction && *report.strongFraction < options.minStrongFraction) {
-    return {false, "too little texture: " + fixed(*report.strongFraction * 100.0) +
+    return {false, "too little texture: " + formatFixed(*report.strongFraction * 100.0, 2) +
                        "% of the patch has a DoG above the weak threshold (need " +
-                       fixed(options.minStrongFraction * 100.0) + "%)"};
+                       formatFixed(options.minStrongFraction * 100.0, 2) + "%)"};
   }
   if (report.signBalance < options.minSignBalance) {
-    return {false, "patch is almost all one sign (balance " + fixed(report.signBalance) +
-                       ", need " + fixed(options.minSignBalance) + "): a blob or an edge, not texture"};
+    return {false, "patch is almost all one sign (balance " + formatFixed(report.signBalance, 2) +
+                       ", need " + formatFixed(options.minSignBalance, 2) +
+                       "): a blob or an edge, not texture"};
   }
   return {true, {}};
 }

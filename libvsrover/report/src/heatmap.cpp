@@ -12,6 +12,7 @@
 #include "png_mat.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/report/ticks.h"
 
 namespace vsr::report {
@@ -55,12 +56,6 @@ Rgb colorAt(const cv::Mat& table, double u) {
   return Rgb{c[0], c[1], c[2]};
 }
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
 }  // namespace
 
 void HeatmapOptions::validate() const {
@@ -72,8 +67,8 @@ void HeatmapOptions::validate() const {
     throw InvalidArgument("HeatmapOptions: minValue / maxValue must be finite");
   }
   if (minValue && maxValue && !(*minValue < *maxValue)) {
-    throw InvalidArgument("HeatmapOptions: minValue " + num(*minValue) +
-                          " must be below maxValue " + num(*maxValue));
+    throw InvalidArgument("HeatmapOptions: minValue " + formatNumber(*minValue) +
+                          " must be below maxValue " + formatNumber(*maxValue));
   }
 }
 
@@ -148,8 +143,8 @@ RenderedHeatmap renderHeatmap(const Image<double>& values, const HeatmapOptions&
   }
   std::vector<std::string> notes;
   if (r.outOfRange > 0) {
-    notes.push_back(std::to_string(r.outOfRange) + " cell(s) outside [" + num(lo) + ", " + num(hi) +
-                    "] shown in the end colours");
+    notes.push_back(std::to_string(r.outOfRange) + " cell(s) outside [" + formatNumber(lo) + ", " +
+                    formatNumber(hi) + "] shown in the end colours");
   }
   if (r.missing > 0) notes.push_back(std::to_string(r.missing) + " cell(s) without a value (grey)");
   int notesH = 0;

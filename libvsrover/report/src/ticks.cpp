@@ -6,6 +6,7 @@
 #include <cstdio>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::report {
 namespace {
@@ -13,16 +14,10 @@ namespace {
 constexpr double kEps = 1e-9;
 constexpr long kMaxTicks = 1000;
 
-std::string number(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
-}
-
 void checkBounds(const char* what, double lo, double hi) {
   if (!std::isfinite(lo) || !std::isfinite(hi) || lo > hi) {
-    throw InvalidArgument(std::string(what) + ": the range [" + number(lo) + ", " + number(hi) +
-                          "] must be finite with lo <= hi");
+    throw InvalidArgument(std::string(what) + ": the range [" + formatNumber(lo, 17) + ", " +
+                          formatNumber(hi, 17) + "] must be finite with lo <= hi");
   }
 }
 
@@ -39,7 +34,7 @@ int decimalsFor(double step) {
 
 double niceStep(double span, int targetCount) {
   if (!std::isfinite(span) || span <= 0.0) {
-    throw InvalidArgument("niceStep: span " + number(span) + " must be finite and > 0");
+    throw InvalidArgument("niceStep: span " + formatNumber(span, 17) + " must be finite and > 0");
   }
   if (targetCount < 1) {
     throw InvalidArgument("niceStep: targetCount " + std::to_string(targetCount) + " must be >= 1");
@@ -79,8 +74,8 @@ Ticks niceTicks(double lo, double hi, int targetCount, bool expand) {
     t.hi = hi;
   }
   if (!(t.hi > t.lo)) {
-    throw InvalidArgument("niceTicks: range [" + number(lo) + ", " + number(hi) +
-                          "] is too narrow for its magnitude");
+    throw InvalidArgument("niceTicks: range [" + formatNumber(lo, 17) + ", " +
+                          formatNumber(hi, 17) + "] is too narrow for its magnitude");
   }
   if (k1 - k0 > kMaxTicks) k1 = k0 + kMaxTicks;  // rounding trouble at extreme magnitudes
   const auto count = static_cast<long>(k1 - k0);
@@ -95,7 +90,8 @@ Ticks niceTicks(double lo, double hi, int targetCount, bool expand) {
 Ticks logTicks(double lo, double hi, bool expand) {
   checkBounds("logTicks", lo, hi);
   if (lo <= 0.0) {
-    throw InvalidArgument("logTicks: lower bound " + number(lo) + " must be > 0 on a log axis");
+    throw InvalidArgument("logTicks: lower bound " + formatNumber(lo, 17) +
+                          " must be > 0 on a log axis");
   }
   int d0 = static_cast<int>(std::floor(std::log10(lo) + kEps));
   int d1 = static_cast<int>(std::ceil(std::log10(hi) - kEps));

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::sim {
 
@@ -18,12 +19,11 @@ CameraIntrinsics CameraIntrinsics::fromFov(int width, int height, double hfovDeg
     throw InvalidArgument("camera field of view " + std::to_string(hfovDeg) + " x " +
                           std::to_string(vfovDeg) + " deg must be within (1, 170) degrees");
   }
-  constexpr double kDeg = std::numbers::pi / 180.0;
   CameraIntrinsics c;
   c.width = width;
   c.height = height;
-  c.px = (width / 2.0) / std::tan(hfovDeg * kDeg / 2.0);
-  c.py = (height / 2.0) / std::tan(vfovDeg * kDeg / 2.0);
+  c.px = (width / 2.0) / std::tan(hfovDeg * kRadPerDeg / 2.0);
+  c.py = (height / 2.0) / std::tan(vfovDeg * kRadPerDeg / 2.0);
   c.u0 = (width - 1) / 2.0;
   c.v0 = (height - 1) / 2.0;
   return c;

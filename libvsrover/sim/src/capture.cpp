@@ -12,24 +12,12 @@
 #include "random.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 #include "vsrover/report/png.h"
 
 namespace vsr::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string num(double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
-std::string fixed(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 Eigen::Vector3d origin(const vpHomogeneousMatrix& m) {
   return Eigen::Vector3d(m[0][3], m[1][3], m[2][3]);
@@ -63,21 +51,23 @@ void CaptureOptions::validate() const {
   if (targets < 2 || targets > 100)
     throw InvalidArgument("capture targets " + std::to_string(targets) + " must be in [2, 100]");
   if (!(nearest >= 0.5))
-    throw InvalidArgument("capture nearest distance " + num(nearest) + " m must be >= 0.5");
+    throw InvalidArgument("capture nearest distance " + formatNumber(nearest) +
+                          " m must be >= 0.5");
   if (!(farthest > nearest && farthest < 50.0)) {
-    throw InvalidArgument("capture farthest distance " + num(farthest) +
-                          " m must be in (nearest=" + num(nearest) + ", 50)");
+    throw InvalidArgument("capture farthest distance " + formatNumber(farthest) +
+                          " m must be in (nearest=" + formatNumber(nearest) + ", 50)");
   }
   if (distantTargets < 0 || distantTargets > 10) {
     throw InvalidArgument("capture distant targets " + std::to_string(distantTargets) +
                           " must be in [0, 10]");
   }
   if (!(distantDistance >= 50.0 && distantDistance <= 2000.0)) {
-    throw InvalidArgument("capture distant distance " + num(distantDistance) +
+    throw InvalidArgument("capture distant distance " + formatNumber(distantDistance) +
                           " m must be in [50, 2000]");
   }
   if (!(maxOffsetPixels >= 0.0 && maxOffsetPixels <= 200.0)) {
-    throw InvalidArgument("capture max offset " + num(maxOffsetPixels) + " px must be in [0, 200]");
+    throw InvalidArgument("capture max offset " + formatNumber(maxOffsetPixels) +
+                          " px must be in [0, 200]");
   }
   if (jpegQuality < 50 || jpegQuality > 100) {
     throw InvalidArgument("capture JPEG quality " + std::to_string(jpegQuality) +
@@ -131,7 +121,7 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
   std::vector<Eigen::Vector3d> points;
   for (std::size_t i = 0; i < distances.size(); ++i) {
     const double d = distances[i];
-    const double az = (static_cast<double>(static_cast<int>(i % 5)) - 2.0) * 8.0 * kDeg;
+    const double az = (static_cast<double>(static_cast<int>(i % 5)) - 2.0) * 8.0 * kRadPerDeg;
     FeatureSpec f;
     const bool distant = d >= 50.0;
     f.name = distant ? "far" + std::to_string(i - static_cast<std::size_t>(capture.targets) + 1)
@@ -149,7 +139,7 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
     }
     f.texture.contrast = 1.2;
     f.texelSize = f.width / 512.0 * 1.3;
-    f.yawDeg = az / kDeg + 180.0;
+    f.yawDeg = az / kRadPerDeg + 180.0;
     // Place the board so its centre is at distance d from the left camera pointed at it.
     const double zc = f.z + f.height / 2;
     double r = d;
@@ -199,7 +189,7 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
     t.disparity = t.pixel.x - cam.project(pr)->x;
     if (!cam.inImage(t.pixel)) {
       throw InvalidArgument("capture target " + t.name + " fell outside the image at pixel (" +
-                            num(t.pixel.x) + ", " + num(t.pixel.y) + ")");
+                            formatNumber(t.pixel.x) + ", " + formatNumber(t.pixel.y) + ")");
     }
     writeImage(dir / t.left, frame.left, capture.imageFormat, capture.jpegQuality);
     writeImage(dir / t.right, frame.right, capture.imageFormat, capture.jpegQuality);
@@ -213,10 +203,11 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
   std::string desc = capture.description;
   if (desc.empty()) {
     desc = "Simulated capture (vsr-sim capture-calibration): " + std::to_string(capture.targets) +
-           " textured boards from " + num(capture.nearest) + " to " + num(capture.farthest) +
-           " m and " + std::to_string(capture.distantTargets) + " distant, seed " +
-           std::to_string(capture.seed) + "; right camera roll " + num(c.rightRollDeg) +
-           " deg, vertical " + num(c.rightVerticalDeg) + " deg, noise sigma " + num(c.noiseSigma);
+           " textured boards from " + formatNumber(capture.nearest) + " to " +
+           formatNumber(capture.farthest) + " m and " + std::to_string(capture.distantTargets) +
+           " distant, seed " + std::to_string(capture.seed) + "; right camera roll " +
+           formatNumber(c.rightRollDeg) + " deg, vertical " + formatNumber(c.rightVerticalDeg) +
+           " deg, noise sigma " + formatNumber(c.noiseSigma);
   }
   m << "format: vsrover-capture-1\n";
   for (char& ch : desc) {
@@ -224,16 +215,17 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
   }
   m << "description: \"" << desc << "\"\n";
   m << "image_size: [" << c.width << ", " << c.height << "]\n";
-  m << "camera: {baseline_m: " << num(c.baseline) << ", hfov_deg: " << num(c.hfovDeg)
-    << ", vfov_deg: " << num(c.vfovDeg) << "}   # informative\n";
+  m << "camera: {baseline_m: " << formatNumber(c.baseline)
+    << ", hfov_deg: " << formatNumber(c.hfovDeg) << ", vfov_deg: " << formatNumber(c.vfovDeg)
+    << "}   # informative\n";
   m << "targets:\n";
   for (const CaptureTarget& t : out) {
     m << "  - name: " << t.name << "\n";
     m << "    left: " << t.left << "\n";
     m << "    right: " << t.right << "\n";
-    m << "    pixel: [" << fixed(t.pixel.x, 3) << ", " << fixed(t.pixel.y, 3) << "]\n";
-    m << "    distance_m: " << fixed(t.distance, 4) << "    # true disparity "
-      << fixed(t.disparity, 3) << " px\n";
+    m << "    pixel: [" << formatFixed(t.pixel.x, 3) << ", " << formatFixed(t.pixel.y, 3) << "]\n";
+    m << "    distance_m: " << formatFixed(t.distance, 4) << "    # true disparity "
+      << formatFixed(t.disparity, 3) << " px\n";
   }
   if (!m.flush()) throw IoError("cannot write '" + manifest.string() + "'");
   return out;

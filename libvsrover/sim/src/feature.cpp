@@ -8,18 +8,11 @@
 #include "noise.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 int cellsFor(double length, double cell, int lo, int hi) {
   return std::clamp(static_cast<int>(std::ceil(length / cell)), lo, hi);
@@ -89,17 +82,20 @@ void FeatureSpec::validate() const {
   const std::string who = "feature '" + name + "': ";
   if (name.empty()) throw InvalidArgument("feature name must not be empty");
   if (!(width > 0.0) || !(height > 0.0) || !(depth > 0.0)) {
-    throw InvalidArgument(who + "size (width " + num(width) + ", height " + num(height) +
-                          ", depth " + num(depth) + ") must be positive");
+    throw InvalidArgument(who + "size (width " + formatNumber(width) + ", height " +
+                          formatNumber(height) + ", depth " + formatNumber(depth) +
+                          ") must be positive");
   }
-  if (!(relief >= 0.0)) throw InvalidArgument(who + "relief " + num(relief) + " must be >= 0");
+  if (!(relief >= 0.0))
+    throw InvalidArgument(who + "relief " + formatNumber(relief) + " must be >= 0");
   if (!(reliefScale > 0.0))
-    throw InvalidArgument(who + "relief_scale " + num(reliefScale) + " must be > 0");
-  if (!(texelSize > 0.0)) throw InvalidArgument(who + "texel_m " + num(texelSize) + " must be > 0");
+    throw InvalidArgument(who + "relief_scale " + formatNumber(reliefScale) + " must be > 0");
+  if (!(texelSize > 0.0))
+    throw InvalidArgument(who + "texel_m " + formatNumber(texelSize) + " must be > 0");
   if (!(albedo >= 0.0 && albedo <= 3.0))
-    throw InvalidArgument(who + "albedo " + num(albedo) + " must be in [0, 3]");
+    throw InvalidArgument(who + "albedo " + formatNumber(albedo) + " must be in [0, 3]");
   if (!(std::abs(tiltDeg) <= 90.0))
-    throw InvalidArgument(who + "tilt_deg " + num(tiltDeg) + " must be in [-90, 90]");
+    throw InvalidArgument(who + "tilt_deg " + formatNumber(tiltDeg) + " must be in [-90, 90]");
   if (!std::isfinite(x) || !std::isfinite(y) || !std::isfinite(z) || !std::isfinite(yawDeg)) {
     throw InvalidArgument(who + "position and yaw must be finite");
   }
@@ -114,8 +110,8 @@ Feature::Feature(const FeatureSpec& spec, double groundZ, int texture, std::uint
     : spec_(spec) {
   spec_.validate();
   wMf_ = Eigen::Translation3d(spec.x, spec.y, groundZ + spec.z) *
-         Eigen::AngleAxisd(spec.yawDeg * kDeg, Eigen::Vector3d::UnitZ()) *
-         Eigen::AngleAxisd(-spec.tiltDeg * kDeg, Eigen::Vector3d::UnitY());
+         Eigen::AngleAxisd(spec.yawDeg * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
+         Eigen::AngleAxisd(-spec.tiltDeg * kRadPerDeg, Eigen::Vector3d::UnitY());
   const Eigen::Vector3d X = Eigen::Vector3d::UnitX();
   const Eigen::Vector3d Y = Eigen::Vector3d::UnitY();
   const Eigen::Vector3d Z = Eigen::Vector3d::UnitZ();

@@ -13,6 +13,7 @@
 #include "raster.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::sim {
 namespace {
@@ -25,13 +26,6 @@ constexpr int kPadding = 64;     // elements after each buffer for vector loads 
 std::size_t at(int row, int width, int col) {
   return static_cast<std::size_t>(row) * static_cast<std::size_t>(width) +
          static_cast<std::size_t>(col);
-}
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
 }
 
 // A vertex in the camera frame with its screen position (when in front of the near plane).
@@ -67,27 +61,31 @@ bool rasterKernelAvailable(RasterKernel kernel) {
 
 void RenderOptions::validate() const {
   if (!(trilinearBand >= 0.0 && trilinearBand <= 1.0)) {
-    throw InvalidArgument("render trilinear_band " + num(trilinearBand) + " must be in [0, 1]");
+    throw InvalidArgument("render trilinear_band " + formatNumber(trilinearBand) +
+                          " must be in [0, 1]");
   }
   if (!(lodBias >= -2.0 && lodBias <= 4.0)) {
-    throw InvalidArgument("render lod_bias " + num(lodBias) + " must be in [-2, 4]");
+    throw InvalidArgument("render lod_bias " + formatNumber(lodBias) + " must be in [-2, 4]");
   }
   if (!(maxAnisotropy >= 1.0 && maxAnisotropy <= 16.0)) {
-    throw InvalidArgument("render max_anisotropy " + num(maxAnisotropy) + " must be in [1, 16]");
+    throw InvalidArgument("render max_anisotropy " + formatNumber(maxAnisotropy) +
+                          " must be in [1, 16]");
   }
   if (!(nearClip >= 0.001 && nearClip <= 1.0)) {
-    throw InvalidArgument("render near_clip " + num(nearClip) + " m must be in [0.001, 1]");
+    throw InvalidArgument("render near_clip " + formatNumber(nearClip) +
+                          " m must be in [0.001, 1]");
   }
   if (!(terrainCellRatio >= 0.01 && terrainCellRatio <= 1.0)) {
-    throw InvalidArgument("render terrain_cell_ratio " + num(terrainCellRatio) +
+    throw InvalidArgument("render terrain_cell_ratio " + formatNumber(terrainCellRatio) +
                           " must be in [0.01, 1]");
   }
   if (!(terrainErrorPixels >= 0.1 && terrainErrorPixels <= 20.0)) {
-    throw InvalidArgument("render terrain_error_px " + num(terrainErrorPixels) +
+    throw InvalidArgument("render terrain_error_px " + formatNumber(terrainErrorPixels) +
                           " must be in [0.1, 20]");
   }
   if (!(rockMinPixels >= 0.0 && rockMinPixels <= 10.0)) {
-    throw InvalidArgument("render rock_min_px " + num(rockMinPixels) + " must be in [0, 10]");
+    throw InvalidArgument("render rock_min_px " + formatNumber(rockMinPixels) +
+                          " must be in [0, 10]");
   }
   if (!rasterKernelAvailable(kernel)) {
     throw InvalidArgument(std::string("render kernel '") + rasterKernelName(kernel) +
@@ -616,8 +614,9 @@ void exposeImage(GrayView radiance, double gain, double offset, double noiseSigm
                  std::uint64_t seed, GrayImage& out) {
   if (radiance.empty()) throw InvalidArgument("exposeImage: empty radiance image");
   if (!(gain >= 0.0) || !(noiseSigma >= 0.0) || !std::isfinite(offset)) {
-    throw InvalidArgument("exposeImage: gain " + num(gain) + " and noise sigma " + num(noiseSigma) +
-                          " must be >= 0 and offset " + num(offset) + " finite");
+    throw InvalidArgument("exposeImage: gain " + formatNumber(gain) + " and noise sigma " +
+                          formatNumber(noiseSigma) + " must be >= 0 and offset " +
+                          formatNumber(offset) + " finite");
   }
   out.resize(radiance.width(), radiance.height());
   // Gaussian noise in 1/16 grey levels: each row takes a window of a fixed table at a random

@@ -9,23 +9,17 @@
 #include <Eigen/Geometry>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kMaxSubstep = 0.01;
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 void positive(double v, const char* name) {
   if (!(v > 0.0) || !std::isfinite(v)) {
-    throw InvalidArgument(std::string(name) + " " + num(v) + " must be > 0");
+    throw InvalidArgument(std::string(name) + " " + formatNumber(v) + " must be > 0");
   }
 }
 
@@ -49,10 +43,10 @@ void DriveOptions::validate() const {
   positive(axleSpacing, "drive axle_spacing");
   positive(wheelRadius, "drive wheel_radius");
   if (!(latency >= 0.0 && latency <= 5.0)) {
-    throw InvalidArgument("drive latency " + num(latency) + " s must be in [0, 5]");
+    throw InvalidArgument("drive latency " + formatNumber(latency) + " s must be in [0, 5]");
   }
   if (!(turnSlip >= 0.0 && turnSlip <= 0.9)) {
-    throw InvalidArgument("drive turn_slip " + num(turnSlip) + " must be in [0, 0.9]");
+    throw InvalidArgument("drive turn_slip " + formatNumber(turnSlip) + " must be in [0, 0.9]");
   }
 }
 
@@ -61,20 +55,20 @@ void PanTiltOptions::validate() const {
     throw InvalidArgument("mast position must be finite");
   }
   if (!(panMinDeg < panMaxDeg) || panMinDeg < -360.0 || panMaxDeg > 360.0) {
-    throw InvalidArgument("pan range [" + num(panMinDeg) + ", " + num(panMaxDeg) +
+    throw InvalidArgument("pan range [" + formatNumber(panMinDeg) + ", " + formatNumber(panMaxDeg) +
                           "] deg must satisfy -360 <= min < max <= 360");
   }
   if (!(tiltMinDeg < tiltMaxDeg) || tiltMinDeg < -90.0 || tiltMaxDeg > 90.0) {
-    throw InvalidArgument("tilt range [" + num(tiltMinDeg) + ", " + num(tiltMaxDeg) +
-                          "] deg must satisfy -90 <= min < max <= 90");
+    throw InvalidArgument("tilt range [" + formatNumber(tiltMinDeg) + ", " +
+                          formatNumber(tiltMaxDeg) + "] deg must satisfy -90 <= min < max <= 90");
   }
   positive(maxRateDegS, "pan-tilt max_rate_deg_s");
   if (!(resolutionArcmin >= 0.0 && resolutionArcmin <= 600.0)) {
-    throw InvalidArgument("pan-tilt resolution_arcmin " + num(resolutionArcmin) +
+    throw InvalidArgument("pan-tilt resolution_arcmin " + formatNumber(resolutionArcmin) +
                           " must be in [0, 600]");
   }
   if (!(latency >= 0.0 && latency <= 5.0)) {
-    throw InvalidArgument("pan-tilt latency " + num(latency) + " s must be in [0, 5]");
+    throw InvalidArgument("pan-tilt latency " + formatNumber(latency) + " s must be in [0, 5]");
   }
 }
 
@@ -141,7 +135,8 @@ void SkidSteerBase::place(double x, double y, double yaw) {
 
 void SkidSteerBase::command(double now, double v, double w) {
   if (!std::isfinite(v) || !std::isfinite(w)) {
-    throw InvalidArgument("drive command (" + num(v) + ", " + num(w) + ") must be finite");
+    throw InvalidArgument("drive command (" + formatNumber(v) + ", " + formatNumber(w) +
+                          ") must be finite");
   }
   pending_.emplace_back(now + options_.latency, std::make_pair(v, w));
 }
@@ -204,13 +199,13 @@ PanTiltUnit::PanTiltUnit(const PanTiltOptions& options, double pan, double tilt)
 
 double PanTiltUnit::quantise(double a) const {
   if (options_.resolutionArcmin <= 0.0) return a;
-  const double step = options_.resolutionArcmin / 60.0 * kDeg;
+  const double step = options_.resolutionArcmin / 60.0 * kRadPerDeg;
   return std::round(a / step) * step;
 }
 
 void PanTiltUnit::place(double pan, double tilt) {
-  pan_ = std::clamp(pan, options_.panMinDeg * kDeg, options_.panMaxDeg * kDeg);
-  tilt_ = std::clamp(tilt, options_.tiltMinDeg * kDeg, options_.tiltMaxDeg * kDeg);
+  pan_ = std::clamp(pan, options_.panMinDeg * kRadPerDeg, options_.panMaxDeg * kRadPerDeg);
+  tilt_ = std::clamp(tilt, options_.tiltMinDeg * kRadPerDeg, options_.tiltMaxDeg * kRadPerDeg);
   pending_.clear();
   haveCommand_ = false;
   panRate_ = 0.0;
@@ -220,8 +215,8 @@ void PanTiltUnit::place(double pan, double tilt) {
 
 void PanTiltUnit::command(double now, const PanTiltCommand& cmd) {
   if (!std::isfinite(cmd.pan) || !std::isfinite(cmd.tilt)) {
-    throw InvalidArgument("pan-tilt command (" + num(cmd.pan) + ", " + num(cmd.tilt) +
-                          ") must be finite");
+    throw InvalidArgument("pan-tilt command (" + formatNumber(cmd.pan) + ", " +
+                          formatNumber(cmd.tilt) + ") must be finite");
   }
   pending_.emplace_back(now + options_.latency, cmd);
 }
@@ -229,11 +224,11 @@ void PanTiltUnit::command(double now, const PanTiltCommand& cmd) {
 void PanTiltUnit::step(double now, double dt) {
   const double pan0 = pan_;
   const double tilt0 = tilt_;
-  const double rate = options_.maxRateDegS * kDeg;
-  const double panLo = options_.panMinDeg * kDeg;
-  const double panHi = options_.panMaxDeg * kDeg;
-  const double tiltLo = options_.tiltMinDeg * kDeg;
-  const double tiltHi = options_.tiltMaxDeg * kDeg;
+  const double rate = options_.maxRateDegS * kRadPerDeg;
+  const double panLo = options_.panMinDeg * kRadPerDeg;
+  const double panHi = options_.panMaxDeg * kRadPerDeg;
+  const double tiltLo = options_.tiltMinDeg * kRadPerDeg;
+  const double tiltHi = options_.tiltMaxDeg * kRadPerDeg;
   status_ = PanTiltStatus{};
   double t = now;
   double left = dt;

@@ -9,18 +9,12 @@
 #include "vsrover/config/fields.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::sim {
 namespace {
 
 using config::Node;
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 using config::custom;
 using config::field;
@@ -433,16 +427,18 @@ Scenario parseNode(const Node& root, const std::filesystem::path& baseDir) {
 
 void RouteSpec::validate() const {
   if (!(speed > 0.0 && speed <= 10.0))
-    throw InvalidArgument("route speed " + num(speed) + " m/s must be in (0, 10]");
+    throw InvalidArgument("route speed " + formatNumber(speed) + " m/s must be in (0, 10]");
   if (!(stopDistance >= 0.0))
-    throw InvalidArgument("route stop_distance " + num(stopDistance) + " m must be >= 0");
+    throw InvalidArgument("route stop_distance " + formatNumber(stopDistance) + " m must be >= 0");
   if (!(controlRate >= 0.1 && controlRate <= 100.0)) {
-    throw InvalidArgument("route control_rate_hz " + num(controlRate) + " must be in [0.1, 100]");
+    throw InvalidArgument("route control_rate_hz " + formatNumber(controlRate) +
+                          " must be in [0.1, 100]");
   }
   if (!(maxTime > 0.0 && maxTime <= 1e6))
-    throw InvalidArgument("route max_time_s " + num(maxTime) + " must be in (0, 1e6]");
+    throw InvalidArgument("route max_time_s " + formatNumber(maxTime) + " must be in (0, 1e6]");
   if (!(std::abs(panOffsetDeg) <= 80.0)) {
-    throw InvalidArgument("route pan_offset_deg " + num(panOffsetDeg) + " must be in [-80, 80]");
+    throw InvalidArgument("route pan_offset_deg " + formatNumber(panOffsetDeg) +
+                          " must be in [-80, 80]");
   }
 }
 

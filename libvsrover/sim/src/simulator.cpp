@@ -11,24 +11,17 @@
 #include "random.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 #include "vsrover/sim/scenario.h"
 
 namespace vsr::sim {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
 void inRange(double v, double lo, double hi, const char* name) {
   if (!(v >= lo && v <= hi)) {
-    throw InvalidArgument(std::string(name) + " " + num(v) + " must be in [" + num(lo) + ", " +
-                          num(hi) + "]");
+    throw InvalidArgument(std::string(name) + " " + formatNumber(v) + " must be in [" +
+                          formatNumber(lo) + ", " + formatNumber(hi) + "]");
   }
 }
 
@@ -57,7 +50,7 @@ vpHomogeneousMatrix fromEigen(const Eigen::Matrix3d& R, const Eigen::Vector3d& t
 void StereoOptions::validate() const {
   (void)CameraIntrinsics::fromFov(width, height, hfovDeg, vfovDeg);  // size and fov checks
   if (!(baseline > 0.0 && baseline <= 5.0))
-    throw InvalidArgument("camera baseline " + num(baseline) + " m must be in (0, 5]");
+    throw InvalidArgument("camera baseline " + formatNumber(baseline) + " m must be in (0, 5]");
   inRange(forwardOffset, -1.0, 1.0, "camera forward_offset");
   inRange(upOffset, -1.0, 1.0, "camera up_offset");
   inRange(noiseSigma, 0.0, 50.0, "camera noise_sigma");
@@ -75,8 +68,8 @@ StereoRig::StereoRig(const StereoOptions& options) : options_(options) {
   const double b = options_.baseline / 2;
   hMcLeft_ = fromEigen(hRc, Eigen::Vector3d(options_.forwardOffset, b, options_.upOffset));
   const Eigen::Matrix3d mis =
-      (Eigen::AngleAxisd(options_.rightVerticalDeg * kDeg, Eigen::Vector3d::UnitX()) *
-       Eigen::AngleAxisd(options_.rightRollDeg * kDeg, Eigen::Vector3d::UnitZ()))
+      (Eigen::AngleAxisd(options_.rightVerticalDeg * kRadPerDeg, Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(options_.rightRollDeg * kRadPerDeg, Eigen::Vector3d::UnitZ()))
           .toRotationMatrix();
   hMcRight_ = fromEigen(hRc * mis, Eigen::Vector3d(options_.forwardOffset, -b, options_.upOffset));
 }
@@ -127,8 +120,8 @@ struct Simulator::Impl {
         seed(s),
         world(w, path, s),
         rig(o.cameras),
-        base(o.drive, world.terrain(), o.start.x, o.start.y, o.start.yawDeg * kDeg),
-        head(o.head, o.start.panDeg * kDeg, o.start.tiltDeg * kDeg),
+        base(o.drive, world.terrain(), o.start.x, o.start.y, o.start.yawDeg * kRadPerDeg),
+        head(o.head, o.start.panDeg * kRadPerDeg, o.start.tiltDeg * kRadPerDeg),
         renderer(world, o.render),
         targetSpec(t) {
     targetFeature = world.featureIndex(t.feature);
@@ -142,7 +135,7 @@ struct Simulator::Impl {
     const Feature& f = world.features()[static_cast<std::size_t>(targetFeature)];
     const std::optional<Eigen::Vector3d> p = f.frontSurfacePoint(t.y, t.z);
     if (!p) {
-      throw InvalidArgument("target point (y " + num(t.y) + ", z " + num(t.z) +
+      throw InvalidArgument("target point (y " + formatNumber(t.y) + ", z " + formatNumber(t.z) +
                             ") is not on the front of feature '" + t.feature + "'");
     }
     target = *p;
@@ -177,7 +170,7 @@ void Simulator::setHeadRates(double panRate, double tiltRate) {
 
 void Simulator::step(double dt) {
   if (!(dt > 0.0 && dt <= 60.0))
-    throw InvalidArgument("simulation step " + num(dt) + " s must be in (0, 60]");
+    throw InvalidArgument("simulation step " + formatNumber(dt) + " s must be in (0, 60]");
   const ChassisState before = impl_->base.chassis();
   impl_->base.step(impl_->time, dt);
   impl_->head.step(impl_->time, dt);

@@ -9,18 +9,11 @@
 #include "random.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw InvalidArgument(message);
@@ -40,14 +33,15 @@ double softRamp(double u, double b) {
 void TerrainComponent::validate() const {
   if (type == Type::kRolling) {
     require(amplitude >= 0.0 && amplitude <= 20.0,
-            "rolling amplitude " + num(amplitude) + " m must be in [0, 20]");
-    require(wavelength > 0.0, "rolling wavelength " + num(wavelength) + " m must be > 0");
+            "rolling amplitude " + formatNumber(amplitude) + " m must be in [0, 20]");
+    require(wavelength > 0.0, "rolling wavelength " + formatNumber(wavelength) + " m must be > 0");
   } else {
     require(std::abs(angleDeg) <= 45.0,
-            "ramp angle_deg " + num(angleDeg) + " must be in [-45, 45]");
-    require(length > 0.0, "ramp length " + num(length) + " m must be > 0");
+            "ramp angle_deg " + formatNumber(angleDeg) + " must be in [-45, 45]");
+    require(length > 0.0, "ramp length " + formatNumber(length) + " m must be > 0");
     require(blend >= 0.0 && blend <= length,
-            "ramp blend " + num(blend) + " m must be in [0, length=" + num(length) + "]");
+            "ramp blend " + formatNumber(blend) +
+                " m must be in [0, length=" + formatNumber(length) + "]");
     require(std::isfinite(start) && std::isfinite(directionDeg),
             "ramp start/direction must be finite");
   }
@@ -55,31 +49,33 @@ void TerrainComponent::validate() const {
 
 void RandomRocks::validate() const {
   require(density >= 0.0 && density <= 5.0,
-          "rock density " + num(density) + " /m^2 must be in [0, 5]");
-  require(
-      minHeight > 0.0 && minHeight <= maxHeight,
-      "rock heights [" + num(minHeight) + ", " + num(maxHeight) + "] must satisfy 0 < min <= max");
-  require(
-      minRadius > 0.0 && minRadius <= maxRadius,
-      "rock radii [" + num(minRadius) + ", " + num(maxRadius) + "] must satisfy 0 < min <= max");
+          "rock density " + formatNumber(density) + " /m^2 must be in [0, 5]");
+  require(minHeight > 0.0 && minHeight <= maxHeight, "rock heights [" + formatNumber(minHeight) +
+                                                         ", " + formatNumber(maxHeight) +
+                                                         "] must satisfy 0 < min <= max");
+  require(minRadius > 0.0 && minRadius <= maxRadius, "rock radii [" + formatNumber(minRadius) +
+                                                         ", " + formatNumber(maxRadius) +
+                                                         "] must satisfy 0 < min <= max");
   for (const ClearDisc& d : keepClear) {
-    require(d.radius >= 0.0, "keep_clear radius " + num(d.radius) + " must be >= 0");
+    require(d.radius >= 0.0, "keep_clear radius " + formatNumber(d.radius) + " must be >= 0");
   }
 }
 
 void TerrainOptions::validate() const {
-  require(sizeX > 0.0 && sizeY > 0.0,
-          "terrain size [" + num(sizeX) + ", " + num(sizeY) + "] m must be positive");
+  require(sizeX > 0.0 && sizeY > 0.0, "terrain size [" + formatNumber(sizeX) + ", " +
+                                          formatNumber(sizeY) + "] m must be positive");
   require(spacing >= 0.05 && spacing <= 2.0,
-          "terrain spacing " + num(spacing) + " m must be in [0.05, 2]");
+          "terrain spacing " + formatNumber(spacing) + " m must be in [0.05, 2]");
   const double vertices = (sizeX / spacing + 1) * (sizeY / spacing + 1);
-  require(vertices <= 4.0e6, "terrain grid of " + num(sizeX) + " x " + num(sizeY) + " m at " +
-                                 num(spacing) + " m spacing has " + num(vertices) +
+  require(vertices <= 4.0e6, "terrain grid of " + formatNumber(sizeX) + " x " +
+                                 formatNumber(sizeY) + " m at " + formatNumber(spacing) +
+                                 " m spacing has " + formatNumber(vertices) +
                                  " vertices (at most 4 million)");
   for (const TerrainComponent& c : components) c.validate();
   for (const Rock& r : rocks) {
-    require(r.height > 0.0 && r.radius > 0.0,
-            "rock at (" + num(r.x) + ", " + num(r.y) + ") must have height and radius > 0");
+    require(r.height > 0.0 && r.radius > 0.0, "rock at (" + formatNumber(r.x) + ", " +
+                                                  formatNumber(r.y) +
+                                                  ") must have height and radius > 0");
   }
   randomRocks.validate();
 }
@@ -173,10 +169,10 @@ double Terrain::analyticHeight(double x, double y) const {
   for (const Wave& w : waves_) z += w.amplitude * std::sin(w.kx * x + w.ky * y + w.phase);
   for (const TerrainComponent& c : options_.components) {
     if (c.type != TerrainComponent::Type::kRamp) continue;
-    const double d = c.directionDeg * kDeg;
+    const double d = c.directionDeg * kRadPerDeg;
     const double u = x * std::cos(d) + y * std::sin(d);
     const double rise = softRamp(u - c.start, c.blend) - softRamp(u - c.start - c.length, c.blend);
-    z += std::tan(c.angleDeg * kDeg) * rise;
+    z += std::tan(c.angleDeg * kRadPerDeg) * rise;
   }
   return z;
 }

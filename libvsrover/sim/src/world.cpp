@@ -11,18 +11,11 @@
 #include "random.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::sim {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  s.erase(s.find_last_not_of('0') + 1);
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
 
 // A rock: paraboloid cap on the smooth ground, a short skirt below the rim, world-xy texture.
 Mesh rockMesh(const Rock& r, const Terrain& terrain, int rings, int segments, double texelsPerMetre,
@@ -67,28 +60,30 @@ Mesh rockMesh(const Rock& r, const Terrain& terrain, int rings, int segments, do
 
 void SceneLight::validate() const {
   if (!(sunElevationDeg >= 5.0 && sunElevationDeg <= 90.0)) {
-    throw InvalidArgument("sun elevation_deg " + num(sunElevationDeg) + " must be in [5, 90]");
+    throw InvalidArgument("sun elevation_deg " + formatNumber(sunElevationDeg) +
+                          " must be in [5, 90]");
   }
   if (!(ambient >= 0.0 && ambient <= 1.0)) {
-    throw InvalidArgument("ambient " + num(ambient) + " must be in [0, 1]");
+    throw InvalidArgument("ambient " + formatNumber(ambient) + " must be in [0, 1]");
   }
   for (double v : {skyHorizon, skyZenith}) {
     if (!(v >= 0.0 && v <= 255.0))
-      throw InvalidArgument("sky grey level " + num(v) + " must be in [0, 255]");
+      throw InvalidArgument("sky grey level " + formatNumber(v) + " must be in [0, 255]");
   }
   if (!std::isfinite(sunAzimuthDeg)) throw InvalidArgument("sun azimuth_deg must be finite");
 }
 
 Eigen::Vector3d SceneLight::sunDirection() const {
-  const double az = sunAzimuthDeg * kDeg;
-  const double el = sunElevationDeg * kDeg;
+  const double az = sunAzimuthDeg * kRadPerDeg;
+  const double el = sunElevationDeg * kRadPerDeg;
   return Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az), std::sin(el));
 }
 
 void Material::validate() const {
-  if (!(texelSize > 0.0)) throw InvalidArgument("texel_m " + num(texelSize) + " must be > 0");
+  if (!(texelSize > 0.0))
+    throw InvalidArgument("texel_m " + formatNumber(texelSize) + " must be > 0");
   if (!(albedo >= 0.0 && albedo <= 3.0))
-    throw InvalidArgument("albedo " + num(albedo) + " must be in [0, 3]");
+    throw InvalidArgument("albedo " + formatNumber(albedo) + " must be in [0, 3]");
   texture.validate();
 }
 
@@ -117,10 +112,11 @@ void WorldSpec::validate() const {
     throw InvalidArgument(std::string("rock: ") + e.what());
   }
   if (!(albedoVariation >= 0.0 && albedoVariation < 1.0)) {
-    throw InvalidArgument("albedo_variation " + num(albedoVariation) + " must be in [0, 1)");
+    throw InvalidArgument("albedo_variation " + formatNumber(albedoVariation) +
+                          " must be in [0, 1)");
   }
   if (!(albedoWavelength > 0.0)) {
-    throw InvalidArgument("albedo_wavelength " + num(albedoWavelength) + " must be > 0");
+    throw InvalidArgument("albedo_wavelength " + formatNumber(albedoWavelength) + " must be > 0");
   }
   std::set<std::string> names;
   for (const FeatureSpec& f : features) {

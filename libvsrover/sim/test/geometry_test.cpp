@@ -19,20 +19,19 @@ namespace vsr::sim {
 namespace {
 
 using testing::apply;
-using testing::kDeg;
 using testing::origin;
 
 TEST(Camera, IntrinsicsFromFieldOfView) {
   const CameraIntrinsics c = CameraIntrinsics::fromFov(640, 480, 28.0, 26.0);
-  EXPECT_NEAR(c.px, 320.0 / std::tan(14.0 * kDeg), 1e-9);
-  EXPECT_NEAR(c.py, 240.0 / std::tan(13.0 * kDeg), 1e-9);
+  EXPECT_NEAR(c.px, 320.0 / std::tan(14.0 * kRadPerDeg), 1e-9);
+  EXPECT_NEAR(c.py, 240.0 / std::tan(13.0 * kRadPerDeg), 1e-9);
   EXPECT_DOUBLE_EQ(c.u0, 319.5);
   EXPECT_DOUBLE_EQ(c.v0, 239.5);
   // A point at the edge of the field of view lands on the outer pixel edge.
-  const auto p = c.project(Eigen::Vector3d(std::tan(14.0 * kDeg), 0.0, 1.0));
+  const auto p = c.project(Eigen::Vector3d(std::tan(14.0 * kRadPerDeg), 0.0, 1.0));
   ASSERT_TRUE(p.has_value());
   EXPECT_NEAR(p->x, 639.5, 1e-9);
-  const auto q = c.project(Eigen::Vector3d(0.0, -std::tan(13.0 * kDeg), 1.0));
+  const auto q = c.project(Eigen::Vector3d(0.0, -std::tan(13.0 * kRadPerDeg), 1.0));
   ASSERT_TRUE(q.has_value());
   EXPECT_NEAR(q->y, -0.5, 1e-9);
   // Same as ViSP's conversion, and the ray inverts the projection.
@@ -123,7 +122,7 @@ TEST_F(FlatRover, PanAndTiltRotateTheViewAboutTheMast) {
   const double mastTop = sim_.options().drive.wheelRadius + 1.3;
   // A point 6 m from the pan axis at azimuth 30 deg, on the left camera's line of sight when the
   // head pans by 30 deg: pan axis + R(30)(f, B/2, 0) + R(30)(6, 0, 0).
-  const double pan = 30.0 * kDeg;
+  const double pan = 30.0 * kRadPerDeg;
   const Eigen::Vector3d axis(0.0, 0.3, mastTop);
   const Eigen::Matrix3d R = Eigen::AngleAxisd(pan, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d P = axis + R * Eigen::Vector3d(c.forwardOffset + 6.0, c.baseline / 2, 0.0);
@@ -131,7 +130,7 @@ TEST_F(FlatRover, PanAndTiltRotateTheViewAboutTheMast) {
   EXPECT_NEAR(p, pan, 1e-9);
   EXPECT_NEAR(t, 0.0, 1e-9);
   // Tilt down by 20 deg: the line of sight from the left camera drops at 20 deg.
-  const double tilt = -20.0 * kDeg;
+  const double tilt = -20.0 * kRadPerDeg;
   const Eigen::Matrix3d Rt = Eigen::AngleAxisd(-tilt, Eigen::Vector3d::UnitY()).toRotationMatrix();
   const Eigen::Vector3d Q = axis + Rt * Eigen::Vector3d(c.forwardOffset + 4.0, c.baseline / 2, 0.0);
   const auto [p2, t2] = sim_.headAnglesFor(Q);
@@ -144,7 +143,7 @@ TEST_F(FlatRover, PanAndTiltRotateTheViewAboutTheMast) {
   EXPECT_NEAR(q.y() / q.z(), 0.0, 1e-9);
   // The left camera's optical axis after panning 90 deg points along world +y.
   sim_.pointHeadAt(axis + Eigen::Vector3d(-c.baseline / 2, 10.0, 0.0));
-  EXPECT_NEAR(sim_.truth().pan, 90.0 * kDeg, 1e-6);
+  EXPECT_NEAR(sim_.truth().pan, 90.0 * kRadPerDeg, 1e-6);
   const vpHomogeneousMatrix wMc = sim_.truth().wMcLeft;
   EXPECT_NEAR(wMc[1][2], 1.0, 1e-9);  // camera z axis = world +y
 }
@@ -172,7 +171,7 @@ TEST(Chassis, RockUnderOneMiddleWheelRollsTheMastByHalfTheAxleRoll) {
   EXPECT_NEAR(c.roll, (c.axleRoll[0] + 2 * c.axleRoll[1] + c.axleRoll[2]) / 4, 1e-12);
   EXPECT_GT(c.roll, 0.0);  // left side up
   // The paper's jolt: about 2 degrees.
-  EXPECT_NEAR(c.roll / kDeg, 2.0, 0.25);
+  EXPECT_NEAR(c.roll / kRadPerDeg, 2.0, 0.25);
   // Without the rock: level.
   const Terrain flat(flatWithRocks({}), 1);
   const ChassisState level = settleChassis(flat, d, 0.0, 0.0, 0.0);
@@ -198,7 +197,7 @@ TEST(Chassis, MastBisectsTheFrontAndRearSegmentPitch) {
   EXPECT_NEAR(top.x(), -1.3 * std::sin(c.pitch), 1e-9);  // nose up: the mast leans back
   // Turned by 90 degrees the same rocks lie under the left wheels: roll instead of pitch.
   const ChassisState turned =
-      settleChassis(terrain, d, d.axleSpacing - d.track / 2, d.track / 2, -90.0 * kDeg);
+      settleChassis(terrain, d, d.axleSpacing - d.track / 2, d.track / 2, -90.0 * kRadPerDeg);
   EXPECT_GT(std::abs(turned.roll), 0.01);
 }
 
@@ -214,11 +213,11 @@ TEST(Chassis, SlopeSetsPitchAndHeight) {
   t.components.push_back(ramp);
   const Terrain terrain(t, 1);
   const ChassisState c = settleChassis(terrain, d, 0.0, 0.0, 0.0);
-  EXPECT_NEAR(c.pitch, 20.0 * kDeg, 0.002);
+  EXPECT_NEAR(c.pitch, 20.0 * kRadPerDeg, 0.002);
   EXPECT_NEAR(c.roll, 0.0, 1e-9);
   // Facing across the slope (yaw 90 deg): roll, left side (toward -x) down.
-  const ChassisState across = settleChassis(terrain, d, 0.0, 0.0, 90.0 * kDeg);
-  EXPECT_NEAR(across.roll, -20.0 * kDeg, 0.002);
+  const ChassisState across = settleChassis(terrain, d, 0.0, 0.0, 90.0 * kRadPerDeg);
+  EXPECT_NEAR(across.roll, -20.0 * kRadPerDeg, 0.002);
   EXPECT_NEAR(across.pitch, 0.0, 1e-6);
 }
 

@@ -20,7 +20,6 @@ namespace {
 
 using testing::board;
 using testing::flatWorld;
-using testing::kDeg;
 using testing::lookAlongX;
 
 const CameraIntrinsics& cam640() {
@@ -145,8 +144,8 @@ WorldSpec busyWorld() {
 }
 
 vpHomogeneousMatrix tiltedCamera(double height, double tiltDownDeg, double yawDeg) {
-  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yawDeg * kDeg, Eigen::Vector3d::UnitZ()) *
-                             Eigen::AngleAxisd(tiltDownDeg * kDeg, Eigen::Vector3d::UnitY()))
+  const Eigen::Matrix3d R = (Eigen::AngleAxisd(yawDeg * kRadPerDeg, Eigen::Vector3d::UnitZ()) *
+                             Eigen::AngleAxisd(tiltDownDeg * kRadPerDeg, Eigen::Vector3d::UnitY()))
                                 .toRotationMatrix();
   Eigen::Matrix3d base;
   base << 0, 0, 1, -1, 0, 0, 0, -1, 0;  // camera axes of a camera looking along +x

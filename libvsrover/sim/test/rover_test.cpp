@@ -13,8 +13,6 @@
 namespace vsr::sim {
 namespace {
 
-using testing::kDeg;
-
 TerrainOptions flat() {
   TerrainOptions t;
   t.originX = -30;
@@ -116,34 +114,35 @@ TEST(PanTilt, RateLimitLatencyAndRange) {
   PanTiltOptions o;
   o.resolutionArcmin = 0.0;
   PanTiltUnit head(o);
-  head.command(0.0, PanTiltCommand{PanTiltCommand::Mode::kPosition, 90.0 * kDeg, 0.0});
+  head.command(0.0, PanTiltCommand{PanTiltCommand::Mode::kPosition, 90.0 * kRadPerDeg, 0.0});
   head.step(0.0, o.latency);  // nothing moves during the latency
   EXPECT_EQ(head.pan(), 0.0);
   head.step(o.latency, 0.2);  // 200 deg/s for 0.2 s: 40 deg
-  EXPECT_NEAR(head.pan(), 40.0 * kDeg, 1e-9);
+  EXPECT_NEAR(head.pan(), 40.0 * kRadPerDeg, 1e-9);
   EXPECT_TRUE(head.status().rateLimited);
-  EXPECT_NEAR(head.panRate(), 200.0 * kDeg, 1e-9);
+  EXPECT_NEAR(head.panRate(), 200.0 * kRadPerDeg, 1e-9);
   head.step(o.latency + 0.2, 1.0);
-  EXPECT_NEAR(head.pan(), 90.0 * kDeg, 1e-12);
+  EXPECT_NEAR(head.pan(), 90.0 * kRadPerDeg, 1e-12);
   // Beyond the tilt range: stops at the limit and says so.
-  head.command(2.0, PanTiltCommand{PanTiltCommand::Mode::kPosition, 90.0 * kDeg, 60.0 * kDeg});
+  head.command(
+      2.0, PanTiltCommand{PanTiltCommand::Mode::kPosition, 90.0 * kRadPerDeg, 60.0 * kRadPerDeg});
   head.step(2.0, 2.0);
-  EXPECT_NEAR(head.tilt(), o.tiltMaxDeg * kDeg, 1e-12);
+  EXPECT_NEAR(head.tilt(), o.tiltMaxDeg * kRadPerDeg, 1e-12);
   EXPECT_TRUE(head.status().tiltAtLimit);
   // Rate mode.
-  head.command(4.0, PanTiltCommand{PanTiltCommand::Mode::kRate, -10.0 * kDeg, 0.0});
+  head.command(4.0, PanTiltCommand{PanTiltCommand::Mode::kRate, -10.0 * kRadPerDeg, 0.0});
   head.step(4.0, o.latency + 1.0);
-  EXPECT_NEAR(head.pan(), 80.0 * kDeg, 1e-9);
+  EXPECT_NEAR(head.pan(), 80.0 * kRadPerDeg, 1e-9);
 }
 
 TEST(PanTilt, AnglesMoveInStepsOfTheResolution) {
   PanTiltOptions o;  // 3 arcmin
   PanTiltUnit head(o);
-  const double step = 3.0 / 60.0 * kDeg;
-  head.place(10.01 * kDeg, -5.02 * kDeg);
+  const double step = 3.0 / 60.0 * kRadPerDeg;
+  head.place(10.01 * kRadPerDeg, -5.02 * kRadPerDeg);
   EXPECT_NEAR(std::remainder(head.pan(), step), 0.0, 1e-12);
   EXPECT_NEAR(std::remainder(head.tilt(), step), 0.0, 1e-12);
-  EXPECT_LE(std::abs(head.pan() - 10.01 * kDeg), step / 2 + 1e-12);
+  EXPECT_LE(std::abs(head.pan() - 10.01 * kRadPerDeg), step / 2 + 1e-12);
   // A command smaller than half a step does not move the head.
   const double before = head.pan();
   head.command(0.0,

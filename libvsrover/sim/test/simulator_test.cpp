@@ -14,8 +14,6 @@
 namespace vsr::sim {
 namespace {
 
-using testing::kDeg;
-
 WorldSpec scene() {
   WorldSpec w = testing::flatWorld(60.0);
   TerrainComponent roll;
@@ -163,7 +161,7 @@ TEST(Simulator, RightCameraMisalignmentShowsInTheTruth) {
   // The target is centred in the left image; the right camera's tilt lowers it by py tan(0.1 deg)
   // (roll about the optical axis hardly moves a point near the centre).
   EXPECT_NEAR(t.left.pixel.y, cam.v0, 0.5);  // encoder steps of 3 arcmin: up to py * 1.5' = 0.45 px
-  EXPECT_NEAR(t.right.pixel.y - t.left.pixel.y, cam.py * std::tan(0.1 * kDeg), 0.3);
+  EXPECT_NEAR(t.right.pixel.y - t.left.pixel.y, cam.py * std::tan(0.1 * kRadPerDeg), 0.3);
   SimulatorOptions bad = options();
   bad.cameras.rightRollDeg = 20.0;
   EXPECT_THROW(Simulator(scene(), bad, TargetSpec{"target", 0.0, 0.4}, DataPath(), 1),

@@ -9,12 +9,11 @@
 #include <visp3/core/vpHomogeneousMatrix.h>
 
 #include "vsrover/core/data_path.h"
+#include "vsrover/core/units.h"
 #include "vsrover/sim/simulator.h"
 #include "vsrover/sim/world.h"
 
 namespace vsr::sim::testing {
-
-inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 /// Flat terrain around the origin, procedural ground.
 inline WorldSpec flatWorld(double size = 40.0) {

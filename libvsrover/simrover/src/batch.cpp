@@ -12,9 +12,9 @@
 #include <sstream>
 #include <thread>
 
-#include "fixed_text.h"
-
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+#include "vsrover/core/units.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/figure.h"
 #include "vsrover/report/files.h"
@@ -24,8 +24,6 @@
 
 namespace vsr::simrover {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string f3(double v) {
   std::ostringstream s;
@@ -80,7 +78,7 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
   o.validate();
   Rand r(seed);
   const double dist = r.uniform(o.minDistance, o.maxDistance);
-  const double bearing = r.uniform(-o.maxBearingDeg, o.maxBearingDeg) * kDeg;
+  const double bearing = r.uniform(-o.maxBearingDeg, o.maxBearingDeg) * kRadPerDeg;
   // The target's front face stands dist metres from the start, along `bearing`; the rover
   // starts at the origin heading +x.
   const double tx = dist * std::cos(bearing);
@@ -95,21 +93,21 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
   std::ostringstream y;
   y << "# Monte Carlo scenario (vsr-sim batch), seed " << seed << "\n";
   y << "name: mc-" << seed << "\n";
-  y << "description: \"Generated: target " << fixedOrNa(dist, 1) << " m away at "
-    << fixedOrNa(bearing / kDeg, 1) << " deg, rocky ground, " << o.jolts
+  y << "description: \"Generated: target " << formatFixedOr(dist, 1, "n/a") << " m away at "
+    << formatFixedOr(bearing / kRadPerDeg, 1, "n/a") << " deg, rocky ground, " << o.jolts
     << " wheel-side rocks, lighting drift, " << o.distractors << " look-alikes.\"\n";
   y << "seed: " << seed << "\n";
   const double xmax = dist + 8.0;
-  y << "terrain:\n  origin: [-6, " << fixedOrNa(-(dist * 0.6 + 8.0), 2) << "]\n  size: ["
-    << fixedOrNa(xmax + 6.0, 2) << ", " << fixedOrNa(2.0 * (dist * 0.6 + 8.0), 2)
-    << "]\n  spacing: 0.2\n";
-  y << "  rolling: [{amplitude: " << fixedOrNa(r.uniform(0.03, 0.12), 3)
-    << ", wavelength: " << fixedOrNa(r.uniform(4.0, 8.0), 2) << "}]\n";
+  y << "terrain:\n  origin: [-6, " << formatFixedOr(-(dist * 0.6 + 8.0), 2, "n/a") << "]\n  size: ["
+    << formatFixedOr(xmax + 6.0, 2, "n/a") << ", "
+    << formatFixedOr(2.0 * (dist * 0.6 + 8.0), 2, "n/a") << "]\n  spacing: 0.2\n";
+  y << "  rolling: [{amplitude: " << formatFixedOr(r.uniform(0.03, 0.12), 3, "n/a")
+    << ", wavelength: " << formatFixedOr(r.uniform(4.0, 8.0), 2, "n/a") << "}]\n";
   // Rocks under one side of the wheels on the way: a rock of height h under the middle wheel
   // rolls the mast by atan(h / track) / 2 (rover.h), so h = track * tan(2 roll).
   y << "  rocks: [";
   for (int k = 0; k < o.jolts; ++k) {
-    const double roll = r.uniform(o.minJoltDeg, o.maxJoltDeg) * kDeg;
+    const double roll = r.uniform(o.minJoltDeg, o.maxJoltDeg) * kRadPerDeg;
     const double h = 0.8 * std::tan(2.0 * roll);
     const double s = (k + 1.0) / (o.jolts + 1.0) * std::max(1.0, dist - 3.0);
     const double side = r.sign() * 0.4;  // a wheel line of the 0.8 m track
@@ -117,32 +115,33 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
     const double off = side;
     const double px = s * std::cos(bearing) - off * std::sin(bearing);
     const double py = s * std::sin(bearing) + off * std::cos(bearing);
-    y << (k > 0 ? ", " : "") << "{x: " << fixedOrNa(px, 3) << ", y: " << fixedOrNa(py, 3)
-      << ", height: " << fixedOrNa(h, 3) << ", radius: " << fixedOrNa(r.uniform(0.25, 0.32), 3)
-      << "}";
+    y << (k > 0 ? ", " : "") << "{x: " << formatFixedOr(px, 3, "n/a")
+      << ", y: " << formatFixedOr(py, 3, "n/a") << ", height: " << formatFixedOr(h, 3, "n/a")
+      << ", radius: " << formatFixedOr(r.uniform(0.25, 0.32), 3, "n/a") << "}";
   }
   y << "]\n";
-  y << "  random_rocks: {density: " << fixedOrNa(o.rockDensity, 3)
+  y << "  random_rocks: {density: " << formatFixedOr(o.rockDensity, 3, "n/a")
     << ", height: [0.02, 0.06], radius: [0.08, 0.2],\n"
-    << "                 keep_clear: [{x: 0, y: 0, radius: 1.5}, {x: " << fixedOrNa(tx, 2)
-    << ", y: " << fixedOrNa(ty, 2) << ", radius: 2.5}]}\n";
+    << "                 keep_clear: [{x: 0, y: 0, radius: 1.5}, {x: "
+    << formatFixedOr(tx, 2, "n/a") << ", y: " << formatFixedOr(ty, 2, "n/a")
+    << ", radius: 2.5}]}\n";
   y << "ground: {texture: {file: gravel.png}, texel_m: 0.005}\n";
   y << "features:\n";
   const std::string tex = textureYaml(r, kind, texSeed);
   const auto feature = [&](const std::string& name, double x, double yy, double yaw,
                            bool distractor, const std::string& t) {
     y << "  - name: " << name << "\n    shape: " << (shape == 0 ? "box" : "dome")
-      << "\n    position: [" << fixedOrNa(x, 3) << ", " << fixedOrNa(yy, 3)
-      << "]\n    yaw_deg: " << fixedOrNa(yaw, 1) << "\n    size: [" << fixedOrNa(depth, 2) << ", "
-      << fixedOrNa(width, 2) << ", " << fixedOrNa(height, 2)
-      << "]\n    relief: 0.05\n    texture: " << t << "\n    texel_m: " << fixedOrNa(texel, 4)
-      << "\n";
+      << "\n    position: [" << formatFixedOr(x, 3, "n/a") << ", " << formatFixedOr(yy, 3, "n/a")
+      << "]\n    yaw_deg: " << formatFixedOr(yaw, 1, "n/a") << "\n    size: ["
+      << formatFixedOr(depth, 2, "n/a") << ", " << formatFixedOr(width, 2, "n/a") << ", "
+      << formatFixedOr(height, 2, "n/a") << "]\n    relief: 0.05\n    texture: " << t
+      << "\n    texel_m: " << formatFixedOr(texel, 4, "n/a") << "\n";
     if (distractor) y << "    distractor: true\n";
   };
   // The feature's origin is behind its front face by half its depth (boxes and domes).
   const double cx = tx + 0.5 * depth * std::cos(bearing);
   const double cy = ty + 0.5 * depth * std::sin(bearing);
-  const double faceYaw = bearing / kDeg + 180.0 + r.uniform(-15.0, 15.0);
+  const double faceYaw = bearing / kRadPerDeg + 180.0 + r.uniform(-15.0, 15.0);
   feature("target", cx, cy, faceYaw, false, tex);
   for (int k = 0; k < o.distractors; ++k) {
     // Look-alikes 1.8-3.5 m to the side (alternating), a little nearer or further; the first one
@@ -155,15 +154,15 @@ std::string monteCarloScenarioYaml(std::uint64_t seed, const MonteCarloOptions& 
     feature("lookalike-" + std::to_string(k + 1), dx, dy, faceYaw + r.uniform(-20.0, 20.0), true,
             k == 0 ? tex : textureYaml(r, kind, texSeed + 17 * (k + 1)));
   }
-  y << "target: {feature: target, point: [" << fixedOrNa(r.uniform(-0.2, 0.2) * width, 3) << ", "
-    << fixedOrNa(r.uniform(0.35, 0.65) * height, 3) << "]}\n";
+  y << "target: {feature: target, point: [" << formatFixedOr(r.uniform(-0.2, 0.2) * width, 3, "n/a")
+    << ", " << formatFixedOr(r.uniform(0.35, 0.65) * height, 3, "n/a") << "]}\n";
   // Start heading within a few degrees of the target (the rover turns at once, before the rocks).
   y << "rover:\n  start: {x: 0, y: 0, yaw_deg: "
-    << fixedOrNa(bearing / kDeg + r.uniform(-4.0, 4.0), 1) << "}\n";
+    << formatFixedOr(bearing / kRadPerDeg + r.uniform(-4.0, 4.0), 1, "n/a") << "}\n";
   y << "lighting: {gain_drift_per_min: "
-    << fixedOrNa(r.uniform(-o.maxGainDriftPerMin, o.maxGainDriftPerMin), 4)
+    << formatFixedOr(r.uniform(-o.maxGainDriftPerMin, o.maxGainDriftPerMin), 4, "n/a")
     << ", offset_drift_per_min: "
-    << fixedOrNa(r.uniform(-o.maxOffsetDriftPerMin, o.maxOffsetDriftPerMin), 2)
+    << formatFixedOr(r.uniform(-o.maxOffsetDriftPerMin, o.maxOffsetDriftPerMin), 2, "n/a")
     << ", gain_jitter: 0.01}\n";
   y << "route: {speed: 0.07, stop_distance: 2.0, max_time_s: 900}\n";
   return y.str();
@@ -189,7 +188,7 @@ std::string BatchResult::markdownTable() const {
   row("**success** (arrived, true range < 2 m, fixated < 3 px at 128x120)",
       [](const BatchTotals& t) {
         return "**" + std::to_string(t.reached) + " / " + std::to_string(t.runs) + " = " +
-               fixedOrNa(100.0 * t.rate(), 0) + " %**";
+               formatFixedOr(100.0 * t.rate(), 0, "n/a") + " %**";
       });
   row("arrived (controller stopped at the feature)",
       [](const BatchTotals& t) { return std::to_string(t.arrived); });
@@ -197,15 +196,18 @@ std::string BatchResult::markdownTable() const {
   row("fixated within 3 px (128x120)",
       [](const BatchTotals& t) { return std::to_string(t.fixated); });
   row("final true range, mean / max (m, arrived runs)", [](const BatchTotals& t) {
-    return fixedOrNa(t.meanFinalRange, 2) + " / " + fixedOrNa(t.maxFinalRange, 2);
+    return formatFixedOr(t.meanFinalRange, 2, "n/a") + " / " +
+           formatFixedOr(t.maxFinalRange, 2, "n/a");
   });
   row("final fixation error, mean / max (px at 128x120)", [](const BatchTotals& t) {
-    return fixedOrNa(t.meanFixation128, 2) + " / " + fixedOrNa(t.maxFixation128, 2);
+    return formatFixedOr(t.meanFixation128, 2, "n/a") + " / " +
+           formatFixedOr(t.maxFixation128, 2, "n/a");
   });
   row("mean approach speed (cm/s)",
-      [](const BatchTotals& t) { return fixedOrNa(t.meanSpeed * 100.0, 1); });
+      [](const BatchTotals& t) { return formatFixedOr(t.meanSpeed * 100.0, 1, "n/a"); });
   row("chassis roll met, mean / max (deg)", [](const BatchTotals& t) {
-    return fixedOrNa(t.meanMaxRollDeg, 1) + " / " + fixedOrNa(t.maxRollDeg, 1);
+    return formatFixedOr(t.meanMaxRollDeg, 1, "n/a") + " / " +
+           formatFixedOr(t.maxRollDeg, 1, "n/a");
   });
   row("runs with a target loss",
       [](const BatchTotals& t) { return std::to_string(t.runsWithLoss); });
@@ -258,9 +260,11 @@ std::string BatchResult::runsTable() const {
                 ? "**yes**"
                 : "no (" + m.finalState + (m.arrived && !m.withinRange ? ", beyond 2 m" : "") +
                       (m.arrived && !m.fixated ? ", not fixated" : "") + ")")
-        << " | " << fixedOrNa(m.distanceDriven, 2) << " | " << fixedOrNa(m.simTime / 60.0, 1)
-        << " | " << fixedOrNa(m.meanSpeed * 100.0, 1) << " | " << fixedOrNa(m.finalTrueRange, 2)
-        << " | " << fixedOrNa(m.fixationError128, 2) << " | " << m.losses << " |";
+        << " | " << formatFixedOr(m.distanceDriven, 2, "n/a") << " | "
+        << formatFixedOr(m.simTime / 60.0, 1, "n/a") << " | "
+        << formatFixedOr(m.meanSpeed * 100.0, 1, "n/a") << " | "
+        << formatFixedOr(m.finalTrueRange, 2, "n/a") << " | "
+        << formatFixedOr(m.fixationError128, 2, "n/a") << " | " << m.losses << " |";
     }
     s << "\n";
   }

@@ -6,7 +6,6 @@
 #include <cmath>
 #include <limits>
 
-#include "fixed_text.h"
 #include "loss_causes.h"
 #include "plots.h"
 #include "run_outputs.h"
@@ -14,6 +13,7 @@
 
 #include "vsrover/control/fresh_frame_camera.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/sim/map.h"
 #include "vsrover/simrover/sim_calibration.h"
@@ -26,7 +26,8 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
   const auto wall0 = std::chrono::steady_clock::now();
   options.servo.validate();
   if (!(options.settleTime >= 0.0)) {
-    throw InvalidArgument("settle time " + fixedOrNa(options.settleTime) + " s must be >= 0");
+    throw InvalidArgument("settle time " + formatFixedOr(options.settleTime, 2, "n/a") +
+                          " s must be >= 0");
   }
   const double maxTime = options.maxTime > 0.0 ? options.maxTime : scenario.route.maxTime;
 
@@ -105,7 +106,7 @@ RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& option
     if (servo.state() == control::SupervisorState::kAborted) break;
     if (arrivedAt >= 0.0 && now - arrivedAt >= options.settleTime - 1e-9) break;
     if (now - tStart >= maxTime) {
-      servo.abort("time limit of the run: " + fixedOrNa(maxTime, 0) + " s");
+      servo.abort("time limit of the run: " + formatFixedOr(maxTime, 0, "n/a") + " s");
       break;
     }
   }

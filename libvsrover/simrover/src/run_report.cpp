@@ -3,7 +3,7 @@
 
 #include <sstream>
 
-#include "fixed_text.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::simrover {
 
@@ -14,23 +14,26 @@ std::string markdownReport(const RunSummary& s, const sim::Scenario& scenario,
   if (!scenario.description.empty()) m << scenario.description << "\n\n";
   if (!scenario.paper.empty()) m << "The paper: " << scenario.paper << ".\n\n";
   m << "**" << (s.reached ? "Reached" : "Not reached") << "**: " << s.finalState << " after "
-    << fixedOrNa(s.simTime, 1) << " s of simulated time (" << fixedOrNa(s.wallTime, 1)
-    << " s of computing).\n\n";
+    << formatFixedOr(s.simTime, 1, "n/a") << " s of simulated time ("
+    << formatFixedOr(s.wallTime, 1, "n/a") << " s of computing).\n\n";
   m << "| measure | value | goal |\n| --- | --- | --- |\n";
-  m << "| final true range (cameras to the designated point) | " << fixedOrNa(s.finalTrueRange)
-    << " m | < " << fixedOrNa(o.goalRange, 1) << " m |\n";
-  m << "| final estimated range | " << fixedOrNa(s.finalEstimatedRange) << " m | |\n";
+  m << "| final true range (cameras to the designated point) | "
+    << formatFixedOr(s.finalTrueRange, 2, "n/a") << " m | < "
+    << formatFixedOr(o.goalRange, 1, "n/a") << " m |\n";
+  m << "| final estimated range | " << formatFixedOr(s.finalEstimatedRange, 2, "n/a") << " m | |\n";
   m << "| final fixation error (designated point vs image centre) | "
-    << fixedOrNa(s.fixationErrorPx, 1) << " px = " << fixedOrNa(s.fixationError128)
-    << " px at 128x120 | < " << fixedOrNa(o.goalFixationPx, 0) << " px at 128x120 |\n";
-  m << "| tracker error at the end (tracked vs true pixel) | " << fixedOrNa(s.trackingErrorPx, 1)
-    << " px | |\n";
-  m << "| range at designation: true / estimated | " << fixedOrNa(s.startRange) << " / "
-    << fixedOrNa(s.designationRange) << " m | |\n";
-  m << "| distance driven | " << fixedOrNa(s.distanceDriven) << " m | |\n";
-  m << "| mean speed while approaching | " << fixedOrNa(s.meanSpeed * 100.0, 1) << " cm/s | |\n";
-  m << "| largest chassis roll / pitch | " << fixedOrNa(s.maxRollDeg, 1) << " / "
-    << fixedOrNa(s.maxPitchDeg, 1) << " deg | |\n";
+    << formatFixedOr(s.fixationErrorPx, 1, "n/a")
+    << " px = " << formatFixedOr(s.fixationError128, 2, "n/a") << " px at 128x120 | < "
+    << formatFixedOr(o.goalFixationPx, 0, "n/a") << " px at 128x120 |\n";
+  m << "| tracker error at the end (tracked vs true pixel) | "
+    << formatFixedOr(s.trackingErrorPx, 1, "n/a") << " px | |\n";
+  m << "| range at designation: true / estimated | " << formatFixedOr(s.startRange, 2, "n/a")
+    << " / " << formatFixedOr(s.designationRange, 2, "n/a") << " m | |\n";
+  m << "| distance driven | " << formatFixedOr(s.distanceDriven, 2, "n/a") << " m | |\n";
+  m << "| mean speed while approaching | " << formatFixedOr(s.meanSpeed * 100.0, 1, "n/a")
+    << " cm/s | |\n";
+  m << "| largest chassis roll / pitch | " << formatFixedOr(s.maxRollDeg, 1, "n/a") << " / "
+    << formatFixedOr(s.maxPitchDeg, 1, "n/a") << " deg | |\n";
   m << "| target losses / re-acquisitions | " << s.losses << " / " << s.reacquisitions << " | |\n";
   m << "| stereo range measurements (failed) | " << s.rangeMeasurements << " (" << s.rangeFailures
     << ") | |\n\n";
@@ -38,15 +41,15 @@ std::string markdownReport(const RunSummary& s, const sim::Scenario& scenario,
     m << "## Losses\n\n| time (s) | true range (m) | cause (from ground truth) | re-acquired |\n"
       << "| --- | --- | --- | --- |\n";
     for (const LossEvent& e : s.lossEvents) {
-      m << "| " << fixedOrNa(e.time, 1) << " | " << fixedOrNa(e.trueRange) << " | " << e.cause
-        << " | " << (e.reacquired ? "yes" : "no") << " |\n";
+      m << "| " << formatFixedOr(e.time, 1, "n/a") << " | " << formatFixedOr(e.trueRange, 2, "n/a")
+        << " | " << e.cause << " | " << (e.reacquired ? "yes" : "no") << " |\n";
     }
     m << "\n";
   }
   m << "## State transitions\n\n| time (s) | from | to | reason |\n| --- | --- | --- | --- |\n";
   for (const control::Transition& t : s.transitions) {
-    m << "| " << fixedOrNa(t.time, 1) << " | " << control::supervisorStateName(t.from) << " | "
-      << control::supervisorStateName(t.to) << " | " << t.reason << " |\n";
+    m << "| " << formatFixedOr(t.time, 1, "n/a") << " | " << control::supervisorStateName(t.from)
+      << " | " << control::supervisorStateName(t.to) << " | " << t.reason << " |\n";
   }
   if (o.plots) {
     m << "\n## Figures\n\n"

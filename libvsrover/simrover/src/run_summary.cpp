@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "fixed_text.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::simrover {
 namespace {
@@ -71,13 +71,14 @@ nlohmann::json RunSummary::toJson() const {
 std::string RunSummary::briefReport() const {
   std::ostringstream s;
   s << scenario << " (" << preset << "): " << (reached ? "REACHED" : "NOT REACHED") << ", "
-    << finalState << " after " << fixedOrNa(simTime, 1) << " s, " << fixedOrNa(distanceDriven)
-    << " m driven (" << fixedOrNa(meanSpeed * 100.0, 1) << " cm/s)\n"
-    << "  final range " << fixedOrNa(finalTrueRange) << " m true, "
-    << fixedOrNa(finalEstimatedRange) << " m estimated\n"
-    << "  fixation error " << fixedOrNa(fixationErrorPx, 1) << " px ("
-    << fixedOrNa(fixationError128, 2) << " px at 128x120), tracker error "
-    << fixedOrNa(trackingErrorPx, 1) << " px\n"
+    << finalState << " after " << formatFixedOr(simTime, 1, "n/a") << " s, "
+    << formatFixedOr(distanceDriven, 2, "n/a") << " m driven ("
+    << formatFixedOr(meanSpeed * 100.0, 1, "n/a") << " cm/s)\n"
+    << "  final range " << formatFixedOr(finalTrueRange, 2, "n/a") << " m true, "
+    << formatFixedOr(finalEstimatedRange, 2, "n/a") << " m estimated\n"
+    << "  fixation error " << formatFixedOr(fixationErrorPx, 1, "n/a") << " px ("
+    << formatFixedOr(fixationError128, 2, "n/a") << " px at 128x120), tracker error "
+    << formatFixedOr(trackingErrorPx, 1, "n/a") << " px\n"
     << "  losses " << losses << ", re-acquisitions " << reacquisitions << ", transitions "
     << transitions.size();
   if (!endReason.empty()) s << "\n  end: " << endReason;

@@ -4,10 +4,10 @@
 #include <numbers>
 #include <utility>
 
+#include "vsrover/core/units.h"
+
 namespace vsr::simrover {
-namespace {
-constexpr double kDeg = std::numbers::pi / 180.0;
-}
+namespace {}
 
 double SimClock::now() const {
   return sim_.time();
@@ -33,8 +33,9 @@ bool SimStereoCamera::grab(robot::StereoFrame& frame, double /*timeoutSeconds*/)
 
 robot::HeadLimits SimPanTilt::limits() const {
   const sim::PanTiltOptions& o = sim_.head().options();
-  return robot::HeadLimits{o.panMinDeg * kDeg, o.panMaxDeg * kDeg, o.tiltMinDeg * kDeg,
-                           o.tiltMaxDeg * kDeg, o.maxRateDegS * kDeg};
+  return robot::HeadLimits{o.panMinDeg * kRadPerDeg, o.panMaxDeg * kRadPerDeg,
+                           o.tiltMinDeg * kRadPerDeg, o.tiltMaxDeg * kRadPerDeg,
+                           o.maxRateDegS * kRadPerDeg};
 }
 
 void SimPanTilt::commandAngles(double pan, double tilt) {

@@ -16,11 +16,10 @@
 #include "vsrover/config/yaml.h"
 #include "vsrover/control/servo_node.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/units.h"
 
 namespace vsr::simtest {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 class SequenceTest : public ::testing::Test {
  protected:
@@ -38,7 +37,7 @@ class SequenceTest : public ::testing::Test {
     exec_.afterCycle(r);
     for (control::PanoramaFrame& f : exec_.takeFrames()) {
       frames_.push_back(std::move(f));
-      pansAtShot_.push_back(rover_.sim.truth().pan / kDeg);
+      pansAtShot_.push_back(rover_.sim.truth().pan / kRadPerDeg);
     }
   }
   control::Sequence sequence(std::uint32_t id, double u, double v, const char* pans) {

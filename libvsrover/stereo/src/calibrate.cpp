@@ -10,24 +10,21 @@
 #include <yaml-cpp/yaml.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/stereo/image_file.h"
 
 namespace vsr {
 namespace {
 
 // v with \p decimals decimals; signed adds a '+' to positive values.
-std::string fixed(double v, int decimals, bool showSign = false) {
-  char buf[64];
-  if (showSign) {
-    std::snprintf(buf, sizeof buf, "%+.*f", decimals, v);
-  } else {
-    std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  }
-  return buf;
+// A relative error with its sign always shown (+0.25, -1.10), as printf's %+.*f.
+std::string signedFixed(double v, int decimals) {
+  const std::string t = formatFixed(v, decimals);
+  return t.front() == '-' ? t : "+" + t;
 }
 
 std::string distText(double z) {
-  return std::isinf(z) ? std::string("inf") : fixed(z, 3);
+  return std::isinf(z) ? std::string("inf") : formatFixed(z, 3);
 }
 
 }  // namespace
@@ -135,18 +132,19 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
     result.roll.note = "fixed by the options";
   } else if (distant.empty()) {
     result.roll.deg = options.roll.fixedDeg;
-    result.roll.note = "no distant target (>= " + fixed(options.fit.distantRange, 0) + " m)";
+    result.roll.note = "no distant target (>= " + formatFixed(options.fit.distantRange, 0) + " m)";
     result.warnings.push_back("no distant target: the roll is not estimated (" +
-                              fixed(options.roll.fixedDeg, 2) + " deg used)");
+                              formatFixed(options.roll.fixedDeg, 2) + " deg used)");
   } else {
     result.roll = estimateRoll(distant, co, options.roll);
   }
   co.rollDeg = result.roll.deg;
   if (result.roll.estimated &&
       std::abs(result.roll.deg) >= options.roll.rangeDeg - options.roll.stepDeg - 1e-9) {
-    result.warnings.push_back(
-        "roll estimate " + fixed(result.roll.deg, 3) + " deg is at the end of the searched +-" +
-        fixed(options.roll.rangeDeg, 2) + " deg: widen the roll search range (--roll-range)");
+    result.warnings.push_back("roll estimate " + formatFixed(result.roll.deg, 3) +
+                              " deg is at the end of the searched +-" +
+                              formatFixed(options.roll.rangeDeg, 2) +
+                              " deg: widen the roll search range (--roll-range)");
   }
 
   // Disparities with the roll taken out.
@@ -164,12 +162,12 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
     tm.measurement = rc.measure(view(pairs[i].left), view(pairs[i].right), points[i]);
     if (!tm.measurement.valid) {
       throw InvalidArgument("target '" + t.name + "' (" + t.left.filename().string() + " at (" +
-                            fixed(points[i].x, 1) + ", " + fixed(points[i].y, 1) +
+                            formatFixed(points[i].x, 1) + ", " + formatFixed(points[i].y, 1) +
                             ")): no valid disparity: " + tm.measurement.reason);
     }
     if (tm.measurement.margin < 2.5 * co.minMargin) {
       result.warnings.push_back("target '" + t.name + "': small margin " +
-                                fixed(tm.measurement.margin, 3) +
+                                formatFixed(tm.measurement.margin, 3) +
                                 " to a second peak along the band (repetitive texture?): check "
                                 "its residual, or move the target point");
     }
@@ -233,7 +231,7 @@ std::string CalibrationResult::fullReport() const {
                       it->rangeError, 100.0 * it->relativeError,
                       std::isnan(it->looRelativeError)
                           ? "-"
-                          : fixed(100.0 * it->looRelativeError, 2, true).c_str());
+                          : signedFixed(100.0 * it->looRelativeError, 2).c_str());
       }
       o << line;
     }

@@ -11,17 +11,12 @@
 
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/stereo/image_file.h"
 
 namespace vsr {
 namespace fs = std::filesystem;
 namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 // A distance: a positive number or .inf / inf (YAML's or plain).
 double readDistance(const config::Node& n) {
@@ -33,7 +28,7 @@ double readDistance(const config::Node& n) {
     }
   }
   const double v = n.as<double>();  // rejects NaN and -inf with the field name
-  if (v <= 0.0) n.fail("must be a positive distance in metres (or .inf), got " + num(v));
+  if (v <= 0.0) n.fail("must be a positive distance in metres (or .inf), got " + formatNumber(v));
   return v;
 }
 
@@ -41,8 +36,8 @@ void checkInside(const CaptureTarget& t, Size size, const std::string& where) {
   if (t.pixel) {
     const Point2d p = *t.pixel;
     if (p.x < 0.0 || p.y < 0.0 || p.x > size.width - 1 || p.y > size.height - 1) {
-      throw ConfigError(where + ": target '" + t.name + "' pixel (" + num(p.x) + ", " + num(p.y) +
-                        ") is outside the " + toString(size) + " image");
+      throw ConfigError(where + ": target '" + t.name + "' pixel (" + formatNumber(p.x) + ", " +
+                        formatNumber(p.y) + ") is outside the " + toString(size) + " image");
     }
   }
   if (t.region) {

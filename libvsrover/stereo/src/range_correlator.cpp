@@ -7,16 +7,11 @@
 #include <tuple>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/stereo/rotate.h"
 
 namespace vsr {
 namespace {
-
-std::string num(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
 
 void require(bool ok, const std::string& message) {
   if (!ok) throw InvalidArgument("range correlator: " + message);
@@ -47,17 +42,17 @@ void RangeCorrelatorOptions::validate() const {
               std::to_string(SignTemplate::kMinSide) + ".." +
               std::to_string(SignTemplate::kMaxSide) + " per side");
   require(std::isfinite(minDisparity) && std::isfinite(maxDisparity) && maxDisparity > minDisparity,
-          "disparity range [" + num(minDisparity) + ", " + num(maxDisparity) +
-              "] must be finite with maxDisparity > minDisparity");
+          "disparity range [" + formatNumber(minDisparity, 3) + ", " +
+              formatNumber(maxDisparity, 3) + "] must be finite with maxDisparity > minDisparity");
   require(
       std::isfinite(verticalTolerance) && verticalTolerance >= 0.0 && verticalTolerance <= 256.0,
-      "verticalTolerance " + num(verticalTolerance) + " must be in [0, 256] rows");
+      "verticalTolerance " + formatNumber(verticalTolerance, 3) + " must be in [0, 256] rows");
   require(std::isfinite(minScore) && minScore >= 0.5 && minScore <= 1.0,
-          "minScore " + num(minScore) + " must be in [0.5, 1]");
+          "minScore " + formatNumber(minScore, 3) + " must be in [0.5, 1]");
   require(std::isfinite(minMargin) && minMargin >= 0.0 && minMargin <= 0.5,
-          "minMargin " + num(minMargin) + " must be in [0, 0.5]");
+          "minMargin " + formatNumber(minMargin, 3) + " must be in [0, 0.5]");
   require(std::isfinite(rollDeg) && std::abs(rollDeg) <= 45.0,
-          "rollDeg " + num(rollDeg) + " must be in [-45, 45] degrees");
+          "rollDeg " + formatNumber(rollDeg, 3) + " must be in [-45, 45] degrees");
 }
 
 RangeCorrelatorOptions RangeCorrelatorOptions::fullResolution() {
@@ -108,8 +103,8 @@ DisparityMeasurement RangeCorrelator::measure(Point2d leftPixel) {
   const Size source = leftSigns_.info().source;
   if (!std::isfinite(leftPixel.x) || !std::isfinite(leftPixel.y) || leftPixel.x < -0.5 ||
       leftPixel.y < -0.5 || leftPixel.x > source.width - 0.5 || leftPixel.y > source.height - 0.5) {
-    out.reason = "point (" + num(leftPixel.x) + ", " + num(leftPixel.y) + ") is outside the " +
-                 toString(source) + " image";
+    out.reason = "point (" + formatNumber(leftPixel.x, 3) + ", " + formatNumber(leftPixel.y, 3) +
+                 ") is outside the " + toString(source) + " image";
     return out;
   }
   const Point2d p = leftSigns_.fromSource(leftPixel);
@@ -119,9 +114,9 @@ DisparityMeasurement RangeCorrelator::measure(Point2d leftPixel) {
   const Rect r{ax - t.width / 2, ay - t.height / 2, t.width, t.height};
   if (!Rect{0, 0, leftSigns_.width(), leftSigns_.height()}.contains(r)) {
     out.left = leftSigns_.toSource(Point2d{static_cast<double>(ax), static_cast<double>(ay)});
-    out.reason = "a " + toString(t) + " template at (" + num(leftPixel.x) + ", " +
-                 num(leftPixel.y) + ") crosses the border of the " + toString(leftSigns_.size()) +
-                 " working image";
+    out.reason = "a " + toString(t) + " template at (" + formatNumber(leftPixel.x, 3) + ", " +
+                 formatNumber(leftPixel.y, 3) + ") crosses the border of the " +
+                 toString(leftSigns_.size()) + " working image";
     return out;
   }
   const SignTemplate templ = SignTemplate::cut(leftSigns_, ax, ay, t);
@@ -144,8 +139,8 @@ DisparityMeasurement RangeCorrelator::measure(const SignTemplate& templ, Point2d
   const Rect band{x0, ay - vy, x1 - x0 + 1, 2 * vy + 1};
   const Rect window = band.intersect(Correlator::validAnchors(templ, rightSigns_));
   if (window.empty()) {
-    out.reason = "the epipolar band (disparity " + num(options_.minDisparity) + ".." +
-                 num(options_.maxDisparity) + " px) lies outside the right image";
+    out.reason = "the epipolar band (disparity " + formatNumber(options_.minDisparity, 3) + ".." +
+                 formatNumber(options_.maxDisparity, 3) + " px) lies outside the right image";
     return out;
   }
   SearchOptions so;
@@ -168,16 +163,19 @@ DisparityMeasurement RangeCorrelator::measure(const SignTemplate& templ, Point2d
     out.reason = "left template: " + tv.reason;
   } else if (out.score < options_.minScore) {
     out.status = DisparityStatus::kLowScore;
-    out.reason = "best score " + num(out.score) + " is below the minimum " + num(options_.minScore);
+    out.reason = "best score " + formatNumber(out.score, 3) + " is below the minimum " +
+                 formatNumber(options_.minScore, 3);
   } else if (out.margin < options_.minMargin) {
     out.status = DisparityStatus::kAmbiguous;
-    out.reason = "second peak at disparity " + num((anchor.x - (m.second ? m.second->x : 0)) * sx) +
-                 " px scores " +
-                 num(m.second ? static_cast<double>(m.second->score) / m.maxScore : 0.0) +
-                 ": margin " + num(out.margin) + " is below the minimum " + num(options_.minMargin);
+    out.reason =
+        "second peak at disparity " +
+        formatNumber((anchor.x - (m.second ? m.second->x : 0)) * sx, 3) + " px scores " +
+        formatNumber(m.second ? static_cast<double>(m.second->score) / m.maxScore : 0.0, 3) +
+        ": margin " + formatNumber(out.margin, 3) + " is below the minimum " +
+        formatNumber(options_.minMargin, 3);
   } else if (atLimit) {
     out.status = DisparityStatus::kAtSearchLimit;
-    out.reason = "best peak at disparity " + num(out.disparity) +
+    out.reason = "best peak at disparity " + formatNumber(out.disparity, 3) +
                  " px lies on the end of the searched range (the match may lie beyond it)";
   } else {
     out.status = DisparityStatus::kOk;

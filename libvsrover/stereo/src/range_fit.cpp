@@ -13,20 +13,15 @@
 #include <ceres/ceres.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
-
 std::string dist(double z) {
-  return std::isinf(z) ? std::string("infinity") : num(z) + " m";
+  return std::isinf(z) ? std::string("infinity") : formatNumber(z) + " m";
 }
 
 struct InverseResidual {
@@ -200,15 +195,17 @@ RobustLoss parseRobustLoss(const std::string& name) {
 
 void RangeFitOptions::validate() const {
   if (!std::isfinite(lossScale) || lossScale < 0.0) {
-    throw InvalidArgument("range fit: lossScale " + num(lossScale) + " must be finite and >= 0");
+    throw InvalidArgument("range fit: lossScale " + formatNumber(lossScale) +
+                          " must be finite and >= 0");
   }
   if (!std::isfinite(extrapolationMargin) || extrapolationMargin < 0.0 ||
       extrapolationMargin > 10.0) {
-    throw InvalidArgument("range fit: extrapolationMargin " + num(extrapolationMargin) +
+    throw InvalidArgument("range fit: extrapolationMargin " + formatNumber(extrapolationMargin) +
                           " must be in [0, 10]");
   }
   if (!std::isfinite(distantRange) || distantRange <= 0.0) {
-    throw InvalidArgument("range fit: distantRange " + num(distantRange) + " must be > 0 m");
+    throw InvalidArgument("range fit: distantRange " + formatNumber(distantRange) +
+                          " must be > 0 m");
   }
 }
 
@@ -221,11 +218,11 @@ void checkSamples(const std::vector<RangeSample>& samples, const RangeFitOptions
   std::set<std::string> names;
   for (const RangeSample& s : samples) {
     if (std::isnan(s.distance) || s.distance <= 0.0) {
-      throw InvalidArgument("target '" + s.name + "': distance " + num(s.distance) +
+      throw InvalidArgument("target '" + s.name + "': distance " + formatNumber(s.distance) +
                             " must be a positive number of metres (or infinity)");
     }
     if (!std::isfinite(s.disparity)) {
-      throw InvalidArgument("target '" + s.name + "': disparity " + num(s.disparity) +
+      throw InvalidArgument("target '" + s.name + "': disparity " + formatNumber(s.disparity) +
                             " is not finite");
     }
     if (!names.insert(s.name).second) {
@@ -251,9 +248,9 @@ void checkSamples(const std::vector<RangeSample>& samples, const RangeFitOptions
     }
     if (!bothDistant && !(b.disparity < a.disparity)) {
       throw InvalidArgument("disparity does not decrease with distance: target '" + b.name +
-                            "' at " + dist(b.distance) + " has disparity " + num(b.disparity) +
-                            " px, target '" + a.name + "' nearer at " + dist(a.distance) + " has " +
-                            num(a.disparity) +
+                            "' at " + dist(b.distance) + " has disparity " +
+                            formatNumber(b.disparity) + " px, target '" + a.name + "' nearer at " +
+                            dist(a.distance) + " has " + formatNumber(a.disparity) +
                             " px (a wrong distance, a swapped image pair or a false match)");
     }
   }
@@ -332,9 +329,9 @@ RangeFit fitRangeModel(RangeModelKind kind, const std::vector<RangeSample>& samp
     }
     if (!(sol.params[0] > 0.0) || !(sol.params[1] < minFinite)) {
       throw InvalidArgument("inverse range fit is not monotonic over the calibrated range: a = " +
-                            num(sol.params[0]) + ", d0 = " + num(sol.params[1]) +
+                            formatNumber(sol.params[0]) + ", d0 = " + formatNumber(sol.params[1]) +
                             " px (need a > 0 and d0 below the smallest finite-range disparity " +
-                            num(minFinite) + " px)");
+                            formatNumber(minFinite) + " px)");
     }
   }
   RangeFit fit;

@@ -8,17 +8,12 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 }  // namespace
 
@@ -70,30 +65,32 @@ RangeModel::RangeModel(RangeModelKind kind, std::vector<double> params, Eigen::M
                           "x" + std::to_string(n) + " matrix");
   }
   if (!std::isfinite(disparitySigma_) || disparitySigma_ < 0.0) {
-    throw InvalidArgument(name + " range model: disparity sigma " + num(disparitySigma_) +
+    throw InvalidArgument(name + " range model: disparity sigma " + formatNumber(disparitySigma_) +
                           " must be finite and >= 0");
   }
   if (!std::isfinite(dMin_) || !std::isfinite(dMax_) || dMax_ <= dMin_) {
-    throw InvalidArgument(name + " range model: calibrated disparity range [" + num(dMin_) + ", " +
-                          num(dMax_) + "] is empty or not finite");
+    throw InvalidArgument(name + " range model: calibrated disparity range [" +
+                          formatNumber(dMin_) + ", " + formatNumber(dMax_) +
+                          "] is empty or not finite");
   }
   if (!std::isfinite(margin_) || margin_ < 0.0 || margin_ > 10.0) {
-    throw InvalidArgument(name + " range model: extrapolation margin " + num(margin_) +
+    throw InvalidArgument(name + " range model: extrapolation margin " + formatNumber(margin_) +
                           " must be in [0, 10] (fraction of the calibrated span)");
   }
   if (kind_ == RangeModelKind::kPoly4 &&
       (!std::isfinite(scale_) || scale_ <= 0.0 || !std::isfinite(centre_))) {
-    throw InvalidArgument("poly4 range model: normalisation centre " + num(centre_) + " / scale " +
-                          num(scale_) + " must be finite with scale > 0");
+    throw InvalidArgument("poly4 range model: normalisation centre " + formatNumber(centre_) +
+                          " / scale " + formatNumber(scale_) + " must be finite with scale > 0");
   }
   if (kind_ == RangeModelKind::kInverse) {
     if (params_[0] <= 0.0) {
-      throw InvalidArgument("inverse range model: a = " + num(params_[0]) +
+      throw InvalidArgument("inverse range model: a = " + formatNumber(params_[0]) +
                             " must be > 0 (range must fall as disparity grows)");
     }
     if (params_[1] >= dMax_) {
-      throw InvalidArgument("inverse range model: pole d0 = " + num(params_[1]) +
-                            " px is not below the largest calibrated disparity " + num(dMax_));
+      throw InvalidArgument("inverse range model: pole d0 = " + formatNumber(params_[1]) +
+                            " px is not below the largest calibrated disparity " +
+                            formatNumber(dMax_));
     }
     return;
   }
@@ -106,8 +103,9 @@ RangeModel::RangeModel(RangeModelKind kind, std::vector<double> params, Eigen::M
     const double d = lo + (hi - lo) * i / kSamples;
     if (!(slopeAt(d) < 0.0) || !(rangeAt(d) > 0.0)) {
       throw InvalidArgument("poly4 range model is not monotonic over the calibrated disparities " +
-                            num(lo) + ".." + num(hi) + " px: at d = " + num(d) + " px range " +
-                            num(rangeAt(d)) + " m, slope " + num(slopeAt(d)) +
+                            formatNumber(lo) + ".." + formatNumber(hi) +
+                            " px: at d = " + formatNumber(d) + " px range " +
+                            formatNumber(rangeAt(d)) + " m, slope " + formatNumber(slopeAt(d)) +
                             " m/px (range must fall as disparity grows)");
     }
   }
@@ -189,21 +187,23 @@ RangeEstimate RangeModel::estimate(double d) const {
   }
   if (kind_ == RangeModelKind::kInverse && d <= params_[1]) {
     e.status = RangeStatus::kBeyondInfinity;
-    e.reason = "disparity " + num(d) +
-               " px is not above the disparity at infinity d0 = " + num(params_[1]) + " px";
+    e.reason = "disparity " + formatNumber(d) +
+               " px is not above the disparity at infinity d0 = " + formatNumber(params_[1]) +
+               " px";
     return e;
   }
   if (d < acceptedMin() || d > acceptedMax()) {
     e.status = RangeStatus::kOutOfRange;
-    e.reason = "disparity " + num(d) + " px is far outside the calibrated range " + num(dMin_) +
-               ".." + num(dMax_) + " px (extrapolation allowed to " + num(acceptedMin()) + ".." +
-               num(acceptedMax()) + ")";
+    e.reason = "disparity " + formatNumber(d) + " px is far outside the calibrated range " +
+               formatNumber(dMin_) + ".." + formatNumber(dMax_) + " px (extrapolation allowed to " +
+               formatNumber(acceptedMin()) + ".." + formatNumber(acceptedMax()) + ")";
     return e;
   }
   if (kind_ == RangeModelKind::kPoly4 && (!(slopeAt(d) < 0.0) || !(rangeAt(d) > 0.0))) {
     e.status = RangeStatus::kOutOfRange;
-    e.reason = "disparity " + num(d) + " px is outside the calibrated range " + num(dMin_) + ".." +
-               num(dMax_) + " px where the polynomial is no longer monotonic";
+    e.reason = "disparity " + formatNumber(d) + " px is outside the calibrated range " +
+               formatNumber(dMin_) + ".." + formatNumber(dMax_) +
+               " px where the polynomial is no longer monotonic";
     return e;
   }
   e.range = rangeAt(d);
@@ -215,8 +215,8 @@ RangeEstimate RangeModel::estimate(double d) const {
   if (d < dMin_ || d > dMax_) {
     e.status = RangeStatus::kExtrapolated;
     e.extrapolated = true;
-    e.reason = "disparity " + num(d) + " px is outside the calibrated range " + num(dMin_) + ".." +
-               num(dMax_) + " px (extrapolated)";
+    e.reason = "disparity " + formatNumber(d) + " px is outside the calibrated range " +
+               formatNumber(dMin_) + ".." + formatNumber(dMax_) + " px (extrapolated)";
   } else {
     e.status = RangeStatus::kOk;
   }
@@ -227,17 +227,17 @@ std::string RangeModel::formula() const {
   if (empty()) return "(no model)";
   if (kind_ == RangeModelKind::kInverse) {
     const double d0 = params_[1];
-    return "inverse: Z = " + num(params_[0]) + " / (d " + (d0 < 0.0 ? "+ " : "- ") +
-           num(std::abs(d0)) + ")";
+    return "inverse: Z = " + formatNumber(params_[0]) + " / (d " + (d0 < 0.0 ? "+ " : "- ") +
+           formatNumber(std::abs(d0)) + ")";
   }
   std::string s = "poly4: Z = ";
   for (int k = 0; k < 5; ++k) {
     const double c = params_[static_cast<std::size_t>(k)];
-    s += (k == 0 ? num(c) : (c < 0.0 ? " - " : " + ") + num(std::abs(c))) +
+    s += (k == 0 ? formatNumber(c) : (c < 0.0 ? " - " : " + ") + formatNumber(std::abs(c))) +
          (k == 0 ? "" : (k == 1 ? " t" : " t^" + std::to_string(k)));
   }
-  return s + ", t = (d " + (centre_ < 0.0 ? "+ " : "- ") + num(std::abs(centre_)) + ") / " +
-         num(scale_);
+  return s + ", t = (d " + (centre_ < 0.0 ? "+ " : "- ") + formatNumber(std::abs(centre_)) +
+         ") / " + formatNumber(scale_);
 }
 
 }  // namespace vsr

@@ -8,16 +8,11 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/signal/sign_front_end.h"
 
 namespace vsr {
 namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.4g", v);
-  return buf;
-}
 
 // Largest template (<= wanted, even sides) that fits around the target in the working image.
 Size fittingTemplate(Size wanted, Size working, Point2d anchor) {
@@ -38,13 +33,13 @@ Size fittingTemplate(Size wanted, Size working, Point2d anchor) {
 void RollOptions::validate() const {
   const auto bad = [](const std::string& m) { throw InvalidArgument("roll options: " + m); };
   if (!std::isfinite(fixedDeg) || std::abs(fixedDeg) > 45.0)
-    bad("fixedDeg " + num(fixedDeg) + " must be in [-45, 45]");
+    bad("fixedDeg " + formatNumber(fixedDeg, 4) + " must be in [-45, 45]");
   if (!std::isfinite(rangeDeg) || rangeDeg <= 0.0 || rangeDeg > 20.0)
-    bad("rangeDeg " + num(rangeDeg) + " must be in (0, 20]");
+    bad("rangeDeg " + formatNumber(rangeDeg, 4) + " must be in (0, 20]");
   if (!std::isfinite(stepDeg) || stepDeg <= 0.0 || stepDeg > rangeDeg)
-    bad("stepDeg " + num(stepDeg) + " must be in (0, rangeDeg]");
+    bad("stepDeg " + formatNumber(stepDeg, 4) + " must be in (0, rangeDeg]");
   if (!std::isfinite(fitWindowDeg) || fitWindowDeg < stepDeg)
-    bad("fitWindowDeg " + num(fitWindowDeg) + " must be >= stepDeg");
+    bad("fitWindowDeg " + formatNumber(fitWindowDeg, 4) + " must be >= stepDeg");
   if (templateSize.width < SignTemplate::kMinSide || templateSize.height < SignTemplate::kMinSide ||
       templateSize.width > SignTemplate::kMaxSide || templateSize.height > SignTemplate::kMaxSide) {
     bad("templateSize " + toString(templateSize) + " is outside 4..512 per side");
@@ -52,7 +47,7 @@ void RollOptions::validate() const {
 }
 
 std::string RollEstimate::briefReport() const {
-  if (!estimated) return "roll " + num(deg) + " deg (not estimated: " + note + ")";
+  if (!estimated) return "roll " + formatNumber(deg, 4) + " deg (not estimated: " + note + ")";
   char buf[256];
   std::snprintf(buf, sizeof buf,
                 "roll %+.3f deg from %zu distant target(s) (mean score %.4f, %.4f at 0 deg)", deg,
@@ -88,8 +83,9 @@ RollEstimate estimateRoll(const std::vector<DistantView>& views, const RangeCorr
     j.o.templateSize = fittingTemplate(options.templateSize, working, anchor);
     if (j.o.templateSize.width < SignTemplate::kMinSide ||
         j.o.templateSize.height < SignTemplate::kMinSide) {
-      throw SizeError("roll: distant target '" + v.name + "' at (" + num(v.pixel.x) + ", " +
-                      num(v.pixel.y) + ") is too close to the image border for a template");
+      throw SizeError("roll: distant target '" + v.name + "' at (" + formatNumber(v.pixel.x, 4) +
+                      ", " + formatNumber(v.pixel.y, 4) +
+                      ") is too close to the image border for a template");
     }
     j.o.requireTexture = false;
     jobs.push_back(j);

@@ -13,16 +13,11 @@
 
 #include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::calib {
 namespace fs = std::filesystem;
 namespace {
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 cv::Mat readTexture(const std::string& name) {
   const fs::path p = findDataFile(name);
@@ -102,10 +97,12 @@ void SynthCamera::validate() const {
   const auto bad = [](const std::string& m) { throw InvalidArgument("synthetic camera: " + m); };
   if (imageSize.width < 64 || imageSize.height < 64)
     bad("imageSize " + toString(imageSize) + " is below 64x64");
-  if (!(hfovDeg > 1.0 && hfovDeg < 170.0)) bad("hfovDeg " + num(hfovDeg) + " must be in (1, 170)");
+  if (!(hfovDeg > 1.0 && hfovDeg < 170.0))
+    bad("hfovDeg " + formatNumber(hfovDeg) + " must be in (1, 170)");
   if (!(baselineM > 0.0 && baselineM < 10.0))
-    bad("baselineM " + num(baselineM) + " must be in (0, 10)");
-  if (!(std::abs(rollDeg) <= 10.0)) bad("rollDeg " + num(rollDeg) + " must be in [-10, 10]");
+    bad("baselineM " + formatNumber(baselineM) + " must be in (0, 10)");
+  if (!(std::abs(rollDeg) <= 10.0))
+    bad("rollDeg " + formatNumber(rollDeg) + " must be in [-10, 10]");
   if (!(std::abs(distantDisparityPx) <= 50.0)) bad("distantDisparityPx must be in [-50, 50]");
   if (!(std::abs(verticalOffsetPx) <= 20.0)) bad("verticalOffsetPx must be in [-20, 20]");
 }
@@ -115,10 +112,12 @@ void SynthOptions::validate() const {
   const auto bad = [](const std::string& m) { throw InvalidArgument("synthetic captures: " + m); };
   if (distances.empty()) bad("no distances");
   for (double z : distances) {
-    if (std::isnan(z) || z <= 0.0) bad("distance " + num(z) + " must be > 0 (or infinity)");
+    if (std::isnan(z) || z <= 0.0)
+      bad("distance " + formatNumber(z) + " must be > 0 (or infinity)");
     if (std::isfinite(z) && camera.disparityAt(z) > camera.imageSize.width - boardPx.width - 8) {
-      bad("distance " + num(z) + " m is too close: disparity " + num(camera.disparityAt(z)) +
-          " px leaves no room for a " + toString(boardPx) + " board in both images");
+      bad("distance " + formatNumber(z) + " m is too close: disparity " +
+          formatNumber(camera.disparityAt(z)) + " px leaves no room for a " + toString(boardPx) +
+          " board in both images");
     }
   }
   if (textures.empty()) bad("no textures");
@@ -127,7 +126,7 @@ void SynthOptions::validate() const {
     bad("boardPx " + toString(boardPx) + " must be at least 16x16 and smaller than the image");
   }
   if (!(noiseSigma >= 0.0 && noiseSigma <= 50.0))
-    bad("noiseSigma " + num(noiseSigma) + " must be in [0, 50]");
+    bad("noiseSigma " + formatNumber(noiseSigma) + " must be in [0, 50]");
   if (!(distanceNoise >= 0.0 && distanceNoise <= 0.2)) bad("distanceNoise must be in [0, 0.2]");
   if (imageExtension != ".png" && imageExtension != ".jpg")
     bad("imageExtension must be .png or .jpg");

@@ -10,6 +10,7 @@
 #include "tracker_impl.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/correlate/texture.h"
 
 namespace {
@@ -17,19 +18,14 @@ namespace {
 using vsr::Point2d;
 using vsr::Rect;
 
-std::string fmt(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.1f", v);
-  return buf;
-}
-
 }  // namespace
 
 void vsrSignCorrelationTracker::Impl::designate(const vsr::GrayView& img, Point2d p) {
   initialised = false;
   if (!(std::isfinite(p.x) && std::isfinite(p.y)) || p.x < 0 || p.y < 0 || p.x > img.width() - 1 ||
       p.y > img.height() - 1) {
-    throw vsr::SizeError("designated point (" + fmt(p.x) + ", " + fmt(p.y) + ") is outside the " +
+    throw vsr::SizeError("designated point (" + vsr::formatFixed(p.x, 1) + ", " +
+                         vsr::formatFixed(p.y, 1) + ") is outside the " +
                          vsr::toString(img.size()) + " image");
   }
   levels.setUp(img.size());
@@ -51,11 +47,13 @@ void vsrSignCorrelationTracker::Impl::designate(const vsr::GrayView& img, Point2
           coarse.signs.toSource({static_cast<double>(valid.x), static_cast<double>(valid.y)});
       const Point2d hi = coarse.signs.toSource(
           {static_cast<double>(valid.right() - 1), static_cast<double>(valid.bottom() - 1)});
-      throw vsr::SizeError("designated point (" + fmt(p.x) + ", " + fmt(p.y) +
-                           ") is too close to the border of the " + vsr::toString(img.size()) +
-                           " image for a " + vsr::toString(t) + " template on the " +
-                           vsr::toString(coarse.signs.size()) + " sign image: designate inside x " +
-                           fmt(lo.x) + ".." + fmt(hi.x) + ", y " + fmt(lo.y) + ".." + fmt(hi.y));
+      throw vsr::SizeError("designated point (" + vsr::formatFixed(p.x, 1) + ", " +
+                           vsr::formatFixed(p.y, 1) + ") is too close to the border of the " +
+                           vsr::toString(img.size()) + " image for a " + vsr::toString(t) +
+                           " template on the " + vsr::toString(coarse.signs.size()) +
+                           " sign image: designate inside x " + vsr::formatFixed(lo.x, 1) + ".." +
+                           vsr::formatFixed(hi.x, 1) + ", y " + vsr::formatFixed(lo.y, 1) + ".." +
+                           vsr::formatFixed(hi.y, 1));
     }
   }
   const double roll0 = rollHint.value_or(0.0);
@@ -65,8 +63,8 @@ void vsrSignCorrelationTracker::Impl::designate(const vsr::GrayView& img, Point2
   const vsr::TextureReport tex = coarse.templ.texture();
   const vsr::TextureVerdict verdict = vsr::assessTexture(tex, options.texture);
   if (!verdict.textured) {
-    throw vsr::InvalidArgument("cannot designate (" + fmt(p.x) + ", " + fmt(p.y) +
-                               "): " + verdict.reason);
+    throw vsr::InvalidArgument("cannot designate (" + vsr::formatFixed(p.x, 1) + ", " +
+                               vsr::formatFixed(p.y, 1) + "): " + verdict.reason);
   }
   report = vsr::DesignationReport{};
   report.position = p;

@@ -5,23 +5,17 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/correlate/sign_template.h"
 #include "vsrover/track/track_result.h"
 
 namespace vsr {
 namespace {
 
-std::string num(double v) {
-  std::string s = std::to_string(v);
-  while (s.size() > 1 && s.back() == '0') s.pop_back();
-  if (!s.empty() && s.back() == '.') s.pop_back();
-  return s;
-}
-
 void inRange(const char* field, double v, double lo, double hi) {
   if (!std::isfinite(v) || v < lo || v > hi) {
-    throw InvalidArgument(std::string("tracker option ") + field + " = " + num(v) +
-                          " is outside [" + num(lo) + ", " + num(hi) + "]");
+    throw InvalidArgument(std::string("tracker option ") + field + " = " + formatNumber(v) +
+                          " is outside [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
   }
 }
 

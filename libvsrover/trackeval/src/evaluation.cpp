@@ -11,6 +11,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/report/figure.h"
 #include "vsrover/trackeval/peers.h"
 
@@ -26,13 +27,6 @@ double median(std::vector<double> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
   std::nth_element(v.begin(), mid, v.end());
   return *mid;
-}
-
-std::string fixed(double v, int digits) {
-  if (!std::isfinite(v)) return "-";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
-  return buf;
 }
 
 nlohmann::json summaryJson(const Summary& s) {
@@ -207,21 +201,24 @@ std::string markdownTable(const Evaluation& e) {
   const auto sets = standardSetNames();
   os << "| tracker |";
   for (const auto& s : sets) os << ' ' << s << " |";
-  os << " goal (roll <= 5 deg, 4x) | strict goal | goal within " << fixed(e.looseTolerance, 0)
+  os << " goal (roll <= 5 deg, 4x) | strict goal | goal within "
+     << formatFixedOr(e.looseTolerance, 0, "-")
      << " px | mean err tracked [px] | median err [px] | ms/frame |\n";
   os << "|---|";
   for (std::size_t i = 0; i < sets.size(); ++i) os << "---:|";
   os << "---:|---:|---:|---:|---:|---:|\n";
-  auto pct = [](const Summary& s) { return fixed(100.0 * s.successRate, 0) + "%"; };
+  auto pct = [](const Summary& s) { return formatFixedOr(100.0 * s.successRate, 0, "-") + "%"; };
   for (std::size_t t = 0; t < e.trackers.size(); ++t) {
     os << "| " << e.labels[t] << " |";
     for (const auto& s : sets) os << ' ' << pct(e.summary(t, {s})) << " |";
     const Summary g = e.summary(t, goalSetNames());
     const Summary all = e.summary(t);
     os << ' ' << pct(g) << " (" << g.success << "/" << g.sequences << ") | "
-       << fixed(100.0 * g.strictRate, 0) << "% | " << fixed(100.0 * g.looseRate, 0) << "% | "
-       << fixed(all.meanErrorTracked, 2) << " | " << fixed(all.medianError, 2) << " | "
-       << fixed(all.msPerFrame, 3) << " |\n";
+       << formatFixedOr(100.0 * g.strictRate, 0, "-") << "% | "
+       << formatFixedOr(100.0 * g.looseRate, 0, "-") << "% | "
+       << formatFixedOr(all.meanErrorTracked, 2, "-") << " | "
+       << formatFixedOr(all.medianError, 2, "-") << " | " << formatFixedOr(all.msPerFrame, 3, "-")
+       << " |\n";
   }
   return os.str();
 }
@@ -231,8 +228,8 @@ void savePlot(const Evaluation& e, const std::filesystem::path& path) {
   const auto goal = goalSetNames();
   report::Figure fig(2, 2,
                      "Tracker evaluation: " + std::to_string(e.sequences.size()) +
-                         " sequences, success = held and within " + fixed(e.tolerance, 0) +
-                         " px at the last frame");
+                         " sequences, success = held and within " +
+                         formatFixedOr(e.tolerance, 0, "-") + " px at the last frame");
   report::Plot& bySet = fig.at(0, 0);
   bySet.title("success rate by set")
       .xlabel("1 pan/tilt  2 approach 4x  3 roll 2-5  4 roll 5-10  5 photometric  6 combined")

@@ -40,8 +40,8 @@ CameraServer::CameraServer(const Participant& participant, const robot::CameraMo
   if (model.width < 1 || model.height < 1 || !(model.px > 0.0) || !(model.py > 0.0) ||
       !(model.baseline > 0.0)) {
     throw InvalidArgument("camera model " + std::to_string(model.width) + "x" +
-                          std::to_string(model.height) + " px = " + detail::num(model.px) +
-                          " baseline = " + detail::num(model.baseline) +
+                          std::to_string(model.height) + " px = " + formatNumber(model.px) +
+                          " baseline = " + formatNumber(model.baseline) +
                           " is invalid (sizes, focal lengths and baseline must be positive)");
   }
   const double now = realtimeNow();

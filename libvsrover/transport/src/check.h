@@ -7,21 +7,17 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::transport::detail {
-
-inline std::string num(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
-}
 
 /// Throws vsr::InvalidArgument "<what> option <field> = <v> is outside <lo> .. <hi><unit>".
 inline void checkRange(const char* what, const char* field, double v, double lo, double hi,
                        const char* unit = "") {
   if (!std::isfinite(v) || v < lo || v > hi) {
-    throw InvalidArgument(std::string(what) + " option " + field + " = " + num(v) +
-                          " is outside " + num(lo) + " .. " + num(hi) + unit);
+    throw InvalidArgument(std::string(what) + " option " + field + " = " + formatNumber(v, 6) +
+                          " is outside " + formatNumber(lo, 6) + " .. " + formatNumber(hi, 6) +
+                          unit);
   }
 }
 

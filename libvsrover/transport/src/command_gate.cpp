@@ -54,13 +54,13 @@ bool CommandGate::admit(const SampleMeta& meta, double maxCommandAge, dds_time_t
                         const std::function<std::string(double beforeStop)>& staleDetail) {
   const double age = toSeconds(dds_time() - meta.sourceTimestamp);
   if (maxCommandAge > 0.0 && (age > maxCommandAge || age < -maxCommandAge)) {
-    const std::string limit = " s old (max_command_age " + num(maxCommandAge) + " s)";
+    const std::string limit = " s old (max_command_age " + formatNumber(maxCommandAge) + " s)";
     if (age > 0.0) {
-      drop("late sample on " + topic() + ": " + num(age) + limit);
+      drop("late sample on " + topic() + ": " + formatNumber(age) + limit);
     } else if (futureWording_ == FutureWording::kStampedAhead) {
-      drop("sample on " + topic() + " stamped " + num(-age) + " s in the future");
+      drop("sample on " + topic() + " stamped " + formatNumber(-age) + " s in the future");
     } else {
-      drop("future-stamped sample on " + topic() + ": " + num(age) + limit);
+      drop("future-stamped sample on " + topic() + ": " + formatNumber(age) + limit);
     }
     return false;
   }

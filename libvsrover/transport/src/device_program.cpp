@@ -25,7 +25,7 @@ std::unique_ptr<Client> answered(std::unique_ptr<Client> client, const char* dev
                                  const WorldBackendOptions& world) {
   if (!client->waitForServer(world.timeout)) {
     throw WorldMissing(std::string("no world ") + device + " on namespace '" + world.ns +
-                       "' within " + detail::num(world.timeout) + " s (is vsr-world running?)");
+                       "' within " + formatNumber(world.timeout) + " s (is vsr-world running?)");
   }
   return client;
 }

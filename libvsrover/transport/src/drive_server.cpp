@@ -1,6 +1,4 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include "vsrover/transport/drive.h"
-
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -8,12 +6,13 @@
 #include "check.h"
 #include "command_gate.h"
 #include "elapsed.h"
+
+#include "vsrover/transport/drive.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
 
 using detail::checkRange;
-using detail::num;
 using detail::since;
 
 void DriveServerOptions::validate() const {
@@ -26,23 +25,27 @@ void DriveServerOptions::validate() const {
 }
 
 std::string checkTwist(const TwistMsg& t, const DriveServerOptions& o) {
-  const double values[6] = {t.linear.x, t.linear.y, t.linear.z, t.angular.x, t.angular.y, t.angular.z};
-  const char* names[6] = {"linear.x", "linear.y", "linear.z", "angular.x", "angular.y", "angular.z"};
+  const double values[6] = {t.linear.x,  t.linear.y,  t.linear.z,
+                            t.angular.x, t.angular.y, t.angular.z};
+  const char* names[6] = {"linear.x",  "linear.y",  "linear.z",
+                          "angular.x", "angular.y", "angular.z"};
   for (int i = 0; i < 6; ++i) {
-    if (!std::isfinite(values[i])) return std::string(names[i]) + " = " + num(values[i]) + " is not finite";
+    if (!std::isfinite(values[i]))
+      return std::string(names[i]) + " = " + formatNumber(values[i]) + " is not finite";
   }
   for (int i : {1, 2, 3, 4}) {
     if (values[i] != 0.0) {
-      return std::string(names[i]) + " = " + num(values[i]) +
+      return std::string(names[i]) + " = " + formatNumber(values[i]) +
              ": a skid-steer base takes only linear.x and angular.z";
     }
   }
   if (std::abs(t.linear.x) > o.maxSpeed) {
-    return "linear.x = " + num(t.linear.x) + " m/s exceeds max_speed " + num(o.maxSpeed) + " m/s";
+    return "linear.x = " + formatNumber(t.linear.x) + " m/s exceeds max_speed " +
+           formatNumber(o.maxSpeed) + " m/s";
   }
   if (std::abs(t.angular.z) > o.maxTurnRate) {
-    return "angular.z = " + num(t.angular.z) + " rad/s exceeds max_turn_rate " +
-           num(o.maxTurnRate) + " rad/s";
+    return "angular.z = " + formatNumber(t.angular.z) + " rad/s exceeds max_turn_rate " +
+           formatNumber(o.maxTurnRate) + " rad/s";
   }
   return {};
 }
@@ -82,7 +85,7 @@ DriveServer::DriveServer(const Participant& participant, robot::DriveBase& backe
           reader_, std::move(events),
           "commanders must be reliable" +
               (options_.requireDeadline
-                   ? " and offer a deadline of at most " + num(options_.commandTimeout) +
+                   ? " and offer a deadline of at most " + formatNumber(options_.commandTimeout) +
                          " s (or run the drive with require_deadline: false)"
                    : std::string()),
           detail::FutureWording::kStampedAhead)) {
@@ -108,8 +111,8 @@ double DriveServer::process() {
   handleStatuses();
   const auto now = Clock::now();
   if (moving_ && since(lastCommand_, now) > options_.commandTimeout) {
-    stopBase("watchdog: no valid command for " + num(since(lastCommand_, now)) +
-             " s (command_timeout " + num(options_.commandTimeout) + " s)");
+    stopBase("watchdog: no valid command for " + formatNumber(since(lastCommand_, now)) +
+             " s (command_timeout " + formatNumber(options_.commandTimeout) + " s)");
   }
   if (since(lastBackend_, now) >= options_.backendPeriod) {
     if (moving_) {
@@ -141,7 +144,7 @@ void DriveServer::handleStatuses() {
         break;
       case detail::WriterLoss::kDeadlineMissed:
         stopBase("deadline missed: no command on " + cmdTopic_.name() + " within " +
-                 num(options_.commandTimeout) + " s");
+                 formatNumber(options_.commandTimeout) + " s");
         break;
     }
   });
@@ -149,7 +152,7 @@ void DriveServer::handleStatuses() {
 
 void DriveServer::handleCommand(const TwistMsg& t, const SampleMeta& meta) {
   const bool fresh = gate_->admit(meta, options_.maxCommandAge, stopTime_, [&](double before) {
-    return "written " + num(before) + " s before the stop (" + stopReason_ + ")";
+    return "written " + formatNumber(before) + " s before the stop (" + stopReason_ + ")";
   });
   if (!fresh) return;
   const std::string why = checkTwist(t, options_);
@@ -188,12 +191,14 @@ void DriveServer::stopBase(const std::string& reason) {
   publishState();
 }
 
-void DriveServer::stop(const std::string& reason) { stopBase(reason); }
+void DriveServer::stop(const std::string& reason) {
+  stopBase(reason);
+}
 
 void DriveServer::setOptions(const DriveServerOptions& o) {
   o.validate();
-  if (o.commandTimeout != options_.commandTimeout || o.requireDeadline != options_.requireDeadline ||
-      o.backendPeriod != options_.backendPeriod) {
+  if (o.commandTimeout != options_.commandTimeout ||
+      o.requireDeadline != options_.requireDeadline || o.backendPeriod != options_.backendPeriod) {
     throw InvalidArgument(
         "drive options command_timeout, require_deadline and backend_period cannot change while "
         "the drive runs");

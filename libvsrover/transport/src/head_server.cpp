@@ -7,13 +7,13 @@
 #include "check.h"
 #include "command_gate.h"
 #include "elapsed.h"
+
 #include "vsrover/transport/head.h"
 #include "vsrover/transport/topics.h"
 
 namespace vsr::transport {
 
 using detail::checkRange;
-using detail::num;
 using detail::since;
 
 namespace {
@@ -43,9 +43,9 @@ robot::HeadLimits PanTiltServerOptions::effectiveLimits(const robot::HeadLimits&
                    double& out) {
     if (!v) return;
     if (*v < lo - 1e-12 || *v > hi + 1e-12) {
-      throw InvalidArgument(std::string("pantilt option ") + field + " = " + num(*v) +
-                            " rad lies outside the head's own range " + num(lo) + " .. " +
-                            num(hi) + " rad");
+      throw InvalidArgument(std::string("pantilt option ") + field + " = " + formatNumber(*v) +
+                            " rad lies outside the head's own range " + formatNumber(lo) + " .. " +
+                            formatNumber(hi) + " rad");
     }
     out = *v;
   };
@@ -55,14 +55,15 @@ robot::HeadLimits PanTiltServerOptions::effectiveLimits(const robot::HeadLimits&
   narrow("tilt_max", tiltMax, b.tiltMin, b.tiltMax, l.tiltMax);
   if (maxRate) {
     if (*maxRate > b.maxRate + 1e-12) {
-      throw InvalidArgument("pantilt option max_rate = " + num(*maxRate) +
-                            " rad/s exceeds the head's own " + num(b.maxRate) + " rad/s");
+      throw InvalidArgument("pantilt option max_rate = " + formatNumber(*maxRate) +
+                            " rad/s exceeds the head's own " + formatNumber(b.maxRate) + " rad/s");
     }
     l.maxRate = *maxRate;
   }
   if (l.panMin > l.panMax || l.tiltMin > l.tiltMax) {
-    throw InvalidArgument("pantilt limits are empty: pan " + num(l.panMin) + " .. " +
-                          num(l.panMax) + ", tilt " + num(l.tiltMin) + " .. " + num(l.tiltMax));
+    throw InvalidArgument("pantilt limits are empty: pan " + formatNumber(l.panMin) + " .. " +
+                          formatNumber(l.panMax) + ", tilt " + formatNumber(l.tiltMin) + " .. " +
+                          formatNumber(l.tiltMax));
   }
   return l;
 }
@@ -112,20 +113,21 @@ std::optional<HeadCommand> parseHeadCommand(const JointStateMsg& m, const robot:
       return std::nullopt;
     }
     if (!std::isfinite(v)) {
-      why = name + (rate ? " rate" : " angle") + " = " + num(v) + " is not finite";
+      why = name + (rate ? " rate" : " angle") + " = " + formatNumber(v) + " is not finite";
       return std::nullopt;
     }
     if (rate) {
       if (std::abs(v) > limits.maxRate) {
-        why = name + " rate = " + num(v) + " rad/s exceeds max_rate " + num(limits.maxRate) +
-              " rad/s";
+        why = name + " rate = " + formatNumber(v) + " rad/s exceeds max_rate " +
+              formatNumber(limits.maxRate) + " rad/s";
         return std::nullopt;
       }
     } else {
       const double lo = pan ? limits.panMin : limits.tiltMin;
       const double hi = pan ? limits.panMax : limits.tiltMax;
       if (v < lo || v > hi) {
-        why = name + " angle = " + num(v) + " rad is outside " + num(lo) + " .. " + num(hi) + " rad";
+        why = name + " angle = " + formatNumber(v) + " rad is outside " + formatNumber(lo) +
+              " .. " + formatNumber(hi) + " rad";
         return std::nullopt;
       }
     }
@@ -229,8 +231,8 @@ double PanTiltServer::process() {
   handleStatuses();
   auto now = Clock::now();
   if (mode_ == HeadMode::kRate && since(lastRate_, now) > options_.rateTimeout) {
-    hold("rate commands stopped: none for " + num(since(lastRate_, now)) + " s (rate_timeout " +
-         num(options_.rateTimeout) + " s)");
+    hold("rate commands stopped: none for " + formatNumber(since(lastRate_, now)) +
+         " s (rate_timeout " + formatNumber(options_.rateTimeout) + " s)");
   }
   const robot::HeadState s = backend_.state();
   double next = 1.0;
@@ -335,8 +337,9 @@ void PanTiltServer::handleCommand(const JointStateMsg& msg, const SampleMeta& me
 void PanTiltServer::setOptions(const PanTiltServerOptions& o) {
   o.validate();
   if (o.rateTimeout != options_.rateTimeout || o.backendPeriod != options_.backendPeriod) {
-    throw InvalidArgument("pantilt options rate_timeout and backend_period cannot change while "
-                          "the head runs");
+    throw InvalidArgument(
+        "pantilt options rate_timeout and backend_period cannot change while "
+        "the head runs");
   }
   limits_ = o.effectiveLimits(backend_.limits());
   options_ = o;

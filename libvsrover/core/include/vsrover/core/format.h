@@ -14,6 +14,7 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 
 namespace vsr {
 
@@ -24,5 +25,9 @@ namespace vsr {
 /// \p v with \p decimals digits after the point (0 .. 17; more are clamped to 17, negative to 0).
 /// Non-finite values read "nan", "inf", "-inf".
 [[nodiscard]] std::string formatFixed(double v, int decimals);
+
+/// formatFixed(), or \p notFinite for NaN and infinities: a table cell or a report line for a
+/// measure a run does not have ("n/a", "-").
+[[nodiscard]] std::string formatFixedOr(double v, int decimals, std::string_view notFinite);
 
 }  // namespace vsr
