@@ -2,17 +2,19 @@
 // vsr-camera across processes, replaying real 640x480 imagery from files: frames arrive
 // pixel-exact; the fault drills drop every Nth frame and delay frames, and the client sees it
 // (gaps in time, age).
-#include <gtest/gtest.h>
-
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
+#include "vsrover/transport/camera.h"
 
 #include <cstring>
 #include <map>
 #include <numbers>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
 #include "harness.h"
-#include "vsrover/transport/camera.h"
+
 #include "vsrover_test/data.h"
 
 namespace vsr::ddstest {
@@ -28,8 +30,10 @@ fs::path writeSequence() {
   for (int i = 0; i < 4; ++i) {
     char name[32];
     std::snprintf(name, sizeof name, "f%03d", i);
-    cv::imwrite((dir / (std::string(name) + "_left.png")).string(), big(cv::Rect(10 * i, 20, 640, 480)));
-    cv::imwrite((dir / (std::string(name) + "_right.png")).string(), big(cv::Rect(10 * i + 16, 20, 640, 480)));
+    cv::imwrite((dir / (std::string(name) + "_left.png")).string(),
+                big(cv::Rect(10 * i, 20, 640, 480)));
+    cv::imwrite((dir / (std::string(name) + "_right.png")).string(),
+                big(cv::Rect(10 * i + 16, 20, 640, 480)));
   }
   return dir;
 }
@@ -86,16 +90,20 @@ TEST(CameraProcess, DropAndDelayDrillsShowAtTheClient) {
     times.push_back(f.time);
     minAge = std::min(minAge, cam.lastTiming().age);
   }
-  // Frames come every 50 ms and every third is dropped: of the published ones, every other
-  // interval is 100 ms (1, 2, -, 4, 5, -, 7 ...).
+  // Frames are captured every 50 ms and every third is dropped: of the published ones, every
+  // other interval is 100 ms (1, 2, -, 4, 5, -, 7 ...). A capture that wakes late on a loaded
+  // machine shortens the interval after it, so single intervals are not checked against the
+  // period; the stamps only have to increase (no frame twice), and the span of 15 intervals
+  // holds about 22 capture periods (1.1 s; 0.75 s if nothing were dropped).
   int gaps = 0;
   for (std::size_t i = 1; i < times.size(); ++i) {
     const double dt = times[i] - times[i - 1];
-    EXPECT_GT(dt, 0.02);
+    EXPECT_GT(dt, 0.0);
     if (dt > 0.075) ++gaps;
   }
-  EXPECT_GE(gaps, 5);
-  EXPECT_LE(gaps, 9);
+  EXPECT_GT(times.back() - times.front(), 0.95);
+  EXPECT_GE(gaps, 4);
+  EXPECT_LE(gaps, 10);
   EXPECT_GE(minAge, 0.1);  // every frame was held back
   EXPECT_LT(minAge, 0.5);
 }

@@ -23,6 +23,7 @@
 #include "harness.h"
 #include "rover_set.h"
 
+#include "vsrover/core/units.h"
 #include "vsrover/transport/drive.h"
 #include "vsrover/transport/parameters.h"
 
@@ -32,8 +33,6 @@ namespace {
 using ddstest::Clock;
 using ddstest::since;
 namespace tr = vsr::transport;
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 double seconds(Clock::duration d) {
   return std::chrono::duration<double>(d).count();
@@ -76,8 +75,8 @@ Hold holdFor(Watch& w, double seconds) {
   const double pan = w.truth.pan;
   const double tilt = w.truth.tilt;
   w.watchFor(seconds, [&] {
-    h.panDeg = std::max(h.panDeg, std::abs(w.truth.pan - pan) * kDeg);
-    h.tiltDeg = std::max(h.tiltDeg, std::abs(w.truth.tilt - tilt) * kDeg);
+    h.panDeg = std::max(h.panDeg, std::abs(w.truth.pan - pan) * kDegPerRad);
+    h.tiltDeg = std::max(h.tiltDeg, std::abs(w.truth.tilt - tilt) * kDegPerRad);
   });
   h.movingStates = w.movingStates - moving;
   h.answers = w.answers - answers;
@@ -205,8 +204,8 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
     const double tilt = w.truth.tilt;
     double panDrift = 0.0, tiltDrift = 0.0;
     w.watchFor(1.5, [&] {
-      panDrift = std::max(panDrift, std::abs(w.truth.pan - pan) * kDeg);
-      tiltDrift = std::max(tiltDrift, std::abs(w.truth.tilt - tilt) * kDeg);
+      panDrift = std::max(panDrift, std::abs(w.truth.pan - pan) * kDegPerRad);
+      tiltDrift = std::max(tiltDrift, std::abs(w.truth.tilt - tilt) * kDegPerRad);
     });
     std::printf("vsr-pantilt killed: the head held (pan moved %.3f deg, tilt %.3f deg), servo %s\n",
                 panDrift, tiltDrift, w.status.state.c_str());
@@ -217,7 +216,7 @@ TEST(ServoFaults, PanTiltRestartedDuplicateAndLateMessages) {
     const auto restarted = Clock::now();
     // Back: the head follows the servo's commands again.
     const double panBack = w.truth.pan;
-    ASSERT_TRUE(w.until([&] { return std::abs(w.truth.pan - panBack) * kDeg > 0.05; }, 60.0))
+    ASSERT_TRUE(w.until([&] { return std::abs(w.truth.pan - panBack) * kDegPerRad > 0.05; }, 60.0))
         << "the head did not move again after vsr-pantilt restarted";
     std::printf(
         "vsr-pantilt restarted %.2f s after the kill; the head moved again %.2f s later; "
