@@ -31,6 +31,7 @@ include(GNUInstallDirs)
 include(VsrWriteIfChanged)
 include(VsrCompilerFlags)
 include(VsrLayers)
+include(VsrBuildSpeed)
 
 if(NOT VSR_CORE_ONLY)
   include(VsrDependencies)

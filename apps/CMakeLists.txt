@@ -1,6 +1,12 @@
 # Programs. Each lives in its own folder; apps/common holds what several of them share (the
 # command-line helpers, and the DDS programs' common options).
 add_subdirectory(common)
+# Every program parses its command line with CLI11 and most log through spdlog: precompiled once
+# (cmake/VsrBuildSpeed.cmake). vsr_app_common gives every program the same definitions.
+vsr_add_pch_host(vsr_pch_programs
+  HEADERS <CLI/CLI.hpp> <spdlog/spdlog.h> <fmt/format.h> <filesystem> <functional> <memory>
+          <string> <vector>
+  LIBS vsr_app_common)
 add_subdirectory(vsr-match)
 add_subdirectory(vsr-range)
 add_subdirectory(vsr-demo)         # the main job: the simulated traverse

@@ -8,7 +8,10 @@ option(VSR_CCACHE "Compile through ccache when it is installed" ON)
 find_program(VSR_CCACHE_PROGRAM ccache)
 find_program(VSR_ENV_PROGRAM env)
 if(VSR_CCACHE AND VSR_CCACHE_PROGRAM AND VSR_ENV_PROGRAM AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  # The sloppiness lets ccache cache files compiled with a precompiled header (its manual:
+  # "Precompiled headers"); the project uses no __DATE__ or __TIME__.
   set(_vsr_launcher ${VSR_ENV_PROGRAM} CCACHE_BASEDIR=${PROJECT_SOURCE_DIR} CCACHE_NOHASHDIR=true
+                    CCACHE_SLOPPINESS=pch_defines,time_macros,include_file_mtime,include_file_ctime
                     ${VSR_CCACHE_PROGRAM})
   set(CMAKE_C_COMPILER_LAUNCHER ${_vsr_launcher})
   set(CMAKE_CXX_COMPILER_LAUNCHER ${_vsr_launcher})

@@ -3,6 +3,11 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every test file includes GoogleTest (most GoogleMock too): precompiled once per build tree.
+vsr_add_pch_host(vsr_pch_tests
+  HEADERS <gmock/gmock.h> <gtest/gtest.h> <algorithm> <cmath> <filesystem> <functional>
+          <map> <memory> <sstream> <string> <vector>
+  LIBS GTest::gmock)
 
 # vsr_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s])
 # LABELS: unit (fast, every build), sequence, closedloop, multiprocess, slow.
@@ -10,6 +15,7 @@ function(vsr_add_test name)
   cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main vsr_warnings)
+  vsr_reuse_pch(${name} vsr_pch_tests)
   if(NOT VSR_CORE_ONLY)
     target_link_libraries(${name} PRIVATE vsr_test_support)  # defined in tests/support
   else()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: GPL-2.0-or-later
-# clang-format check and clang-tidy over the project's own sources (uses build/compile_commands.json).
+# clang-format check and clang-tidy over the project's own sources (the commands of
+# build/compile_commands.json, without precompiled headers).
 #   scripts/lint.sh [--fix-format] [files...]
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -17,4 +18,14 @@ echo "[lint] clang-format: $differ lines differ (scripts/lint.sh --fix-format to
 [ -f build/compile_commands.json ] || { echo "[lint] configure first: scripts/setup.sh" >&2; exit 1; }
 cpp=()
 for f in "${files[@]}"; do [[ "$f" == *.cpp ]] && cpp+=("$f"); done
-clang-tidy -p build --quiet "${cpp[@]}"
+# clang-tidy gets the build's commands without its precompiled headers (GCC's .gch files are
+# not clang's; each file is read with its own includes, so a missing #include shows).
+mkdir -p build/lint
+python3 - build/compile_commands.json build/lint/compile_commands.json <<'PY'
+import json, re, sys
+commands = json.load(open(sys.argv[1]))
+for c in commands:
+    c["command"] = re.sub(r" -Winvalid-pch| -include \S*cmake_pch\.hxx", "", c["command"])
+json.dump(commands, open(sys.argv[2], "w"), indent=0)
+PY
+clang-tidy -p build/lint --quiet "${cpp[@]}"

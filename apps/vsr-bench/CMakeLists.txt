@@ -4,9 +4,11 @@ vsr_add_executable(vsr-bench
           bench_tracker.cpp
   LIBS vsrover::correlate vsrover::stereo opencv_calib3d benchmark::benchmark nlohmann_json::nlohmann_json opencv_core
        opencv_imgproc vsrover::sim visp_robot
-       vsrover::track opencv_tracking opencv_video)
+       vsrover::track opencv_tracking opencv_video vsr_app_common)
 if(VSR_X86_64)
-  set_source_files_properties(popcount_bound.cpp PROPERTIES COMPILE_OPTIONS "-mpopcnt")
+  # Its own target flags: the programs' precompiled header (built without them) cannot serve it.
+  set_source_files_properties(popcount_bound.cpp PROPERTIES COMPILE_OPTIONS "-mpopcnt"
+                                                            SKIP_PRECOMPILE_HEADERS ON)
 endif()
 # vsr-bench dds: latency across processes over loopback.
 target_sources(vsr-bench PRIVATE bench_dds.cpp)

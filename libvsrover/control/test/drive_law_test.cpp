@@ -41,7 +41,8 @@ TEST(DriveLaw, SteersToHoldThePanOffsetAndSlowsWithTheError) {
   const DriveDecision held = law.decide(at(10.0, 10.0 * kRadPerDeg));
   EXPECT_NEAR(held.w, 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(held.v, 0.08);
-  const DriveDecision left = law.decide(at(10.0, 20.0 * kRadPerDeg));  // feature further left: turn left
+  const DriveDecision left =
+      law.decide(at(10.0, 20.0 * kRadPerDeg));  // feature further left: turn left
   EXPECT_GT(left.w, 0.0);
   EXPECT_LT(left.v, held.v);
   const DriveDecision right = law.decide(at(10.0, 0.0));

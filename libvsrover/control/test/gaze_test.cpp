@@ -9,19 +9,15 @@
 
 #include <gtest/gtest.h>
 
+#include "paper_camera.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-
-robot::CameraModel paperCamera() {
-  robot::CameraModel c;
-  c.px = 320.0 / std::tan(14.0 * kRadPerDeg);
-  c.py = 240.0 / std::tan(13.0 * kRadPerDeg);
-  return c;
-}
+using test::paperCamera;
 
 // A rover on flat ground at (x, y, yaw) with its head, looking at a world point: the kinematic
 // truth the servo is tested against (independent of the servo's own Jacobians).

@@ -8,19 +8,15 @@
 
 #include <gtest/gtest.h>
 
+#include "paper_camera.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
 
-
-robot::CameraModel paperCamera() {
-  robot::CameraModel c;
-  c.px = 320.0 / std::tan(14.0 * kRadPerDeg);
-  c.py = 240.0 / std::tan(13.0 * kRadPerDeg);
-  return c;
-}
+using test::paperCamera;
 
 vpColVector point(double x, double y, double z) {
   vpColVector p(4);
@@ -111,7 +107,8 @@ TEST(HeadGeometry, ImageRollIsZeroOnLevelGroundAndFollowsTheChassis) {
           << "roll " << rollDeg << " pan " << panDeg;
     }
   }
-  EXPECT_GT(imageRollDeg(g, 2.0 * kRadPerDeg, 0.0, 0.0, 0.0), 1.9);  // left side up: counter-clockwise
+  EXPECT_GT(imageRollDeg(g, 2.0 * kRadPerDeg, 0.0, 0.0, 0.0),
+            1.9);  // left side up: counter-clockwise
 }
 
 TEST(HeadGeometry, LineOfSightElevation) {
@@ -120,8 +117,9 @@ TEST(HeadGeometry, LineOfSightElevation) {
   EXPECT_NEAR(lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.3, -10.0 * kRadPerDeg, 0.0, 0.0),
               -10.0 * kRadPerDeg, 1e-9);
   // Nose up by 3 degrees while looking ahead raises the line of sight by 3 degrees.
-  EXPECT_NEAR(lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.0, -10.0 * kRadPerDeg, 0.0, 3.0 * kRadPerDeg),
-              -7.0 * kRadPerDeg, 1e-9);
+  EXPECT_NEAR(
+      lineOfSightElevation(g, cam, cam.u0, cam.v0, 0.0, -10.0 * kRadPerDeg, 0.0, 3.0 * kRadPerDeg),
+      -7.0 * kRadPerDeg, 1e-9);
   // A pixel below the centre looks further down.
   EXPECT_LT(lineOfSightElevation(g, cam, cam.u0, cam.v0 + 100.0, 0.0, 0.0, 0.0, 0.0), -0.09);
 }

@@ -19,7 +19,6 @@
 namespace vsr::control {
 namespace {
 
-
 struct FakeClock : robot::Clock {
   double t = 0.0;
   double now() const override { return t; }
