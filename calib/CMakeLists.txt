@@ -11,7 +11,7 @@ target_compile_definitions(vsr-calibrate PRIVATE VSR_VERSION="${PROJECT_VERSION}
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(calib_test SOURCES test/calibration_test.cpp
-    LIBS vsrover::stereo vsrover::sim LABELS unit)
+    LIBS vsrover::stereo vsrover::sim vsrover::imageio LABELS unit)
   target_compile_definitions(calib_test PRIVATE VSR_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vsr_add_test(calib_cli_test SOURCES test/cli_test.cpp
     LIBS vsrover::stereo nlohmann_json::nlohmann_json LABELS unit)

@@ -4,6 +4,7 @@ add_subdirectory(core)
 add_subdirectory(signal)
 add_subdirectory(correlate)
 if(NOT VSR_CORE_ONLY)
+  add_subdirectory(imageio)    # the one image-file reader: grey, whole images only, bounded size
   add_subdirectory(config)     # YAML onto Options structs
   add_subdirectory(report)     # PNG plots, figures, heatmaps, overlays, CSV, progress
   add_subdirectory(robot)      # interfaces to the hardware: cameras, pan-tilt, drive, clock

@@ -1,8 +1,7 @@
 # vsr_app_common: what the programs share (not installed; a static library).
 add_library(vsr_app_common STATIC src/cli.cpp)
 target_include_directories(vsr_app_common PUBLIC include)
-target_link_libraries(vsr_app_common PUBLIC vsrover::core opencv_core opencv_imgcodecs
-                                     PRIVATE vsr_warnings)
+target_link_libraries(vsr_app_common PUBLIC vsrover::core PRIVATE vsr_warnings)
 
 # vsr_app_dds: the command-line options of the DDS programs (vsr-drive, vsr-pantilt,
 # vsr-camera, vsr-world, vsr-servo, vsr-dds) onto vsrover/transport/device_program.h; the

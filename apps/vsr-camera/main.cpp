@@ -21,6 +21,7 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/devices/file_camera.h"
+#include "vsrover/imageio/image_file.h"
 #include "vsrover/transport/device_program.h"
 #include "vsrover_app/cli.h"
 #include "vsrover_app/dds_options.h"
@@ -70,9 +71,9 @@ int main(int argc, char** argv) {
       } else {
         throw vsr::InvalidArgument("--backend files needs --dir DIR or --left GLOB --right GLOB");
       }
-      const cv::Mat first = vsr::app::loadGray(pairs.front().first);
+      const vsr::GrayImage first = vsr::imageio::readGrayImage(pairs.front().first);
       const vsr::robot::CameraModel model =
-          vsr::devices::modelFromFov(first.cols, first.rows, hfov, vfov, baseline);
+          vsr::devices::modelFromFov(first.width(), first.height(), hfov, vfov, baseline);
       auto f =
           std::make_unique<vsr::devices::FileStereoCamera>(std::move(pairs), model, rate, loop);
       files = f.get();

@@ -6,20 +6,21 @@
 // (opencv-doc's aloe scene) with sub-pixel steps, sensor noise and a slow brightness drift; the
 // feature designated in the first frame is found again in every frame by the packed
 // sign-of-DoG correlator, and the result is compared with the known motion.
-#include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <nlohmann/json.hpp>
-#include <opencv2/imgproc.hpp>
 #include <random>
 #include <string>
 #include <vector>
 
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgproc.hpp>
+
 #include "vsrover/core/data_path.h"
 #include "vsrover/correlate/correlator.h"
+#include "vsrover/imageio/image_file.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/plot.h"
@@ -91,9 +92,10 @@ int run(const Args& args) {
   }
   const fs::path out(args.out);
   fs::create_directories(out);
-  const cv::Mat photo = app::loadGray(DataPath::standard().find(args.image));
-  std::printf("vsr-correlator-demo: correlator demo on %s (%dx%d): a 640x480 camera pans %d frames\n",
-              args.image.c_str(), photo.cols, photo.rows, args.frames);
+  const cv::Mat photo = imageio::readGrayMat(DataPath::standard().find(args.image));
+  std::printf(
+      "vsr-correlator-demo: correlator demo on %s (%dx%d): a 640x480 camera pans %d frames\n",
+      args.image.c_str(), photo.cols, photo.rows, args.frames);
 
   std::mt19937 rng(1997);
   SignFrontEnd frontEnd;  // the paper's settings: 128x120, DoG 10/14
@@ -104,8 +106,8 @@ int run(const Args& args) {
   report::saveGray(out / "frame.png", view(first));
   report::saveSignImage(out / "sign_image.png", firstSigns, 4);
   const Point2d anchor = designate(firstSigns);
-  const SignTemplate templ = SignTemplate::cut(firstSigns, static_cast<int>(anchor.x),
-                                               static_cast<int>(anchor.y));
+  const SignTemplate templ =
+      SignTemplate::cut(firstSigns, static_cast<int>(anchor.x), static_cast<int>(anchor.y));
   const Point2d featureCam = firstSigns.toSource(anchor);  // camera pixels in frame 0
   const cv::Point2d featurePhoto{featureCam.x + o0.x, featureCam.y + o0.y};
   std::printf("designated the feature at (%.1f, %.1f) of the first frame (texture %.0f%% strong)\n",
@@ -169,13 +171,15 @@ int run(const Args& args) {
                          {"mean_search_us", sumUs / args.frames},
                          {"kernel", std::string(kernelName(correlator.kernel()))}};
   report::writeTextFile(out / "summary.json", summary.dump(2));
-  std::printf("tracked %d frames: mean error %.2f px, max %.2f px, %d frames off by > 5 px; "
-              "search %.0f us/frame (%s kernel)\n",
-              args.frames, sumErr / args.frames, maxErr, lost, sumUs / args.frames,
-              std::string(kernelName(correlator.kernel())).c_str());
-  std::printf("report: %s/ (summary.json, track.csv, track.png, score.png, frame.png, "
-              "sign_image.png, surface.png)\n",
-              out.string().c_str());
+  std::printf(
+      "tracked %d frames: mean error %.2f px, max %.2f px, %d frames off by > 5 px; "
+      "search %.0f us/frame (%s kernel)\n",
+      args.frames, sumErr / args.frames, maxErr, lost, sumUs / args.frames,
+      std::string(kernelName(correlator.kernel())).c_str());
+  std::printf(
+      "report: %s/ (summary.json, track.csv, track.png, score.png, frame.png, "
+      "sign_image.png, surface.png)\n",
+      out.string().c_str());
   return lost == 0 ? app::kExitOk : app::kExitError;
 }
 

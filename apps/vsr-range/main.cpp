@@ -21,6 +21,7 @@
 
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/stereo/calibration.h"
 #include "vsrover/stereo/range_correlator.h"
@@ -56,8 +57,8 @@ nlohmann::json finiteOrNull(double v) {
 }
 
 int run(const Args& args) {
-  const cv::Mat left = app::loadGray(args.left);
-  const cv::Mat right = app::loadGray(args.right);
+  const cv::Mat left = imageio::readGrayMat(args.left);
+  const cv::Mat right = imageio::readGrayMat(args.right);
   if (left.size() != right.size()) {
     throw SizeError("LEFT " + args.left + " is " + std::to_string(left.cols) + "x" +
                     std::to_string(left.rows) + " but RIGHT " + args.right + " is " +

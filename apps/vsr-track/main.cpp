@@ -23,6 +23,7 @@
 #include <opencv2/videoio.hpp>
 
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/overlay.h"
 #include "vsrover/report/palette.h"
@@ -118,7 +119,7 @@ class FrameSource {
       return true;
     }
     if (index_ >= files_.size()) return false;
-    grey = vsr::app::loadGray(files_[index_]);
+    grey = vsr::imageio::readGrayMat(files_[index_]);
     name = files_[index_].string();
     ++index_;
     return true;

@@ -17,11 +17,11 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 #include "vsrover/sim/camera.h"
 #include "vsrover/sim/capture.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover/stereo/calibrate.h"
-#include "vsrover/stereo/image_file.h"
 #include "vsrover/stereo/synthetic_captures.h"
 
 namespace vsr {
@@ -107,7 +107,9 @@ TEST(ShippedSet, IsWhatTheSimulatorRendersWithTheDocumentedCommand) {
   for (const sim::CaptureTarget& c : t) {
     // The same scene and noise; the rasteriser's code path may differ between machines.
     for (const std::string& f : {c.left, c.right}) {
-      EXPECT_LT(meanAbsDiff(readGrayImage(dir / f), readGrayImage(shipped() / f)), 0.5) << f;
+      EXPECT_LT(meanAbsDiff(imageio::readGrayImage(dir / f), imageio::readGrayImage(shipped() / f)),
+                0.5)
+          << f;
     }
   }
   fs::remove_all(dir);
@@ -174,8 +176,8 @@ struct HeldOut {
     (void)sim::writeCaptureSet(dir, c, scenario().sim, scenario().dataPath);
     set = loadCaptureSet(dir);
     for (const CaptureTarget& t : set.targets) {
-      left.push_back(readGrayImage(t.left));
-      right.push_back(readGrayImage(t.right));
+      left.push_back(imageio::readGrayImage(t.left));
+      right.push_back(imageio::readGrayImage(t.right));
     }
     fs::remove_all(dir);
   }

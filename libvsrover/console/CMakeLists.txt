@@ -7,7 +7,7 @@ vsr_add_layer(console
   SOURCES src/link.cpp src/jpeg.cpp src/rover_link.cpp src/rover_view.cpp src/console.cpp
           src/commands.cpp src/scripted_operator.cpp
   DEPENDS vsrover::transport nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS yaml-cpp opencv_core opencv_imgcodecs)
+  PRIVATE_DEPENDS vsrover::imageio yaml-cpp opencv_core opencv_imgcodecs)
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(console_test

@@ -6,7 +6,7 @@ vsr_add_layer(devices
   SOURCES src/file_camera.cpp src/kinematic_drive.cpp src/kinematic_pan_tilt.cpp
           src/kinematic_yaml.cpp
   DEPENDS vsrover::robot vsrover::config vsrover::core
-  PRIVATE_DEPENDS opencv_core opencv_imgcodecs)
+  PRIVATE_DEPENDS vsrover::imageio)
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(devices_test

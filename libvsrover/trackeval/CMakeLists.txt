@@ -6,4 +6,4 @@
 vsr_add_layer(trackeval
   SOURCES src/sequences.cpp src/peers.cpp src/evaluation.cpp
   DEPENDS vsrover::track vsrover::report opencv_core nlohmann_json::nlohmann_json
-  PRIVATE_DEPENDS opencv_imgproc opencv_imgcodecs opencv_tracking opencv_video visp_tt)
+  PRIVATE_DEPENDS vsrover::imageio opencv_imgproc opencv_tracking opencv_video visp_tt)

@@ -1,8 +1,15 @@
 # Command-line tests: the programs as a user runs them (exit status, output, files written).
-# vsr_cli_test(<name> RC <n> [STDOUT <regex>] [STDERR <regex>] [FILE <path>] COMMAND <prog> <args>...)
+# vsr_cli_test(<name> RC <n> [STDOUT <regex>] [STDERR <regex>] [FILE <path>]
+#              [HALF_OF <source> <copy>] COMMAND <prog> <args>...)
+# HALF_OF writes the first half of <source>'s bytes to <copy> before the run (a truncated image
+# made from the Debian data at test time, never kept in the repository).
 function(vsr_cli_test name)
-  cmake_parse_arguments(ARG "" "RC;STDOUT;STDERR;FILE" "COMMAND" ${ARGN})
+  cmake_parse_arguments(ARG "" "RC;STDOUT;STDERR;FILE" "COMMAND;HALF_OF" ${ARGN})
   set(defs -DEXPECT_RC=${ARG_RC})
+  if(DEFINED ARG_HALF_OF)
+    string(JOIN "|" half ${ARG_HALF_OF})
+    list(APPEND defs "-DHALF_OF=${half}")
+  endif()
   if(DEFINED ARG_STDOUT)
     list(APPEND defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
   endif()
@@ -48,6 +55,11 @@ vsr_cli_test(vsr-match.bad-dog RC 1 STDERR "outer window 10 must be larger than 
   COMMAND $<TARGET_FILE:vsr-match> ${_left} 640 500 ${_right} --dog 14,10)
 vsr_cli_test(vsr-match.not-an-image RC 1 STDERR "could not be decoded"
   COMMAND $<TARGET_FILE:vsr-match> ${CMAKE_CURRENT_SOURCE_DIR}/run_cli.cmake 10 10 ${_right})
+# The first half of a JPEG: OpenCV alone decodes it (grey below the cut) and the match is wrong.
+vsr_cli_test(vsr-match.truncated-jpeg RC 1
+  STDERR "aloeL_half\\.jpg' is truncated: the JPEG ends inside the scan data, with no EOI marker"
+  HALF_OF ${_left} ${_out}/aloeL_half.jpg
+  COMMAND $<TARGET_FILE:vsr-match> ${_out}/aloeL_half.jpg 400 300 ${_right})
 vsr_cli_test(vsr-match.usage RC 2 STDERR "IMAGE is required|required"
   COMMAND $<TARGET_FILE:vsr-match> ${_left} 10)
 

@@ -4,4 +4,4 @@ add_library(vsr_test_support STATIC src/data.cpp src/warp.cpp src/process.cpp)
 target_include_directories(vsr_test_support PUBLIC include)
 target_link_libraries(vsr_test_support PUBLIC vsrover::core opencv_core opencv_imgproc
                                               opencv_imgcodecs GTest::gtest
-                                       PRIVATE vsr_warnings)
+                                       PRIVATE vsrover::imageio vsr_warnings)

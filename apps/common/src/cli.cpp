@@ -7,8 +7,6 @@
 #include <system_error>
 #include <vector>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "vsrover/core/error.h"
 
 namespace vsr::app {
@@ -34,19 +32,6 @@ bool parseNumber(const std::string& s, T& out) {
 }
 
 }  // namespace
-
-cv::Mat loadGray(const std::filesystem::path& path) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw IoError("image '" + path.string() + "' does not exist");
-  if (!std::filesystem::is_regular_file(path, ec)) {
-    throw IoError("image '" + path.string() + "' is not a regular file");
-  }
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  if (m.empty()) {
-    throw IoError("image '" + path.string() + "' could not be decoded (not an image OpenCV reads)");
-  }
-  return m;
-}
 
 Rect parseRect(const std::string& text) {
   const auto p = split(text, ',');

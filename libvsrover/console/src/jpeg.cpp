@@ -3,10 +3,14 @@
 
 #include <cmath>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
+
+#include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr::console::detail {
 
@@ -19,9 +23,16 @@ std::string encodeJpeg(const GrayImage& image, int quality) {
 }
 
 std::string cropJpeg(const std::string& jpeg, double u, double v, int width, int height) {
-  const std::vector<std::uint8_t> buf(jpeg.begin(), jpeg.end());
-  const cv::Mat img = cv::imdecode(buf, cv::IMREAD_GRAYSCALE);
-  if (img.empty()) return {};
+  GrayImage decoded;
+  try {
+    decoded = imageio::decodeGrayImage(
+        std::span(reinterpret_cast<const std::uint8_t*>(jpeg.data()),  // NOLINT
+                  jpeg.size()),
+        "the template window's JPEG");
+  } catch (const Exception&) {
+    return {};  // a truncated or corrupt image shows no window (as documented in jpeg.h)
+  }
+  const cv::Mat img(decoded.height(), decoded.width(), CV_8UC1, decoded.data());
   const cv::Rect r(static_cast<int>(std::lround(u)) - width / 2,
                    static_cast<int>(std::lround(v)) - height / 2, width, height);
   const cv::Rect clipped = r & cv::Rect(0, 0, img.cols, img.rows);

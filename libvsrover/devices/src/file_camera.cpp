@@ -3,16 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <glob.h>
 #include <numbers>
 #include <thread>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "realtime.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr::devices {
 namespace fs = std::filesystem;
@@ -29,18 +27,6 @@ std::vector<fs::path> globSorted(const std::string& pattern) {
   globfree(&g);
   std::sort(out.begin(), out.end());
   return out;
-}
-
-GrayImage load(const fs::path& p) {
-  const cv::Mat m = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
-  if (m.empty()) {
-    throw IoError("cannot read image '" + p.string() + "'" +
-                  (fs::exists(p) ? " (not a readable image)" : " (no such file)"));
-  }
-  GrayImage img(m.cols, m.rows);
-  for (int y = 0; y < m.rows; ++y)
-    std::memcpy(img.row(y), m.ptr(y), static_cast<std::size_t>(m.cols));
-  return img;
 }
 
 }  // namespace
@@ -125,8 +111,8 @@ bool FileStereoCamera::grab(robot::StereoFrame& frame, double timeoutSeconds) {
   due_ = std::max(due_ + period_, std::chrono::steady_clock::now());
   if (next_ >= pairs_.size()) next_ = 0;
   const auto& [l, r] = pairs_[next_++];
-  frame.left = load(l);
-  frame.right = load(r);
+  frame.left = imageio::readGrayImage(l);
+  frame.right = imageio::readGrayImage(r);
   for (const GrayImage* img : {&frame.left, &frame.right}) {
     if (img->width() != model_.width || img->height() != model_.height) {
       throw SizeError("image " + (img == &frame.left ? l : r).string() + " is " +

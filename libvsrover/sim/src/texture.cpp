@@ -6,12 +6,10 @@
 #include <cmath>
 #include <numbers>
 
-#include <visp3/core/vpImage.h>
-#include <visp3/io/vpImageIo.h>
-
 #include "random.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr::sim {
 namespace {
@@ -198,21 +196,6 @@ void TextureSpec::validate() const {
   }
 }
 
-GrayImage loadGrayImage(const std::filesystem::path& path) {
-  vpImage<unsigned char> I;
-  try {
-    vpImageIo::read(I, path.string());
-  } catch (const std::exception& e) {
-    throw IoError("cannot read image '" + path.string() + "': " + e.what());
-  }
-  if (I.getWidth() == 0 || I.getHeight() == 0) {
-    throw IoError("image '" + path.string() + "' is empty");
-  }
-  GrayImage out(static_cast<int>(I.getWidth()), static_cast<int>(I.getHeight()));
-  std::copy(I.bitmap, I.bitmap + I.getSize(), out.data());
-  return out;
-}
-
 GrayImage resampleImage(const GrayImage& src, int width, int height) {
   if (src.empty() || width <= 0 || height <= 0) {
     throw InvalidArgument("resampleImage: cannot resample " + toString(src.size()) + " to " +
@@ -345,7 +328,7 @@ GrayImage makeTextureImage(const TextureSpec& spec, const DataPath& path) {
   spec.validate();
   GrayImage img;
   if (!spec.file.empty()) {
-    img = resampleImage(loadGrayImage(path.find(spec.file)), spec.size, spec.size);
+    img = resampleImage(imageio::readGrayImage(path.find(spec.file)), spec.size, spec.size);
     if (spec.seamless) img = makeSeamless(img);
   } else if (spec.procedural == "fbm") {
     img = normalise(fbm(spec.size, spec.scale, spec.octaves, spec.seed), spec.size);

@@ -11,6 +11,7 @@
 
 #include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 #include "vsrover/sim/texture.h"
 
 namespace vsr::sim {
@@ -53,8 +54,8 @@ TEST(Capture, WritesPairsAndAManifestWithTrueDistancesAndPixels) {
     EXPECT_LE(std::abs(v - cam.v0), 41.0);
     // Parallel cameras: disparity f B / Z, Z the depth (within the small off-centre angle).
     EXPECT_NEAR(out[i].disparity, cam.px * 0.25 / d, 0.01 * cam.px * 0.25 / d + 0.05);
-    const GrayImage left = loadGrayImage(dir / t["left"].as<std::string>());
-    const GrayImage right = loadGrayImage(dir / t["right"].as<std::string>());
+    const GrayImage left = imageio::readGrayImage(dir / t["left"].as<std::string>());
+    const GrayImage right = imageio::readGrayImage(dir / t["right"].as<std::string>());
     ASSERT_EQ(left.width(), 640);
     ASSERT_EQ(right.height(), 480);
     // The target point shows the textured board, not sky (whose only texture is sensor noise,

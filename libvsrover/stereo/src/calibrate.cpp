@@ -11,7 +11,7 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
-#include "vsrover/stereo/image_file.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr {
 namespace {
@@ -86,7 +86,7 @@ CalibrationResult calibrate(const CaptureSet& set, const CalibrationOptions& opt
   std::vector<Pair> pairs;
   for (const CaptureTarget& t : set.targets) {
     step("reading " + t.name);
-    Pair p{readGrayImage(t.left), readGrayImage(t.right)};
+    Pair p{imageio::readGrayImage(t.left), imageio::readGrayImage(t.right)};
     for (const auto* img : {&p.left, &p.right}) {
       if (img->size() != set.imageSize) {
         throw SizeError("target '" + t.name + "': image '" +

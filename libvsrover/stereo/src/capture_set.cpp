@@ -12,7 +12,7 @@
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
-#include "vsrover/stereo/image_file.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr {
 namespace fs = std::filesystem;
@@ -194,7 +194,7 @@ CaptureSet loadCsv(const fs::path& file) {
   }
   if (!header) throw ConfigError(file.string() + ": empty manifest (no header line)");
   if (set.targets.empty()) throw ConfigError(file.string() + ": lists no targets");
-  set.imageSize = readGrayImage(set.targets.front().left).size();
+  set.imageSize = imageio::readGrayImage(set.targets.front().left).size();
   for (const CaptureTarget& t : set.targets) checkInside(t, set.imageSize, file.string());
   return set;
 }

@@ -14,17 +14,11 @@
 #include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr::calib {
 namespace fs = std::filesystem;
 namespace {
-
-cv::Mat readTexture(const std::string& name) {
-  const fs::path p = findDataFile(name);
-  cv::Mat m = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw IoError("cannot read texture '" + p.string() + "'");
-  return m;
-}
 
 // Forward map of the right camera: ideal position p -> R(p - c) + c + (dx, dy), R the
 // counter-clockwise-on-screen rotation by rollDeg (vsr::rotatePoint's convention).
@@ -141,7 +135,8 @@ std::vector<SynthTarget> renderTargets(const SynthOptions& options) {
   std::normal_distribution<double> unitNormal(0.0, 1.0);
   std::uniform_real_distribution<double> uniform(-1.0, 1.0);
   std::vector<cv::Mat> textures;
-  for (const std::string& t : options.textures) textures.push_back(readTexture(t));
+  for (const std::string& t : options.textures)
+    textures.push_back(imageio::readGrayMat(findDataFile(t)));
   const cv::Mat haze = hazeBackground(size);
 
   std::vector<SynthTarget> out;
@@ -158,7 +153,7 @@ std::vector<SynthTarget> renderTargets(const SynthOptions& options) {
       ++distantIndex;
       t.name = distantIndex == 1 ? "far" : "far" + std::to_string(distantIndex);
       // A textured scene at infinity filling the image, magnified to cover it.
-      const cv::Mat tex = readTexture(options.distantTexture);
+      const cv::Mat tex = imageio::readGrayMat(findDataFile(options.distantTexture));
       const double k = std::max((size.width + 40.0) / tex.cols, (size.height + 40.0) / tex.rows);
       cv::Mat big;
       cv::resize(tex, big, cv::Size(), k, k, cv::INTER_CUBIC);

@@ -7,11 +7,11 @@
 #include <random>
 #include <utility>
 
-#include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr::trackeval {
 namespace fs = std::filesystem;
@@ -179,10 +179,7 @@ TextureLibrary::TextureLibrary(const fs::path& dataDir) {
   }
   folder_ = path.find("gravel.png").parent_path();
   for (const auto& n : names()) {
-    const fs::path p = folder_ / (n + ".png");
-    cv::Mat m = cv::imread(p.string(), cv::IMREAD_GRAYSCALE);
-    if (m.empty()) throw IoError("cannot read texture '" + p.string() + "'");
-    textures_[n] = m;
+    textures_[n] = imageio::readGrayMat(folder_ / (n + ".png"));
   }
 }
 

@@ -3,20 +3,19 @@
 
 #include <string>
 
-#include <opencv2/imgcodecs.hpp>
-
 #include "vsrover/core/data_path.h"
 #include "vsrover/core/error.h"
+#include "vsrover/imageio/image_file.h"
 
 namespace vsr::test {
 namespace fs = std::filesystem;
 
-fs::path dataFile(std::string_view name) { return DataPath::standard().find(std::string(name)); }
+fs::path dataFile(std::string_view name) {
+  return DataPath::standard().find(std::string(name));
+}
 
 cv::Mat loadGrayMat(const fs::path& path) {
-  cv::Mat m = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  if (m.empty()) throw IoError("cannot read image '" + path.string() + "'");
-  return m;
+  return imageio::readGrayMat(path);
 }
 
 GrayImage toGrayImage(const cv::Mat& mat) {
@@ -31,8 +30,9 @@ GrayImage toGrayImage(const cv::Mat& mat) {
 
 cv::Mat asMat(const GrayImage& image) {
   // OpenCV's header takes a non-const pointer; callers treat the result as read-only.
-  return cv::Mat(image.height(), image.width(), CV_8UC1,
-                 const_cast<std::uint8_t*>(image.data()));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
+  return cv::Mat(
+      image.height(), image.width(), CV_8UC1,
+      const_cast<std::uint8_t*>(image.data()));  // NOLINT(cppcoreguidelines-pro-type-const-cast)
 }
 
 }  // namespace vsr::test

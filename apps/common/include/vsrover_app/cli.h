@@ -1,14 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 /// \file
-/// What the command-line programs share: image loading with clear errors, argument parsing of
-/// the common forms, and a main() wrapper that turns exceptions into messages and exit codes.
+/// What the command-line programs share: argument parsing of the common forms, and a main()
+/// wrapper that turns exceptions into messages and exit codes. Programs read images through
+/// vsrover/imageio/image_file.h.
 #pragma once
 
-#include <filesystem>
 #include <functional>
 #include <string>
-
-#include <opencv2/core/mat.hpp>
 
 #include "vsrover/core/geometry.h"
 
@@ -20,10 +18,6 @@ enum ExitCode : int {
   kExitError = 1,  ///< The input was refused or the work failed (message on stderr).
   kExitUsage = 2,  ///< Bad command line.
 };
-
-/// Loads an image file as 8-bit grey. \throws vsr::IoError naming the path and whether the file
-/// is missing, not a regular file, or not a readable image.
-cv::Mat loadGray(const std::filesystem::path& path);
 
 /// Parses "x,y,w,h" (integers, w and h > 0). \throws vsr::InvalidArgument naming the text.
 Rect parseRect(const std::string& text);

@@ -18,7 +18,8 @@ namespace vsr::test {
 /// test (it never skips it).
 std::filesystem::path dataFile(std::string_view name);
 
-/// Loads an image file as 8-bit grey (vsr::IoError when it cannot be read).
+/// Loads an image file as 8-bit grey through vsrover/imageio/image_file.h (vsr::IoError when it
+/// cannot be read, is truncated or corrupt).
 cv::Mat loadGrayMat(const std::filesystem::path& path);
 
 /// Copies a CV_8UC1 matrix into an owning vsr::GrayImage.

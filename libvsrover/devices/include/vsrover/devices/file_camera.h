@@ -33,14 +33,16 @@ robot::CameraModel modelFromFov(int width, int height, double hfovDeg, double vf
                                 double baseline);
 
 /// robot::StereoCamera over image files: grab() returns the next pair once it is due (one every
-/// 1/rate seconds), stamped with the realtime clock. Images are loaded as 8-bit grey when
-/// grabbed; a file that cannot be read, or whose size differs from the model's, is an error.
+/// 1/rate seconds), stamped with the realtime clock. Images are read as 8-bit grey when
+/// grabbed (vsrover/imageio/image_file.h, default budget); a file that cannot be read, is
+/// truncated or corrupt, or whose size differs from the model's, is an error.
 class FileStereoCamera : public robot::StereoCamera {
  public:
   /// \throws vsr::InvalidArgument for a rate outside 0.01 .. 1000 Hz or no pairs.
   FileStereoCamera(FilePairs pairs, const robot::CameraModel& model, double rate, bool loop);
   [[nodiscard]] robot::CameraModel model() const override { return model_; }
-  /// \throws vsr::IoError for an unreadable file, vsr::SizeError for a wrong image size.
+  /// \throws vsr::IoError for an unreadable, truncated or corrupt file, vsr::SizeError for a
+  /// wrong image size or one over the pixel budget.
   bool grab(robot::StereoFrame& frame, double timeoutSeconds) override;
   /// All pairs were returned (never true with loop).
   [[nodiscard]] bool finished() const { return !loop_ && next_ >= pairs_.size(); }

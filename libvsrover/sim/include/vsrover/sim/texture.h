@@ -16,8 +16,8 @@ namespace vsr::sim {
 
 /// Where the pixels of a texture come from and how they are adjusted.
 struct TextureSpec {
-  /// Image file (any format ViSP reads: PNG, PGM, JPEG), resolved with a DataPath; empty: the
-  /// texture is procedural.
+  /// Image file (PNG, PGM, JPEG, ...: read by vsrover/imageio), resolved with a DataPath; empty:
+  /// the texture is procedural.
   std::string file;
   /// Kind of procedural texture when file is empty: "fbm" (fractal value noise: sand, soil),
   /// "cells" (cellular noise: cobbles, cracked rock), "flat" (uniform grey with faint noise: a
@@ -48,9 +48,6 @@ struct TextureSpec {
   void validate() const;
   friend bool operator==(const TextureSpec&, const TextureSpec&) = default;
 };
-
-/// Loads an image file as 8-bit grey (vsr::IoError naming the path when it cannot be read).
-GrayImage loadGrayImage(const std::filesystem::path& path);
 
 /// The pixels of \p spec (file resolved with \p path), size x size, adjusted.
 /// \throws vsr::IoError for a missing or unreadable file; vsr::InvalidArgument for a bad spec.

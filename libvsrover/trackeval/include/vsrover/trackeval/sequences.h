@@ -24,7 +24,8 @@ namespace vsr::trackeval {
 /// the installed package).
 class TextureLibrary {
  public:
-  /// \throws vsr::IoError naming the file and the folders searched when a texture is missing.
+  /// \throws vsr::IoError naming the file and the folders searched when a texture is missing,
+  /// or the file when it cannot be read (vsrover/imageio/image_file.h).
   explicit TextureLibrary(const std::filesystem::path& dataDir = {});
   /// Texture by short name: "gravel", "grass", "moon", "brick".
   [[nodiscard]] const cv::Mat& get(const std::string& name) const;
