@@ -12,8 +12,10 @@ vsr_add_layer(console
 if(VSR_BUILD_TESTS)
   vsr_add_test(console_test
     SOURCES test/link_test.cpp test/rover_view_test.cpp test/commands_test.cpp
-            test/scripted_operator_test.cpp
+            test/scripted_operator_test.cpp test/jpeg_test.cpp
     LIBS vsrover::console vsrover::control LABELS unit TIMEOUT 120)
   # The DDS test domain and namespace of the transport layer's tests.
   target_include_directories(console_test PRIVATE ${PROJECT_SOURCE_DIR}/libvsrover/transport/test)
+  # jpeg_test.cpp tests the layer's private JPEG helpers (src/jpeg.h).
+  target_include_directories(console_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 endif()

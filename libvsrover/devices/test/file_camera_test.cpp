@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
 #include <string>
 #include <unistd.h>
@@ -167,6 +168,33 @@ TEST(FileStereoCamera, RefusesABadRateAWrongSizeAndAnUnreadableFile) {
   { std::ofstream(d / "b_left.png") << "not an image"; }
   FileStereoCamera unreadable({{d / "b_left.png", d / "a_right.png"}}, model32x24(), 10.0, false);
   EXPECT_THROW((void)unreadable.grab(f, 1.0), IoError);
+}
+
+TEST(FileStereoCamera, RefusesATruncatedImageNamingIt) {
+  const fs::path d = freshDir("truncated");
+  // A textured 32x24 PNG, then its first half as the left image of a second pair.
+  cv::Mat noise(24, 32, CV_8UC1);
+  cv::randu(noise, 0, 256);
+  ASSERT_TRUE(cv::imwrite((d / "whole.png").string(), noise));
+  std::string bytes;
+  {
+    std::ifstream in(d / "whole.png", std::ios::binary);
+    bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }
+  ASSERT_GT(bytes.size(), 100U);
+  { std::ofstream(d / "a_left.png", std::ios::binary) << bytes.substr(0, bytes.size() / 2); }
+  writeImage(d / "a_right.png", 2);
+  FileStereoCamera cam(pairsInFolder(d), model32x24(), 10.0, false);
+  robot::StereoFrame f;
+  try {
+    (void)cam.grab(f, 1.0);
+    ADD_FAILURE() << "the first half of a PNG was accepted";
+  } catch (const IoError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("image '" + (d / "a_left.png").string() + "' is truncated"),
+              std::string::npos)
+        << what;
+  }
 }
 
 }  // namespace

@@ -5,11 +5,11 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
+#include <limits>
 #include <string>
 #include <system_error>
 #include <vector>
 
-#include <climits>
 #include <opencv2/core.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -22,8 +22,9 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr std::int64_t kMaxPixelsLimit = std::int64_t{1} << 30;         // CV_IO_MAX_IMAGE_PIXELS
-constexpr std::uintmax_t kMaxFileBytesLimit = std::uintmax_t{INT_MAX};  // cv::Mat columns
+constexpr std::int64_t kMaxPixelsLimit = std::int64_t{1} << 30;  // CV_IO_MAX_IMAGE_PIXELS
+constexpr std::uintmax_t kMaxFileBytesLimit =
+    std::uintmax_t{std::numeric_limits<int>::max()};  // cv::Mat columns
 
 std::string quoted(const fs::path& path) {
   return "image '" + path.string() + "'";

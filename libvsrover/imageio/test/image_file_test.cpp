@@ -176,6 +176,7 @@ TEST_F(ImageFile, APixelBudgetBelowTheImageRefusesIt) {
   o.maxPixels -= 1;
   const std::string e = messageOf<SizeError>([&] { (void)readGrayImage(aloe_, o); });
   EXPECT_TRUE(contains(e, "is 1282x1110 (1423020 pixels), over the budget of 1423019 pixels")) << e;
+  EXPECT_TRUE(contains(e, "refused before decoding")) << e;  // from the JPEG frame header
   // A PGM is measured after decoding.
   const fs::path klimt = test::dataFile("Klimt/Klimt.pgm");
   const cv::Mat k = cv::imread(klimt.string(), cv::IMREAD_GRAYSCALE);
