@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "vsrover/core/format.h"
+
 namespace vsr::config {
 namespace {
 
@@ -12,11 +14,18 @@ std::string joinPath(const std::string& parent, std::string_view key) {
   return parent.empty() ? std::string(key) : parent + "." + std::string(key);
 }
 
+// What a node holds, for messages; a scalar's text is cut short (a value may be a megabyte).
 std::string text(const YAML::Node& n) {
-  if (n.IsScalar()) return n.Scalar();
+  if (n.IsScalar()) return formatExcerpt(n.Scalar());
   if (n.IsSequence()) return "a list";
   if (n.IsMap()) return "a map";
   return "nothing";
+}
+
+// "line L, column C" of a mark (both from 1), or "" when the node has none.
+std::string position(const YAML::Mark& m) {
+  if (m.is_null()) return "";
+  return "line " + std::to_string(m.line + 1) + ", column " + std::to_string(m.column + 1);
 }
 
 template <class T>
@@ -25,8 +34,22 @@ T scalar(const Node& n, const char* what) {
   try {
     return n.yaml().as<T>();
   } catch (const YAML::Exception&) {
-    n.fail(std::string("must be ") + what + ", got '" + n.yaml().Scalar() + "'");
+    n.fail(std::string("must be ") + what + ", got '" + text(n.yaml()) + "'");
   }
+}
+
+// Key \p key of map \p map as text. YAML allows any node as a key ({[a, b]: 1}, {? {x: 1}: 2},
+// an empty key); none of those names a field, and yaml-cpp's own conversion would throw its
+// "bad conversion" without saying which map.
+std::string keyText(const Node& map, const YAML::Node& key) {
+  if (key.IsScalar()) return key.Scalar();
+  const std::string what = key.IsSequence() ? "a list"
+                           : key.IsMap()    ? "a map"
+                                            : std::string("an empty key");
+  const std::string at = position(key.Mark());
+  Node(key, map.source(), map.path())
+      .fail("has a key that is not a name (" + what + (at.empty() ? "" : " at " + at) +
+            "); keys are names such as 'max_speed'");
 }
 
 }  // namespace
@@ -69,7 +92,7 @@ std::vector<Node> Node::elements() const {
 std::vector<std::string> Node::keys() const {
   std::vector<std::string> out;
   if (!node_.IsMap()) return out;
-  for (const auto& kv : node_) out.push_back(kv.first.as<std::string>());
+  for (const auto& kv : node_) out.push_back(keyText(*this, kv.first));
   return out;
 }
 
@@ -81,13 +104,13 @@ void Node::allowOnly(std::span<const std::string_view> allowed) const {
   if (isNull()) return;
   if (!node_.IsMap()) fail("must be a map, got " + text(node_));
   for (const auto& kv : node_) {
-    const std::string key = kv.first.as<std::string>();
+    const std::string key = keyText(*this, kv.first);
     bool ok = false;
     for (std::string_view a : allowed) ok = ok || key == a;
     if (!ok) {
       std::string list;
       for (std::string_view a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      const Node bad(kv.first, source_, joinPath(path_, key));
+      const Node bad(kv.first, source_, joinPath(path_, formatExcerpt(key)));
       throw ConfigError(bad.where() + ": unknown field '" + bad.path() + "' (allowed: " + list +
                         ")");
     }
@@ -107,7 +130,7 @@ int Node::as<int>() const {
 template <>
 double Node::as<double>() const {
   const double v = scalar<double>(*this, "a number");
-  if (!std::isfinite(v)) fail("must be a finite number, got '" + node_.Scalar() + "'");
+  if (!std::isfinite(v)) fail("must be a finite number, got '" + text(node_) + "'");
   return v;
 }
 
@@ -143,6 +166,19 @@ void validated(const Node& n, const std::function<void()>& check) {
   } catch (const InvalidArgument& e) {
     throw ConfigError(n.where() + ": in '" + (n.path().empty() ? std::string("<root>") : n.path()) +
                       "': " + e.what());
+  }
+}
+
+void guarded(const Node& n, const std::function<void()>& body) {
+  try {
+    body();
+  } catch (const Exception&) {
+    throw;
+  } catch (const YAML::Exception& e) {
+    const std::string at = position(e.mark);
+    n.fail("could not be read: " + e.msg + (at.empty() ? "" : " (at " + at + ")"));
+  } catch (const std::exception& e) {
+    n.fail(std::string("could not be read: ") + e.what());
   }
 }
 

@@ -203,6 +203,33 @@ TEST(Fields, UnknownKeysGetTheMessageOfAllowOnly) {
   EXPECT_NE(notAMap.find("field 'inner' must be a map, got 3"), std::string::npos) << notAMap;
 }
 
+TEST(Fields, KeysThatAreNotNamesAnywhereInTheTableAreConfigErrors) {
+  for (const char* text :
+       {"{[a, b]: 1}", "inner: {[count]: 1}", "bands:\n  - {? {from: 1} : 2}\n", "? [n]\n: 1\n"}) {
+    const std::string e = errorOf([&] { (void)parsed(text); });
+    EXPECT_NE(e.find("t.yaml:"), std::string::npos) << text << ": " << e;
+    EXPECT_NE(e.find("a key that is not a name"), std::string::npos) << text << ": " << e;
+  }
+  const std::string e = errorOf([] { (void)parsed("inner: {[count]: 1}"); });
+  EXPECT_NE(e.find("field 'inner'"), std::string::npos) << e;
+}
+
+TEST(Fields, ACodecThatThrowsSomethingElseGivesAConfigErrorAtItsField) {
+  struct Text {
+    std::string value;
+  };
+  const Fields<Text> table{
+      custom<Text>("number",
+                   [](const Node& n, Text& t) {
+                     t.value = n.as<std::string>();
+                     (void)std::stoi(t.value);  // std::invalid_argument for "ten"
+                   }),
+  };
+  Text t;
+  const std::string e = errorOf([&] { table.read(parse("number: ten\n", "c.yaml"), t); });
+  EXPECT_NE(e.find("c.yaml:1: field 'number' could not be read: stoi"), std::string::npos) << e;
+}
+
 TEST(Fields, WrongTypesNameTheFieldAndTheText) {
   const std::string integer = errorOf([] { (void)parsed("x: 1\nn: many\n"); });
   EXPECT_NE(integer.find("t.yaml:2: field 'n' must be an integer, got 'many'"), std::string::npos)

@@ -75,5 +75,105 @@ TEST(Yaml, WriteThenReadRoundTrips) {
   EXPECT_DOUBLE_EQ(back.weakThreshold, 0.75);
 }
 
+// A YAML key may be any node; none but a scalar names a field. Each is a ConfigError naming the
+// file, the map's field and the key's place, never yaml-cpp's own "bad conversion".
+TEST(Yaml, KeysThatAreNotNamesAreRefusedWithTheirPlace) {
+  const Node root = parse("{[a, b]: 1}", "k.yaml");
+  const std::string allow = errorOf<ConfigError>([&] { root.allowOnly({"a", "b"}); });
+  EXPECT_NE(allow.find("k.yaml:1"), std::string::npos) << allow;
+  EXPECT_NE(allow.find("field '<root>'"), std::string::npos) << allow;
+  EXPECT_NE(allow.find("a key that is not a name (a list at line 1, column 2)"), std::string::npos)
+      << allow;
+  EXPECT_EQ(allow.find("bad conversion"), std::string::npos) << allow;
+  const std::string keys = errorOf<ConfigError>([&] { (void)root.keys(); });
+  EXPECT_NE(keys.find("a list at line 1, column 2"), std::string::npos) << keys;
+
+  const Node nested = parse("front_end:\n  dog:\n    ? {x: 1}\n    : 2\n", "n.yaml");
+  const std::string map = errorOf<ConfigError>([&] {
+    FrontEndOptions o;
+    read(nested.child("front_end"), o);
+  });
+  EXPECT_NE(map.find("n.yaml:3"), std::string::npos) << map;
+  EXPECT_NE(map.find("field 'front_end.dog'"), std::string::npos) << map;
+  EXPECT_NE(map.find("(a map at line 3, column 7)"), std::string::npos) << map;
+
+  const std::string empty =
+      errorOf<ConfigError>([] { parse("{~: 1}", "e.yaml").allowOnly({"a"}); });
+  EXPECT_NE(empty.find("a key that is not a name (an empty key"), std::string::npos) << empty;
+  // A number or a boolean as a key is a scalar: an unknown field like any other.
+  const std::string number = errorOf<ConfigError>([] { parse("{1: x}").allowOnly({"a"}); });
+  EXPECT_NE(number.find("unknown field '1'"), std::string::npos) << number;
+}
+
+TEST(Yaml, ReadingAMapWithAKeyThatIsNotANameFailsAsAConfigError) {
+  // The key check is in Node itself: a reader that only asks for its own keys still cannot be
+  // fooled into yaml-cpp's exception, and has()/child() look past the odd key.
+  const Node root = parse("{[a, b]: 1, weak_threshold: 3}", "r.yaml");
+  EXPECT_TRUE(root.has("weak_threshold"));
+  EXPECT_FALSE(root.has("a"));
+  EXPECT_DOUBLE_EQ(root.child("weak_threshold").as<double>(), 3.0);
+  FrontEndOptions o;
+  EXPECT_THROW(read(root, o), ConfigError);
+}
+
+TEST(Yaml, ListsAndScalarsWhereMapsBelongAreRefused) {
+  FrontEndOptions o;
+  const std::string list = errorOf<ConfigError>([&] { read(parse("[1, 2]", "l.yaml"), o); });
+  EXPECT_NE(list.find("l.yaml:1: field '<root>' must be a map, got a list"), std::string::npos)
+      << list;
+  const std::string dog = errorOf<ConfigError>([&] { read(parse("dog: [[1], [2]]"), o); });
+  EXPECT_NE(dog.find("field 'dog[0]' must be an integer, got a list"), std::string::npos) << dog;
+  const std::string tagged =
+      errorOf<ConfigError>([&] { read(parse("weak_threshold: !!binary AAEC"), o); });
+  EXPECT_NE(tagged.find("must be a number, got 'AAEC'"), std::string::npos) << tagged;
+}
+
+TEST(Yaml, MessagesQuoteAnExcerptOfHugeOrBinaryValues) {
+  FrontEndOptions o;
+  const std::string big(1 << 20, 'x');
+  const std::string huge = errorOf<ConfigError>([&] { read(parse("weak_threshold: " + big), o); });
+  EXPECT_LT(huge.size(), 300U);
+  EXPECT_NE(huge.find("... (1048576 bytes)"), std::string::npos) << huge;
+  // An explicit key ("? key"): YAML limits implicit keys to 1024 characters.
+  const std::string key = errorOf<ConfigError>([&] { read(parse("? " + big + "\n: 1\n"), o); });
+  EXPECT_LT(key.size(), 600U);
+  EXPECT_NE(key.find("unknown field 'xxxx"), std::string::npos) << key.substr(0, 200);
+  const std::string binary =
+      errorOf<ConfigError>([&] { read(parse("weak_threshold: \"\\x01\\xff\""), o); });
+  EXPECT_NE(binary.find("\\x01"), std::string::npos) << binary;
+}
+
+TEST(Yaml, GuardedTurnsForeignExceptionsIntoConfigErrorsAtTheNode) {
+  const Node root = parse("a:\n  b: 1\n", "g.yaml");
+  const Node b = root.child("a").child("b");
+  const std::string foreign =
+      errorOf<ConfigError>([&] { guarded(b, [] { throw std::out_of_range("stoi"); }); });
+  EXPECT_NE(foreign.find("g.yaml:2: field 'a.b' could not be read: stoi"), std::string::npos)
+      << foreign;
+  const std::string yaml =
+      errorOf<ConfigError>([&] { guarded(b, [&] { (void)b.yaml().as<std::vector<int>>(); }); });
+  EXPECT_NE(yaml.find("field 'a.b' could not be read: bad conversion"), std::string::npos) << yaml;
+  EXPECT_NE(yaml.find("(at line 2, column 6)"), std::string::npos) << yaml;
+  // vsr's own errors pass unchanged.
+  EXPECT_EQ(errorOf<InvalidArgument>([&] { guarded(b, [] { throw InvalidArgument("mine"); }); }),
+            "mine");
+}
+
+TEST(Yaml, HostileDocumentsAreConfigErrors) {
+  // Deeper than yaml-cpp's depth guard, an alias without anchor, an unclosed flow: all parse
+  // errors with the source's name, never another exception type.
+  for (const std::string& text : {std::string(100000, '['), std::string("*nowhere"),
+                                  std::string("{a: [1, 2}"), std::string("\xff\xfe\x00\x01", 4)}) {
+    try {
+      const Node n = parse(text, "h.yaml");
+      FrontEndOptions o;
+      read(n, o);
+      ADD_FAILURE() << "accepted: " << text.substr(0, 20);
+    } catch (const ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("h.yaml"), std::string::npos) << e.what();
+    }
+  }
+}
+
 }  // namespace
 }  // namespace vsr::config

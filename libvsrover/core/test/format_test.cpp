@@ -83,5 +83,28 @@ TEST(Units, DegreesAndRadians) {
   static_assert(radians(0.0) == 0.0);
 }
 
+TEST(FormatExcerpt, ShortTextStaysAsItIs) {
+  EXPECT_EQ(formatExcerpt("max_speed"), "max_speed");
+  EXPECT_EQ(formatExcerpt(""), "");
+  EXPECT_EQ(formatExcerpt("caf\xc3\xa9 \xe2\x82\xac"), "caf\xc3\xa9 \xe2\x82\xac");  // UTF-8 kept
+}
+
+TEST(FormatExcerpt, LongTextIsCutAndItsLengthGiven) {
+  const std::string big(1 << 20, 'x');
+  const std::string e = formatExcerpt(big);
+  EXPECT_EQ(e, std::string(60, 'x') + "... (1048576 bytes)");
+  EXPECT_EQ(formatExcerpt("abcdef", 3), "abc... (6 bytes)");
+  // Never inside a character: the two-byte character that would cross the limit is left out.
+  EXPECT_EQ(formatExcerpt("ab\xc3\xa9", 3), "ab... (4 bytes)");
+}
+
+TEST(FormatExcerpt, ControlCharactersAndBytesThatAreNotUtf8AreEscaped) {
+  EXPECT_EQ(formatExcerpt(std::string("a\0b\n\x7f", 5)), "a\\x00b\\x0a\\x7f");
+  EXPECT_EQ(formatExcerpt("\xff\xfe"), "\\xff\\xfe");
+  EXPECT_EQ(formatExcerpt("\xc3"), "\\xc3");                    // truncated sequence
+  EXPECT_EQ(formatExcerpt("\xed\xa0\x80"), "\\xed\\xa0\\x80");  // a surrogate is not UTF-8
+  EXPECT_EQ(formatExcerpt("\xc0\xaf"), "\\xc0\\xaf");           // over-long form
+}
+
 }  // namespace
 }  // namespace vsr

@@ -2,7 +2,10 @@
 #include "vsrover/transport/parameters.h"
 
 #include <chrono>
+#include <exception>
 #include <thread>
+
+#include <yaml-cpp/yaml.h>
 
 #include "vsrover/transport/topics.h"
 
@@ -16,8 +19,8 @@ ParameterAnswer toAnswer(const ParameterStatusMsg& m) {
 }  // namespace
 
 ParameterServer::ParameterServer(const Participant& participant, std::string_view ns,
-                                 std::string_view node, Apply apply,
-                                 const std::string& initialYaml, EventHandler events)
+                                 std::string_view node, Apply apply, const std::string& initialYaml,
+                                 EventHandler events)
     : node_(node),
       apply_(std::move(apply)),
       events_(std::move(events)),
@@ -53,23 +56,42 @@ int ParameterServer::process() {
     if (s.revision != 0 && s.revision == applied_) continue;  // the same set again
     ParameterAnswer a;
     a.revision = s.revision;
+    std::string refusal;
     try {
-      const config::Node root = config::parse(s.yaml, setTopic_.name() + " revision " +
-                                                          std::to_string(s.revision));
+      const config::Node root =
+          config::parse(s.yaml, setTopic_.name() + " revision " + std::to_string(s.revision));
       a.effectiveYaml = apply_(root);
       a.accepted = true;
+    } catch (const Exception& e) {
+      refusal = e.what();
+    } catch (const YAML::Exception& e) {
+      // What config::Node does not catch itself (an Apply that reads the yaml-cpp node).
+      refusal = "the set could not be applied: " + e.msg + " (line " +
+                std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) +
+                ")";
+    } catch (const std::exception& e) {
+      // Last resort: a process never exits on a message. The set is refused with what went
+      // wrong; the parameters in force are those before it.
+      refusal = std::string("the set could not be applied: ") + e.what();
+    } catch (...) {
+      refusal = "the set could not be applied: an exception of unknown type";
+    }
+    if (a.accepted) {
       applied_ = s.revision;
+      ++acceptedCount_;
       if (events_) {
         events_(EventLevel::kInfo, "parameters revision " + std::to_string(s.revision) +
                                        " accepted on " + setTopic_.name());
       }
-    } catch (const Exception& e) {
-      a.accepted = false;
-      a.message = e.what();
+    } else {
+      a.message = refusal;
       a.effectiveYaml = last_.effectiveYaml;
+      ++refusedCount_;
       if (events_) {
         events_(EventLevel::kWarning, "parameters revision " + std::to_string(s.revision) +
-                                          " refused on " + setTopic_.name() + ": " + e.what());
+                                          " refused on " + setTopic_.name() + " (" +
+                                          std::to_string(refusedCount_) +
+                                          " refused so far): " + refusal);
       }
     }
     answer(a);
@@ -98,7 +120,8 @@ std::optional<ParameterAnswer> ParameterClient::latest(double timeoutSeconds) {
   }
 }
 
-std::optional<ParameterAnswer> ParameterClient::set(const std::string& yaml, double timeoutSeconds) {
+std::optional<ParameterAnswer> ParameterClient::set(const std::string& yaml,
+                                                    double timeoutSeconds) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
   // Samples written before the process's reader matched would be lost to it (transient-local
   // keeps the latest for late joiners, but only once matched): wait for the match first.

@@ -1,13 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Parameter sets over DDS: accepted, refused with the reason, latched for late joiners.
-#include <gtest/gtest.h>
+#include "vsrover/transport/parameters.h"
 
 #include <thread>
 
+#include <gtest/gtest.h>
+
 #include "runner.h"
 #include "test_domain.h"
+
 #include "vsrover/transport/drive.h"
-#include "vsrover/transport/parameters.h"
+#include "vsrover_test/hostile_yaml.h"
 
 namespace vsr::transport {
 namespace {
@@ -19,14 +22,21 @@ TEST(Parameters, AcceptRefuseAndReport) {
   Participant node(testDomainOptions());
   Participant tool(testDomainOptions());
   DriveServerOptions options;
-  ParameterServer server(node, testNamespace(), "drive", [&](const config::Node& root) {
-    DriveServerOptions next = options;
-    readDriveRuntimeParameters(root, next);
-    options = next;
-    return toYaml(options);
-  }, toYaml(options));
-  test::Runner runner(node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
-                      [&] { server.process(); return 0.05; });
+  ParameterServer server(
+      node, testNamespace(), "drive",
+      [&](const config::Node& root) {
+        DriveServerOptions next = options;
+        readDriveRuntimeParameters(root, next);
+        options = next;
+        return toYaml(options);
+      },
+      toYaml(options));
+  test::Runner runner(
+      node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
+      [&] {
+        server.process();
+        return 0.05;
+      });
   ParameterClient client(tool, testNamespace(), "drive");
   const auto initial = client.latest(5.0);
   ASSERT_TRUE(initial);
@@ -64,12 +74,119 @@ TEST(Parameters, AcceptRefuseAndReport) {
   // A node that starts later gets the latest set (transient-local) from the tool's writer.
   Participant late(testDomainOptions());
   DriveServerOptions lateOptions;
-  ParameterServer lateServer(late, testNamespace(), "drive", [&](const config::Node& root) {
-    readDriveRuntimeParameters(root, lateOptions);
-    return toYaml(lateOptions);
-  }, toYaml(lateOptions));
-  ASSERT_TRUE(test::eventually([&] { lateServer.process(); return lateServer.last().revision == 5U; }, 5.0));
+  ParameterServer lateServer(
+      late, testNamespace(), "drive",
+      [&](const config::Node& root) {
+        readDriveRuntimeParameters(root, lateOptions);
+        return toYaml(lateOptions);
+      },
+      toYaml(lateOptions));
+  ASSERT_TRUE(test::eventually(
+      [&] {
+        lateServer.process();
+        return lateServer.last().revision == 5U;
+      },
+      5.0));
   EXPECT_FALSE(lateServer.last().accepted);  // revision 5 was the broken YAML
+}
+
+// No message ends a process: every hostile text is refused with a reason and counted, the
+// parameters in force stay, and the server goes on to accept a valid set afterwards.
+TEST(Parameters, HostileSetsAreRefusedAndTheServerKeepsServing) {
+  Participant node(testDomainOptions());
+  Participant tool(testDomainOptions());
+  DriveServerOptions options;
+  ParameterServer server(
+      node, testNamespace(), "drive",
+      [&](const config::Node& root) {
+        DriveServerOptions next = options;
+        readDriveRuntimeParameters(root, next);
+        options = next;
+        return toYaml(options);
+      },
+      toYaml(options));
+  test::Runner runner(
+      node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
+      [&] {
+        server.process();
+        return 0.05;
+      });
+  ParameterClient client(tool, testNamespace(), "drive");
+  std::uint64_t hostile = 0;
+  for (const vsr::test::HostileText& h : vsr::test::hostileParameterTexts()) {
+    SCOPED_TRACE(h.name);
+    const auto a = client.set(h.text, 10.0);
+    ASSERT_TRUE(a) << "no answer to the " << h.name;
+    EXPECT_FALSE(a->accepted);
+    EXPECT_FALSE(a->message.empty());
+    EXPECT_LT(a->message.size(), 1000U) << a->message.substr(0, 300);  // an excerpt, not the text
+    EXPECT_EQ(a->message.find("bad conversion"), std::string::npos) << a->message;
+    EXPECT_NE(a->effectiveYaml.find("max_speed: 0.09"), std::string::npos);  // unchanged
+    ++hostile;
+  }
+  const auto keyAnswer = client.set("{[a, b]: 1}", 5.0);
+  ASSERT_TRUE(keyAnswer);
+  EXPECT_NE(keyAnswer->message.find("a key that is not a name (a list at line 1, column 2)"),
+            std::string::npos)
+      << keyAnswer->message;
+  ++hostile;
+  const auto good = client.set("max_speed: 0.05\n", 5.0);
+  ASSERT_TRUE(good);
+  EXPECT_TRUE(good->accepted) << good->message;
+  EXPECT_NE(good->effectiveYaml.find("max_speed: 0.05"), std::string::npos);
+  runner.halt();
+  EXPECT_DOUBLE_EQ(options.maxSpeed, 0.05);
+  EXPECT_EQ(server.refused(), hostile);
+  EXPECT_EQ(server.accepted(), 1U);
+}
+
+// The last resort: whatever Apply throws (not only vsr::Exception) refuses the set.
+TEST(Parameters, AnyExceptionOfApplyRefusesTheSet) {
+  Participant node(testDomainOptions());
+  Participant tool(testDomainOptions());
+  int calls = 0;
+  test::Events events;
+  ParameterServer server(
+      node, testNamespace(), "camera",
+      [&](const config::Node& root) -> std::string {
+        ++calls;
+        if (root.has("yaml")) (void)root.child("yaml").yaml().as<std::vector<int>>();  // yaml-cpp
+        if (root.has("std")) throw std::out_of_range("index 7 out of range");
+        if (root.has("other")) throw 42;  // not even a std::exception
+        return "ok: true\n";
+      },
+      "ok: true\n", events.handler());
+  test::Runner runner(
+      node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
+      [&] {
+        server.process();
+        return 0.05;
+      });
+  ParameterClient client(tool, testNamespace(), "camera");
+  const auto yaml = client.set("yaml: 3\n", 5.0);
+  ASSERT_TRUE(yaml);
+  EXPECT_FALSE(yaml->accepted);
+  EXPECT_NE(yaml->message.find("could not be applied: bad conversion (line 1, column 7)"),
+            std::string::npos)
+      << yaml->message;
+  const auto stdError = client.set("std: 1\n", 5.0);
+  ASSERT_TRUE(stdError);
+  EXPECT_FALSE(stdError->accepted);
+  EXPECT_NE(stdError->message.find("could not be applied: index 7 out of range"), std::string::npos)
+      << stdError->message;
+  const auto other = client.set("other: 1\n", 5.0);
+  ASSERT_TRUE(other);
+  EXPECT_FALSE(other->accepted);
+  EXPECT_NE(other->message.find("an exception of unknown type"), std::string::npos)
+      << other->message;
+  const auto ok = client.set("fine: 1\n", 5.0);
+  ASSERT_TRUE(ok);
+  EXPECT_TRUE(ok->accepted);
+  runner.halt();
+  EXPECT_EQ(calls, 4);
+  EXPECT_EQ(server.refused(), 3U);
+  EXPECT_EQ(server.accepted(), 1U);
+  EXPECT_TRUE(events.contains("(3 refused so far)")) << events.all();
 }
 
 }  // namespace

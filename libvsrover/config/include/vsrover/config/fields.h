@@ -90,23 +90,9 @@ class Fields {
   /// Refuses keys outside the table (Node::allowOnly), overrides the fields present in map \p n
   /// in table order, then runs the checks. A null node (an empty section) changes nothing, unless
   /// the table has a required key. \throws vsr::ConfigError naming the file, line and field.
+  /// Whatever a field's codec throws leaves as vsr::Exception (guarded()).
   void read(const Node& n, S& s) const {
-    if (n.isNull()) {
-      for (const Field<S>& f : fields_) {
-        if (f.required) (void)n.child(f.key);  // throws "must be a map with a field ..."
-      }
-      return;
-    }
-    const std::vector<std::string_view> allowed = keys();
-    n.allowOnly(allowed);
-    for (const Field<S>& f : fields_) {
-      if (n.has(f.key)) {
-        f.read(n.child(f.key), s);
-      } else if (f.required) {
-        (void)n.child(f.key);  // throws "missing field"
-      }
-    }
-    for (const Check& check : checks_) validated(n, [&] { check(s); });
+    guarded(n, [&] { readFields(n, s); });
   }
 
   /// Writes \p s as a map of every written key (block style unless the caller set Flow).
@@ -167,6 +153,26 @@ class Fields {
  private:
   template <class>
   friend class Fields;
+
+  void readFields(const Node& n, S& s) const {
+    if (n.isNull()) {
+      for (const Field<S>& f : fields_) {
+        if (f.required) (void)n.child(f.key);  // throws "must be a map with a field ..."
+      }
+      return;
+    }
+    const std::vector<std::string_view> allowed = keys();
+    n.allowOnly(allowed);
+    for (const Field<S>& f : fields_) {
+      if (n.has(f.key)) {
+        const Node c = n.child(f.key);
+        guarded(c, [&] { f.read(c, s); });  // a codec's foreign exception names its field
+      } else if (f.required) {
+        (void)n.child(f.key);  // throws "missing field"
+      }
+    }
+    for (const Check& check : checks_) validated(n, [&] { check(s); });
+  }
 
   std::vector<Field<S>> fields_;
   std::vector<Check> checks_;

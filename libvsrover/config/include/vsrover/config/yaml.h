@@ -52,7 +52,8 @@ class Node {
   [[nodiscard]] Node child(std::string_view key) const;
   /// Elements of a sequence; vsr::ConfigError when the node is not a sequence.
   [[nodiscard]] std::vector<Node> elements() const;
-  /// Keys of a map in document order.
+  /// Keys of a map in document order. \throws vsr::ConfigError naming the field and the key's
+  /// line and column when a key is not a name (a list, a map or an empty key).
   [[nodiscard]] std::vector<std::string> keys() const;
 
   /// The value converted to \p T (bool, int, double, std::string, std::vector of those).
@@ -67,7 +68,8 @@ class Node {
   }
 
   /// Throws vsr::ConfigError when the map has a key outside \p allowed (names the key, the
-  /// allowed set and the line). A null node (an empty section) passes.
+  /// allowed set and the line) or a key that is not a name ({[a, b]: 1}: names the field and the
+  /// key's line and column). A null node (an empty section) passes.
   void allowOnly(std::initializer_list<std::string_view> allowed) const;
   void allowOnly(std::span<const std::string_view> allowed) const;
 
@@ -98,6 +100,12 @@ std::vector<std::string> Node::as<std::vector<std::string>>() const;
 /// Runs \p check (an Options struct's validate()) and re-throws its vsr::InvalidArgument as
 /// vsr::ConfigError "<file>:<line>: in '<path>': <message>", located at \p n.
 void validated(const Node& n, const std::function<void()>& check);
+
+/// Runs \p body, which reads \p n, so that nothing but a vsr::Exception leaves it: an exception
+/// of yaml-cpp or another std::exception (a conversion of a custom field) becomes
+/// vsr::ConfigError "<where>: field '<path>' could not be read: <what>" (with yaml-cpp's line and
+/// column). Fields::read() runs every table through it.
+void guarded(const Node& n, const std::function<void()>& body);
 
 /// Parses a YAML file. \throws vsr::IoError when it cannot be read, vsr::ConfigError (with the
 /// line) when it is not valid YAML.

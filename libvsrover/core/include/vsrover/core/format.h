@@ -13,6 +13,7 @@
 /// printf's output without its locale.
 #pragma once
 
+#include <cstddef>
 #include <string>
 #include <string_view>
 
@@ -29,5 +30,11 @@ namespace vsr {
 /// formatFixed(), or \p notFinite for NaN and infinities: a table cell or a report line for a
 /// measure a run does not have ("n/a", "-").
 [[nodiscard]] std::string formatFixedOr(double v, int decimals, std::string_view notFinite);
+
+/// Text from outside (a value read from a file or a message) as it may appear in a message: at
+/// most \p maxBytes bytes of it (default 60; cut before a character, never inside one) followed
+/// by "... (N bytes)" when it is longer, control characters and bytes that are not UTF-8 written
+/// as \xNN. A megabyte string or binary bytes then cost a message one short line.
+[[nodiscard]] std::string formatExcerpt(std::string_view text, std::size_t maxBytes = 60);
 
 }  // namespace vsr

@@ -61,7 +61,8 @@ bool startProgram(const std::string& program, const ProgramOptions& options, Dom
 [[nodiscard]] EventHandler logEvents();
 
 /// Section \p name of the YAML file \p file; std::nullopt when \p file is empty (no --config)
-/// or has no such section. \throws vsr::IoError, vsr::ConfigError naming the file.
+/// (or an empty file) or has no such section. \throws vsr::IoError, vsr::ConfigError naming the
+/// file when it is not YAML, not a map of sections, or has a key that is not a name.
 [[nodiscard]] std::optional<config::Node> configSection(const std::string& file, const char* name);
 
 /// Runs until SIGINT or SIGTERM: each pass calls every processor (each returns the seconds until

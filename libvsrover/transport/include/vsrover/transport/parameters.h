@@ -39,15 +39,18 @@ namespace vsr::transport {
 struct ParameterAnswer {
   std::uint32_t revision = 0;  ///< The set answered (0: the start-up parameters).
   bool accepted = false;
-  std::string message;         ///< Why it was refused; empty when accepted.
-  std::string effectiveYaml;   ///< Parameters in force.
+  std::string message;        ///< Why it was refused; empty when accepted.
+  std::string effectiveYaml;  ///< Parameters in force.
 };
 
-/// The process side.
+/// The process side. No message ends the process: a set that is not YAML, does not fit the
+/// options (a key that is not a name, a list where a map belongs, a megabyte string, binary
+/// bytes, an alias without anchor) or makes \p Apply throw anything at all is refused, with the
+/// reason in the answer, and counted (refused()); the parameters in force stay as they were.
 class ParameterServer {
  public:
-  /// Applies a parsed set (throwing vsr::Exception to refuse it) and returns the YAML of the
-  /// parameters in force afterwards.
+  /// Applies a parsed set (throwing vsr::Exception to refuse it; any other exception refuses it
+  /// too) and returns the YAML of the parameters in force afterwards.
   using Apply = std::function<std::string(const config::Node& root)>;
 
   /// Subscribes to parametersTopic(ns, node) and publishes the start-up answer (revision 0,
@@ -59,6 +62,9 @@ class ParameterServer {
   /// Handles waiting parameter sets; returns how many were handled.
   int process();
   [[nodiscard]] const ParameterAnswer& last() const { return last_; }
+  /// Sets accepted and refused since the start (the start-up answer not counted).
+  [[nodiscard]] std::uint64_t accepted() const { return acceptedCount_; }
+  [[nodiscard]] std::uint64_t refused() const { return refusedCount_; }
 
  private:
   void answer(const ParameterAnswer& a);
@@ -71,6 +77,8 @@ class ParameterServer {
   Writer<ParameterStatusMsg> writer_;
   ParameterAnswer last_;
   std::uint32_t applied_ = 0;
+  std::uint64_t acceptedCount_ = 0;
+  std::uint64_t refusedCount_ = 0;
 };
 
 /// The client side (operator tools, tests).
