@@ -1,7 +1,12 @@
 # Command-line tests: the programs as a user runs them (exit status, output, files written).
-# vsr_cli_test(<name> RC <n> [STDOUT <regex>] [STDERR <regex>] [FILE <path>] COMMAND <prog> <args>...)
+# vsr_cli_test(<name> RC <n> [STDOUT <regex>] [STDERR <regex>] [NOT_STDERR <regex>] [FILE <path>]
+#              [CLEAN <dir>...] [COPY <src>\><dst>...] [PRE <prog> <args>...]
+#              [UNCHANGED <path>...] COMMAND <prog> <args>...)
+# CLEAN, COPY and PRE prepare the inputs at test time; UNCHANGED files must keep their bytes
+# (run_cli.cmake compares them with copies made just before the command).
 function(vsr_cli_test name)
-  cmake_parse_arguments(ARG "" "RC;STDOUT;STDERR;FILE" "COMMAND" ${ARGN})
+  cmake_parse_arguments(ARG "" "RC;STDOUT;STDERR;NOT_STDERR;FILE"
+                        "COMMAND;CLEAN;COPY;PRE;UNCHANGED" ${ARGN})
   set(defs -DEXPECT_RC=${ARG_RC})
   if(DEFINED ARG_STDOUT)
     list(APPEND defs "-DEXPECT_STDOUT=${ARG_STDOUT}")
@@ -9,9 +14,18 @@ function(vsr_cli_test name)
   if(DEFINED ARG_STDERR)
     list(APPEND defs "-DEXPECT_STDERR=${ARG_STDERR}")
   endif()
+  if(DEFINED ARG_NOT_STDERR)
+    list(APPEND defs "-DREJECT_STDERR=${ARG_NOT_STDERR}")
+  endif()
   if(DEFINED ARG_FILE)
     list(APPEND defs "-DEXPECT_FILE=${ARG_FILE}")
   endif()
+  foreach(k CLEAN COPY PRE UNCHANGED)
+    if(DEFINED ARG_${k})
+      string(JOIN "|" v ${ARG_${k}})
+      list(APPEND defs "-D${k}=${v}")
+    endif()
+  endforeach()
   string(JOIN "|" command ${ARG_COMMAND})  # run_cli.cmake splits it again
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${command}" ${defs}
@@ -75,3 +89,30 @@ if(TARGET vsr-bench)
   vsr_cli_test(vsr-bench.unknown-subcommand RC 2 STDERR "unknown subcommand 'nosuch'"
     COMMAND $<TARGET_FILE:vsr-bench> nosuch)
 endif()
+
+# Hardening (docs/reliability.md). A configuration file whose map has a key that is not a name
+# is a configuration error naming the file and the place, not an internal error.
+vsr_write_if_changed(${_out}/key_not_a_name.yaml "{[a, b]: 1}\n")
+vsr_write_if_changed(${_out}/section_key_not_a_name.yaml "drive: {[a, b]: 1}\n")
+set(_cube "${VSR_VISP_IMAGES_DIR}/cube")
+set(_key_error "key_not_a_name\\.yaml:1: field '<root>' has a key that is not a name \\(a list at line 1, column 2\\)")
+vsr_cli_test(vsr-track.config-key-not-a-name RC 1 STDERR "${_key_error}" NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-track> --init 192,144 ${_cube}/image.000[0-2].pgm
+          --config ${_out}/key_not_a_name.yaml)
+vsr_cli_test(vsr-sim.run-config-key-not-a-name RC 1 STDERR "${_key_error}"
+  NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-sim> run ${PROJECT_SOURCE_DIR}/data/scenarios/ledge_8m.yaml -q
+          --config ${_out}/key_not_a_name.yaml)
+# The device programs read their sections before they serve (an unused loopback domain).
+vsr_cli_test(vsr-drive.config-key-not-a-name RC 1 STDERR "${_key_error}" NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-drive> --domain 231 --namespace clitest
+          --config ${_out}/key_not_a_name.yaml)
+vsr_cli_test(vsr-drive.config-section-key-not-a-name RC 1
+  STDERR "section_key_not_a_name\\.yaml:1: field 'drive' has a key that is not a name \\(a list at line 1, column 9\\)"
+  NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-drive> --domain 231 --namespace clitest
+          --config ${_out}/section_key_not_a_name.yaml)
+vsr_cli_test(vsr-pantilt.config-key-not-a-name RC 1 STDERR "${_key_error}"
+  NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-pantilt> --domain 231 --namespace clitest
+          --config ${_out}/key_not_a_name.yaml)

@@ -49,7 +49,7 @@ std::string keyText(const Node& map, const YAML::Node& key) {
   const std::string at = position(key.Mark());
   Node(key, map.source(), map.path())
       .fail("has a key that is not a name (" + what + (at.empty() ? "" : " at " + at) +
-            "); keys are names such as 'max_speed'");
+            "); a key must be a plain name");
 }
 
 }  // namespace
