@@ -2,7 +2,7 @@
 # (real-texture boards with exactly known disparities, vsrover/stereo/synthetic_captures.h; the
 # shipped set data/calib/twelve-targets is the simulator's, vsr-sim capture-calibration).
 vsr_add_executable(vsr-make-captures SOURCES vsr-make-captures/main.cpp
-  LIBS vsrover::stereo vsr_app_common CLI11::CLI11)
+  LIBS vsrover::stereo vsrover::report vsr_app_common CLI11::CLI11)
 
 vsr_add_executable(vsr-calibrate
   SOURCES vsr-calibrate/main.cpp vsr-calibrate/calibration_plot.cpp

@@ -5,18 +5,19 @@
 // Cuts the sign template centred at (X, Y) of REF_IMAGE (full-resolution pixels) and prints where
 // that point is found in IMAGE (full-resolution, sub-pixel), with the score, normalised score,
 // second peak and ratio.
-#include <CLI/CLI.hpp>
-
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
 
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/core/error.h"
 #include "vsrover/correlate/correlator.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/surface_png.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
@@ -57,6 +58,11 @@ Rect anchorsInside(const SignImage& s, const Rect& roi) {
 }
 
 int run(const Args& args) {
+  // The heat map may not replace an image it is made from.
+  report::FileRoles roles;
+  roles.inputFiles = {args.reference, args.image};
+  roles.outputFiles = {args.surface};
+  report::refuseInputOverwrite(roles);
   FrontEndOptions fe;
   fe.subsample = config::parseSubsample(args.subsample);
   fe.dog = config::parseDog(args.dog);
@@ -99,7 +105,8 @@ int run(const Args& args) {
   const Point2d found{args.x + refSigns.scaleX() * (m.position.x - ax),
                       args.y + refSigns.scaleY() * (m.position.y - ay)};
   const auto toImage = [&](const Peak& pk) {
-    return Point2d{args.x + refSigns.scaleX() * (pk.x - ax), args.y + refSigns.scaleY() * (pk.y - ay)};
+    return Point2d{args.x + refSigns.scaleX() * (pk.x - ax),
+                   args.y + refSigns.scaleY() * (pk.y - ay)};
   };
   const TextureReport texture = templ.texture();
   const TextureVerdict verdict = assessTexture(texture);
@@ -126,7 +133,9 @@ int run(const Args& args) {
     if (!verdict.textured) j["texture_warning"] = verdict.reason;
     j["sign_image"] = {{"width", imgSigns.width()}, {"height", imgSigns.height()}};
     j["anchor"] = {{"x", m.position.x}, {"y", m.position.y}};
-    j["settings"] = {{"template", args.templ}, {"subsample", args.subsample}, {"dog", args.dog},
+    j["settings"] = {{"template", args.templ},
+                     {"subsample", args.subsample},
+                     {"dog", args.dog},
                      {"kernel", std::string(kernelName(correlator.kernel()))},
                      {"subpixel", args.subpixel}};
     std::cout << j.dump(2) << "\n";
@@ -166,7 +175,8 @@ int main(int argc, char** argv) {
   cli.add_option("--surface", args.surface, "write the correlation surface as a PNG heat map");
   cli.add_option("--kernel", args.kernel, "auto, scalar, popcnt, avx2 or avx512")
       ->capture_default_str();
-  cli.add_option("--subpixel", args.subpixel, "equiangular, parabola or none")->capture_default_str();
+  cli.add_option("--subpixel", args.subpixel, "equiangular, parabola or none")
+      ->capture_default_str();
   cli.add_flag("--json", args.json, "print one JSON object");
   try {
     cli.parse(argc, argv);

@@ -8,8 +8,8 @@
 // attitude.png (roll and pitch over time) and with --sheet H sheet.png (the first and last left
 // frames and the map, H pixels high: the pictures in docs/simulator.md).
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
 #include <string>
@@ -22,6 +22,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/core/units.h"
 #include "vsrover/report/csv_writer.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/overlay.h"
 #include "vsrover/report/plot.h"
 #include "vsrover/report/png.h"
@@ -105,6 +106,13 @@ report::RgbImage sheetOf(const std::vector<std::pair<report::RgbImage, std::stri
   return ov.image();
 }
 
+// "<prefix><index, 3 digits>": the name of a stereo frame without "_left.png" / "_right.png".
+std::string frameName(const std::string& prefix, std::size_t index) {
+  char digits[32];
+  std::snprintf(digits, sizeof digits, "%03zu", index);
+  return prefix + digits;
+}
+
 nlohmann::json cameraJson(const sim::CameraTruth& c) {
   nlohmann::json j{{"pixel", {c.pixel.x, c.pixel.y}},
                    {"depth_m", c.depth},
@@ -149,6 +157,17 @@ int runRender(const RenderArgs& a) {
   }
   const sim::Scenario scenario = sim::loadScenario(a.scenario);
   const std::filesystem::path out(a.out);
+  // None of the files written may replace the scenario.
+  report::FileRoles roles;
+  roles.inputFiles = {a.scenario};
+  roles.outputFiles = {out / "truth.csv", out / "truth.json", out / "attitude.png", out / "map.png",
+                       out / "sheet.png"};
+  for (int k = 0; k < a.frames; ++k) {
+    const std::string name = frameName(a.prefix, static_cast<std::size_t>(k));
+    roles.outputFiles.push_back(out / (name + "_left.png"));
+    roles.outputFiles.push_back(out / (name + "_right.png"));
+  }
+  report::refuseInputOverwrite(roles);
   std::filesystem::create_directories(out);
   const double dt = 1.0 / scenario.route.controlRate;
   const auto maxCycles = static_cast<long>(std::ceil(scenario.route.maxTime / dt));
@@ -223,10 +242,9 @@ int runRender(const RenderArgs& a) {
             t.left.inImage, t.right.inImage, t.odometer);
     while (next < at.size() && at[next] == cycle) {
       sim.renderStereo(frame);
-      char name[64];
-      std::snprintf(name, sizeof name, "%s%03zu", a.prefix.c_str(), next);
-      const std::string left = std::string(name) + "_left.png";
-      const std::string right = std::string(name) + "_right.png";
+      const std::string name = frameName(a.prefix, next);
+      const std::string left = name + "_left.png";
+      const std::string right = name + "_right.png";
       report::saveGray(out / left, frame.left);
       report::saveGray(out / right, frame.right);
       nlohmann::json j = truthJson(frame.truth);
@@ -289,9 +307,7 @@ int runRender(const RenderArgs& a) {
                          {"final_range_m", last.range},
                          {"frames", frames}};
   if (a.map) summary["map"] = "map.png";
-  std::ofstream js(out / "truth.json");
-  js << summary.dump(2) << "\n";
-  if (!js) throw IoError("cannot write '" + (out / "truth.json").string() + "'");
+  report::writeTextFile(out / "truth.json", summary.dump(2) + "\n");
   std::cout << scenario.name << ": " << (driver.arrived() ? "arrived" : "not arrived") << " after "
             << last.time << " s, " << last.odometer << " m driven, " << a.frames << " frames in "
             << out.string() << "\n";

@@ -11,6 +11,7 @@
 #include "commands.h"
 
 #include "vsrover/control/control_yaml.h"
+#include "vsrover/report/files.h"
 #include "vsrover/sim/scenario.h"
 #include "vsrover/simrover/closed_loop.h"
 
@@ -47,6 +48,11 @@ int runRun(const RunArgs& a) {
   o.plots = !a.noPlots;
   o.progress = !a.quiet;
   o.out = a.out;
+  // The run's files (calibration.yaml, options.yaml, ...) may not replace what it reads.
+  report::FileRoles roles;
+  roles.inputFiles = {a.scenario, a.config, a.calib};
+  roles.outputFiles = simrover::runOutputFiles(o);
+  report::refuseInputOverwrite(roles);
   const simrover::RunSummary s = simrover::runClosedLoop(scenario, o);
   std::cout << s.briefReport() << "\n";
   if (!a.out.empty()) std::cout << "report: " << a.out << "/summary.json (figures *.png)\n";

@@ -5,15 +5,17 @@
 //   vsr-track-eval [--json] [--plot out.png] [--per-set 20] [--frames 60] [--trackers a,b]
 //                  [--sets s1,s2] [--seed 1] [--table out.md] [--json-out out.json]
 //                  [--per-sequence] [--quick] [--data-dir DIR]
-#include <fstream>
+#include <filesystem>
 #include <iostream>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <CLI/CLI.hpp>
 
 #include "vsrover/core/error.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/trackeval/evaluation.h"
 #include "vsrover/trackeval/peers.h"
@@ -30,13 +32,6 @@ std::vector<std::string> splitList(const std::string& text) {
     if (!item.empty()) out.push_back(item);
   }
   return out;
-}
-
-void writeFile(const std::filesystem::path& path, const std::string& text) {
-  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  std::ofstream f(path);
-  f << text;
-  if (!f) throw vsr::IoError("cannot write '" + path.string() + "'");
 }
 
 }  // namespace
@@ -99,6 +94,15 @@ int main(int argc, char** argv) {
       });
     }
     const vsr::trackeval::TextureLibrary textures(dataDir);
+    // The outputs may not replace a texture (a file of the folder they were read from) or each
+    // other.
+    vsr::report::FileRoles roles;
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(textures.folder(), ec)) {
+      if (e.is_regular_file(ec)) roles.inputFiles.push_back(e.path());
+    }
+    roles.outputFiles = {jsonOut, table, plot};
+    vsr::report::refuseInputOverwrite(roles);
     vsr::report::Progress progress("vsr-track-eval", specs.size() * ids.size());
     const vsr::trackeval::Evaluation e = vsr::trackeval::evaluate(
         specs, ids, textures, tolerance,
@@ -112,8 +116,8 @@ int main(int argc, char** argv) {
     } else {
       std::cout << md;
     }
-    if (!jsonOut.empty()) writeFile(jsonOut, j.dump(2) + "\n");
-    if (!table.empty()) writeFile(table, md);
+    if (!jsonOut.empty()) vsr::report::writeTextFile(jsonOut, j.dump(2) + "\n");
+    if (!table.empty()) vsr::report::writeTextFile(table, md);
     if (!plot.empty()) vsr::trackeval::savePlot(e, plot);
     return vsr::app::kExitOk;
   });

@@ -24,6 +24,7 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/report/csv_writer.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/overlay.h"
 #include "vsrover/report/palette.h"
 #include "vsrover/signal/adapt_opencv.h"
@@ -123,6 +124,17 @@ class FrameSource {
     ++index_;
     return true;
   }
+  // What it reads: the frame files (or the video) and the folders they are in.
+  void addTo(vsr::report::FileRoles& roles) const {
+    if (!videoName_.empty()) roles.inputFiles.emplace_back(videoName_);
+    for (const fs::path& f : files_) {
+      roles.inputFiles.push_back(f);
+      const fs::path folder = f.has_parent_path() ? f.parent_path() : fs::path(".");
+      if (roles.inputFolders.empty() || roles.inputFolders.back() != folder) {
+        roles.inputFolders.push_back(folder);
+      }
+    }
+  }
 
  private:
   std::vector<fs::path> files_;
@@ -173,6 +185,14 @@ int main(int argc, char** argv) {
       throw vsr::InvalidArgument("--json prints the summary on stdout: give --out for the CSV");
     }
     FrameSource source(frames);
+    // Nothing written may replace a frame or the configuration, and the overlays may not go
+    // into a folder of frames (a later run would read them as frames).
+    vsr::report::FileRoles roles;
+    source.addTo(roles);
+    roles.inputFiles.emplace_back(config);
+    roles.outputFiles.emplace_back(out);
+    roles.outputFolders.emplace_back(overlay);
+    vsr::report::refuseInputOverwrite(roles);
     std::optional<vsr::report::CsvWriter> csvFile;
     const std::vector<std::string> header{"frame", "file",  "x",     "y",        "score",
                                           "state", "level", "scale", "roll_deg", "micros"};

@@ -10,7 +10,6 @@
 // Ceres, prints the report and writes the calibration file. docs/calibration.md explains the
 // capture procedure, the formats and how to read the report.
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <set>
 #include <string>
@@ -21,6 +20,7 @@
 
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/stereo/calibrate.h"
 #include "vsrover/stereo/stereo_yaml.h"
@@ -96,6 +96,15 @@ int run(const Args& args) {
   o.validate();
 
   const CaptureSet set = loadCaptureSet(args.captures);
+  // No output may replace the manifest, an image of the set or the options file.
+  report::FileRoles roles;
+  roles.inputFiles = {set.manifest, args.config};
+  for (const CaptureTarget& t : set.targets) {
+    roles.inputFiles.push_back(t.left);
+    roles.inputFiles.push_back(t.right);
+  }
+  roles.outputFiles = {args.output, args.plot, args.reportFile, args.csv};
+  report::refuseInputOverwrite(roles);
   CalibrationResult result;
   {
     report::ProgressOptions po;
@@ -112,11 +121,7 @@ int run(const Args& args) {
   std::fputs(text.c_str(), stdout);
   for (const std::string& w : result.warnings)
     std::fprintf(stderr, "vsr-calibrate: warning: %s\n", w.c_str());
-  if (!args.reportFile.empty()) {
-    std::ofstream f(args.reportFile);
-    f << text;
-    if (!f) throw IoError("cannot write report '" + args.reportFile + "'");
-  }
+  if (!args.reportFile.empty()) report::writeTextFile(args.reportFile, text);
   if (!args.plot.empty()) calib::saveCalibrationPlot(result, args.plot);
   if (!args.csv.empty()) calib::saveCalibrationCsv(result, args.csv);
   std::printf("wrote %s%s%s\n", args.output.c_str(), args.plot.empty() ? "" : " and ",

@@ -10,6 +10,7 @@
 // known disparities. docs/calibration.md describes the format.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <limits>
 #include <sstream>
 #include <string>
@@ -17,8 +18,9 @@
 #include <CLI/CLI.hpp>
 
 #include "vsrover/core/error.h"
-#include "vsrover_app/cli.h"
+#include "vsrover/report/files.h"
 #include "vsrover/stereo/synthetic_captures.h"
+#include "vsrover_app/cli.h"
 
 namespace {
 
@@ -91,6 +93,17 @@ int mainImpl(int argc, char** argv) {
     if (!distances.empty()) o.distances = parseDistances(distances);
     if (jpg) o.imageExtension = ".png";
     o.writePixels = !regions;
+    // The set may not be written into the folder of a texture it is made from.
+    vsr::report::FileRoles roles;
+    for (const std::string& name : o.textures) {
+      roles.inputFiles.push_back(vsr::calib::findDataFile(name));
+    }
+    roles.inputFiles.push_back(vsr::calib::findDataFile(o.distantTexture));
+    for (const std::filesystem::path& f : roles.inputFiles) {
+      roles.inputFolders.push_back(f.parent_path());
+    }
+    roles.outputFolders = {dir};
+    vsr::report::refuseInputOverwrite(roles);
     const vsr::CaptureSet set = vsr::calib::writeCaptureSet(dir, o, description);
     std::printf(
         "wrote %zu targets to %s (f = %.2f px, f*B = %.2f px*m, d0 = %.2f px, roll %.2f deg)\n",

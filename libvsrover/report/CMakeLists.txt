@@ -3,7 +3,8 @@
 # the public headers use vsr types only (vsrover/report/opencv.h is an optional header-only
 # bridge for callers that have OpenCV themselves).
 vsr_add_layer(report
-  SOURCES src/canvas.cpp src/clip.cpp src/files.cpp src/png.cpp src/palette.cpp src/ticks.cpp
+  SOURCES src/atomic_file.cpp src/canvas.cpp src/clip.cpp src/files.cpp src/png.cpp
+          src/palette.cpp src/ticks.cpp
           src/plot_transform.cpp src/plot.cpp src/plot_renderer.cpp src/figure.cpp
           src/sign_image_png.cpp src/heatmap.cpp src/surface_png.cpp src/overlay.cpp
           src/csv_writer.cpp src/progress.cpp

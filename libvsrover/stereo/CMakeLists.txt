@@ -5,7 +5,7 @@ vsr_add_layer(stereo
           src/range_fit.cpp src/roll.cpp src/capture_set.cpp src/calibration.cpp
           src/calibrate.cpp src/stereo_yaml.cpp src/synthetic_captures.cpp
   DEPENDS vsrover::correlate vsrover::config Eigen3::Eigen
-  PRIVATE_DEPENDS Ceres::ceres yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
+  PRIVATE_DEPENDS vsrover::report Ceres::ceres yaml-cpp opencv_core opencv_imgproc opencv_imgcodecs)
 
 if(VSR_BUILD_TESTS)
   vsr_add_test(stereo_test

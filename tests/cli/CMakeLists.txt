@@ -92,6 +92,7 @@ endif()
 
 # Hardening (docs/reliability.md). A configuration file whose map has a key that is not a name
 # is a configuration error naming the file and the place, not an internal error.
+set(_guard "${_out}/guard")
 vsr_write_if_changed(${_out}/key_not_a_name.yaml "{[a, b]: 1}\n")
 vsr_write_if_changed(${_out}/section_key_not_a_name.yaml "drive: {[a, b]: 1}\n")
 set(_cube "${VSR_VISP_IMAGES_DIR}/cube")
@@ -116,3 +117,48 @@ vsr_cli_test(vsr-pantilt.config-key-not-a-name RC 1 STDERR "${_key_error}"
   NOT_STDERR "internal error"
   COMMAND $<TARGET_FILE:vsr-pantilt> --domain 231 --namespace clitest
           --config ${_out}/key_not_a_name.yaml)
+
+# Outputs never replace inputs: each command is refused (exit 1, the input named) and the input
+# keeps its bytes. The inputs are made at test time: copies of Debian images, a capture set from
+# vsr-make-captures.
+vsr_cli_test(vsr-track.out-is-a-frame RC 1
+  STDERR "output '[^']*/track_out/f0\\.jpg' would replace the input '[^']*/track_out/f0\\.jpg'"
+  CLEAN ${_guard}/track_out
+  COPY "${_left}>${_guard}/track_out/f0.jpg" "${_left}>${_guard}/track_out/f1.jpg"
+  UNCHANGED ${_guard}/track_out/f0.jpg
+  COMMAND $<TARGET_FILE:vsr-track> --init 640,500 ${_guard}/track_out/f0.jpg
+          ${_guard}/track_out/f1.jpg --out ${_guard}/track_out/f0.jpg)
+# The frames are named as vsr-track names its overlays, so writing them would replace them.
+vsr_cli_test(vsr-track.overlay-is-the-frame-folder RC 1
+  STDERR "output folder '[^']*/ovsame' is the input folder '[^']*/ovsame'"
+  CLEAN ${_guard}/ovsame
+  COPY "${_cube}/image.0000.pgm>${_guard}/ovsame/frame_00000.png"
+       "${_cube}/image.0001.pgm>${_guard}/ovsame/frame_00001.png"
+       "${_cube}/image.0002.pgm>${_guard}/ovsame/frame_00002.png"
+  UNCHANGED ${_guard}/ovsame/frame_00000.png ${_guard}/ovsame/frame_00001.png
+            ${_guard}/ovsame/frame_00002.png
+  COMMAND $<TARGET_FILE:vsr-track> --init 192,144 ${_guard}/ovsame --overlay ${_guard}/ovsame)
+vsr_cli_test(vsr-match.surface-is-the-reference RC 1
+  STDERR "output '[^']*/match/ref\\.jpg' would replace the input '[^']*/match/ref\\.jpg'"
+  CLEAN ${_guard}/match
+  COPY "${_left}>${_guard}/match/ref.jpg"
+  UNCHANGED ${_guard}/match/ref.jpg
+  COMMAND $<TARGET_FILE:vsr-match> ${_guard}/match/ref.jpg 640 500 ${_right}
+          --surface ${_guard}/match/ref.jpg)
+vsr_cli_test(vsr-calibrate.output-is-the-manifest RC 1
+  STDERR "output '[^']*/cap_manifest/manifest\\.yaml' would replace the input '[^']*/cap_manifest/manifest\\.yaml'"
+  CLEAN ${_guard}/cap_manifest
+  PRE $<TARGET_FILE:vsr-make-captures> ${_guard}/cap_manifest
+  UNCHANGED ${_guard}/cap_manifest/manifest.yaml
+  COMMAND $<TARGET_FILE:vsr-calibrate> ${_guard}/cap_manifest -o ${_guard}/cap_manifest/manifest.yaml
+          -q)
+vsr_cli_test(vsr-calibrate.plot-is-a-capture-image RC 1
+  STDERR "output '[^']*/cap_plot/t01_left\\.jpg' would replace the input '[^']*/cap_plot/t01_left\\.jpg'"
+  CLEAN ${_guard}/cap_plot
+  PRE $<TARGET_FILE:vsr-make-captures> ${_guard}/cap_plot
+  UNCHANGED ${_guard}/cap_plot/t01_left.jpg ${_guard}/cap_plot/manifest.yaml
+  COMMAND $<TARGET_FILE:vsr-calibrate> ${_guard}/cap_plot -o ${_guard}/cap_plot_calib.yaml
+          --plot ${_guard}/cap_plot/t01_left.jpg -q)
+vsr_cli_test(vsr-track-eval.two-outputs-one-file RC 1 STDERR "are the same file"
+  COMMAND $<TARGET_FILE:vsr-track-eval> --per-set 1 --frames 2 --sets pan_tilt
+          --table ${_guard}/eval.md --json-out ${_guard}/../guard/eval.md)

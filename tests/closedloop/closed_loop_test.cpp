@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
@@ -51,6 +52,7 @@ TEST(ClosedLoop, DefaultPresetReachesAShortLedge) {
   std::vector<TelemetryRow> rows;
   const std::filesystem::path out =
       std::filesystem::temp_directory_path() / "vsr_closedloop_test_short";
+  std::filesystem::remove_all(out);  // what an earlier run left
   RunOptions o = quiet();
   o.out = out;
   const RunSummary s = runClosedLoop(scenario, o, &rows);
@@ -85,7 +87,12 @@ TEST(ClosedLoop, DefaultPresetReachesAShortLedge) {
     if (r.state == "approaching") worst = std::max(worst, r.fixationErrorPx);
   }
   EXPECT_LT(worst, 15.0);
-  // Outputs.
+  // Outputs: exactly the files runOutputFiles() lists (what vsr-sim run checks against its
+  // inputs), none missing, no other (no temporary file left behind by the atomic writes).
+  std::set<std::filesystem::path> written;
+  for (const auto& e : std::filesystem::directory_iterator(out)) written.insert(e.path());
+  const std::vector<std::filesystem::path> listed = runOutputFiles(o);
+  EXPECT_EQ(written, std::set<std::filesystem::path>(listed.begin(), listed.end()));
   for (const char* f :
        {"summary.json", "telemetry.csv", "report.md", "options.yaml", "calibration.yaml",
         "trajectory.png", "correlation.png", "range.png", "image_track.png", "commands.png"}) {

@@ -5,6 +5,11 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <exception>
+#include <system_error>
+#include <utility>
+
+#include "atomic_file.h"
 
 #include "vsrover/core/error.h"
 #include "vsrover/report/files.h"
@@ -58,26 +63,81 @@ std::string CsvWriter::quote(std::string_view field, char delimiter) {
 
 CsvWriter::CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header,
                      CsvOptions options)
-    : path_(path), options_(options), columns_(header.size()) {
+    : path_(path),
+      options_(options),
+      columns_(header.size()),
+      uncaught_(std::uncaught_exceptions()) {
   options_.validate();
   createParentDirectories(path_);
-  out_.open(path_, std::ios::binary | std::ios::trunc);
+  target_ = detail::writeTarget(path_);
+  std::error_code ec;
+  if (std::filesystem::is_directory(target_, ec)) {
+    throw IoError("cannot write CSV file '" + path_.string() +
+                  "': a folder of that name is in the way");
+  }
+  temp_ = detail::temporaryBeside(target_);
+  out_.open(temp_, std::ios::binary | std::ios::trunc);
   if (!out_) {
-    throw IoError("cannot open CSV file '" + path_.string() +
-                  "' for writing: " + std::strerror(errno));
+    const std::string why = std::strerror(errno);
+    temp_.clear();
+    throw IoError("cannot open CSV file '" + path_.string() + "' for writing: " + why);
   }
   if (!header.empty()) {
-    writeLine(header);
-    check("write the header of");
-    if (options_.flushEachRow) flush();
+    try {
+      writeLine(header);
+      check("write the header of");
+      if (options_.flushEachRow) flush();
+    } catch (...) {
+      abandon();
+      throw;
+    }
   }
 }
 
+CsvWriter::CsvWriter(CsvWriter&& other) noexcept
+    : path_(std::move(other.path_)),
+      target_(std::move(other.target_)),
+      temp_(std::exchange(other.temp_, {})),
+      options_(other.options_),
+      out_(std::move(other.out_)),
+      columns_(other.columns_),
+      rows_(other.rows_),
+      uncaught_(other.uncaught_) {}
+
+CsvWriter& CsvWriter::operator=(CsvWriter&& other) noexcept {
+  if (this != &other) {
+    abandon();
+    path_ = std::move(other.path_);
+    target_ = std::move(other.target_);
+    temp_ = std::exchange(other.temp_, {});
+    options_ = other.options_;
+    out_ = std::move(other.out_);
+    columns_ = other.columns_;
+    rows_ = other.rows_;
+    uncaught_ = other.uncaught_;
+  }
+  return *this;
+}
+
 CsvWriter::~CsvWriter() {
+  if (!out_.is_open()) return;
+  if (std::uncaught_exceptions() > uncaught_) {
+    abandon();  // the run failed: the old file stays
+    return;
+  }
   try {
-    if (out_.is_open()) out_.close();
+    close();
   } catch (...) {  // NOLINT(bugprone-empty-catch): destructors must not throw; close() reports
   }
+}
+
+void CsvWriter::abandon() noexcept {
+  try {
+    if (out_.is_open()) out_.close();
+  } catch (...) {  // NOLINT(bugprone-empty-catch): closing a file we throw away
+  }
+  detail::discard(temp_);
+  temp_.clear();
 }
 
 void CsvWriter::check(const char* what) {
@@ -133,9 +193,19 @@ void CsvWriter::flush() {
 void CsvWriter::close() {
   if (!out_.is_open()) return;
   out_.flush();
-  check("flush");
+  if (!out_) {
+    const std::string why = std::strerror(errno);
+    abandon();
+    throw IoError("cannot flush CSV file '" + path_.string() + "': " + why +
+                  " (the old file, if any, is unchanged)");
+  }
   out_.close();
-  if (out_.fail()) throw IoError("cannot close CSV file '" + path_.string() + "'");
+  if (out_.fail()) {
+    abandon();
+    throw IoError("cannot close CSV file '" + path_.string() +
+                  "' (the old file, if any, is unchanged)");
+  }
+  detail::replaceWith(std::exchange(temp_, {}), target_, "CSV file");
 }
 
 }  // namespace vsr::report

@@ -89,20 +89,24 @@ TEST(CsvWriter, NumbersReadBackExactlyOrWithFixedDecimals) {
   EXPECT_EQ(testing::readFile(dir / "fixed.csv"), "a;b\r\n0.333;2\r\n");
 }
 
-TEST(CsvWriter, RowsAreOnDiskBeforeTheWriterCloses) {
+TEST(CsvWriter, RowsAreOnDiskInTheTemporaryFileUntilTheWriterCloses) {
   const auto path = testing::freshDir("csvflush") / "live.csv";
   CsvWriter csv(path, {"t", "v"});
   csv.row(0.5, 1);
   csv.row(1.0, 2);
-  // An interrupted run would keep what is on disk now.
+  // A killed process would leave what is on disk now, beside a target it never touched.
+  EXPECT_EQ(testing::readFile(csv.temporaryPath()), "t,v\n0.5,1\n1,2\n");
+  EXPECT_FALSE(std::filesystem::exists(path));
+  csv.close();
   EXPECT_EQ(testing::readFile(path), "t,v\n0.5,1\n1,2\n");
+  EXPECT_TRUE(csv.temporaryPath().empty());
 
   CsvOptions buffered;
   buffered.flushEachRow = false;
   CsvWriter b(path.parent_path() / "buffered.csv", {"x"}, buffered);
   b.row(7);
   b.flush();
-  EXPECT_EQ(testing::readFile(path.parent_path() / "buffered.csv"), "x\n7\n");
+  EXPECT_EQ(testing::readFile(b.temporaryPath()), "x\n7\n");
 }
 
 TEST(CsvWriter, ErrorsNameTheFile) {

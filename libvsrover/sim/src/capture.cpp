@@ -3,8 +3,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <numbers>
+#include <sstream>
 
 #include <visp3/core/vpImage.h>
 #include <visp3/io/vpImageIo.h>
@@ -14,6 +14,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
 #include "vsrover/core/units.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/png.h"
 
 namespace vsr::sim {
@@ -197,8 +198,7 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
   }
 
   const std::filesystem::path manifest = dir / "manifest.yaml";
-  std::ofstream m(manifest);
-  if (!m) throw IoError("cannot write '" + manifest.string() + "'");
+  std::ostringstream m;  // written at once below, atomically (report::writeTextFile())
   const StereoOptions& c = o.cameras;
   std::string desc = capture.description;
   if (desc.empty()) {
@@ -227,7 +227,7 @@ std::vector<CaptureTarget> writeCaptureSet(const std::filesystem::path& dir,
     m << "    distance_m: " << formatFixed(t.distance, 4) << "    # true disparity "
       << formatFixed(t.disparity, 3) << " px\n";
   }
-  if (!m.flush()) throw IoError("cannot write '" + manifest.string() + "'");
+  report::writeTextFile(manifest, m.str());
   return out;
 }
 

@@ -3,6 +3,7 @@
 
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,6 +14,22 @@
 #include "vsrover/report/files.h"
 
 namespace vsr::simrover {
+
+std::vector<std::filesystem::path> runOutputFiles(const RunOptions& options) {
+  std::vector<std::filesystem::path> files;
+  if (options.out.empty()) return files;
+  for (const char* name :
+       {"summary.json", "telemetry.csv", "options.yaml", "calibration.yaml", "report.md"}) {
+    files.push_back(options.out / name);
+  }
+  if (options.plots) {
+    for (const char* name :
+         {"trajectory.png", "correlation.png", "range.png", "image_track.png", "commands.png"}) {
+      files.push_back(options.out / name);
+    }
+  }
+  return files;
+}
 
 void writeRunOutputs(const RunRecord& run, const PlotContext& plot,
                      const std::function<report::RgbImage()>& map) {

@@ -9,6 +9,7 @@
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/report/files.h"
 
 namespace vsr {
 namespace {
@@ -191,11 +192,9 @@ std::string StereoCalibration::toYaml() const {
 }
 
 void StereoCalibration::save(const std::filesystem::path& file) const {
-  const std::string text = toYaml();
-  std::ofstream f(file);
-  if (!f) throw IoError("cannot write calibration file '" + file.string() + "'");
-  f << "# vsrover stereo calibration (docs/calibration.md). Made by " << createdBy << ".\n" << text;
-  if (!f) throw IoError("cannot write calibration file '" + file.string() + "'");
+  // Atomic (a temporary file renamed over the old one): a failed write leaves the old file.
+  report::writeTextFile(file, "# vsrover stereo calibration (docs/calibration.md). Made by " +
+                                  createdBy + ".\n" + toYaml());
 }
 
 StereoCalibration StereoCalibration::load(const std::filesystem::path& file) {

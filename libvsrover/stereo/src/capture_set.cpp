@@ -12,6 +12,7 @@
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
+#include "vsrover/report/files.h"
 #include "vsrover/stereo/image_file.h"
 
 namespace vsr {
@@ -268,10 +269,7 @@ void saveCaptureManifest(const CaptureSet& set) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
-  std::ofstream f(set.manifest);
-  if (!f) throw IoError("cannot write capture manifest '" + set.manifest.string() + "'");
-  f << out.c_str() << "\n";
-  if (!f) throw IoError("cannot write capture manifest '" + set.manifest.string() + "'");
+  report::writeTextFile(set.manifest, std::string(out.c_str()) + "\n");  // atomic
 }
 
 }  // namespace vsr

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -8,6 +10,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/stereo/calibration.h"
 #include "vsrover/stereo/range_fit.h"
+#include "vsrover_test/file_size_limit.h"
 
 namespace vsr {
 namespace {
@@ -67,6 +70,36 @@ TEST(CalibrationFile, RoundTripsModelsRollAndSettings) {
   EXPECT_EQ(validPoly, 3);  // d = 5 px lies beyond the polynomial's finite-range targets
   EXPECT_EQ(r.preferred, RangeModelKind::kInverse);
   EXPECT_NE(r.reportYaml.find("informative"), std::string::npos);
+}
+
+std::string contents(const std::filesystem::path& f) {
+  std::ifstream in(f, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// save() replaces the file atomically: a write that fails midway (a file-size limit stands for a
+// full disk) is an IoError and leaves the old calibration whole, with no temporary file beside.
+TEST(CalibrationFile, AFailedSaveLeavesTheOldFileWhole) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "vsr_calibration_atomic";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path f = dir / "calib.yaml";
+  const std::string old = "# an older calibration\n";
+  { std::ofstream(f) << old; }
+  {
+    const vsr::test::FileSizeLimit limit(64);  // the new file is some kilobytes
+    EXPECT_THROW(sample().save(f), IoError);
+  }
+  EXPECT_EQ(contents(f), old);
+  std::size_t files = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 1U);
+  sample().save(f);  // without the limit it replaces the old file
+  EXPECT_EQ(StereoCalibration::load(f).rollDeg, 0.61);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(CalibrationFile, RefusesOtherSettings) {

@@ -2,6 +2,10 @@
 /// \file
 /// CSV tables of numbers and text (RFC 4180 quoting), written row by row.
 ///
+/// The rows go to a temporary file beside the target ("<name>.tmp-<pid>-<n>", files.h) that
+/// replaces the target when the writer closes: a run that fails midway (an exception unwinds
+/// past the writer) removes it and leaves the old file whole.
+///
 /// \code
 ///   vsr::report::CsvWriter csv("out/run.csv", {"t_s", "range_m", "state"});
 ///   for (...) csv.row(t, range, state);     // flushed per row by default
@@ -26,8 +30,8 @@ struct CsvOptions {
   /// Fixed number of decimals for floating-point cells (0 .. 17). Default (std::nullopt): the
   /// shortest text that reads back to the same double ("0.1", "1e-07", "2.5").
   std::optional<int> decimals;
-  /// Flush the file after every row (default on) so an interrupted run keeps all rows written
-  /// so far. Turn off for very many small rows.
+  /// Flush the temporary file after every row (default on) so a process that is killed keeps
+  /// the rows written so far in it. Turn off for very many small rows.
   bool flushEachRow = true;
   /// Field separator (default ','); must not be '"', '\r' or '\n'.
   char delimiter = ',';
@@ -78,16 +82,19 @@ class CsvCell {
 /// Writes a CSV file: an optional header line, then rows. Movable, not copyable.
 class CsvWriter {
  public:
-  /// Opens (replaces) \p path, creating parent folders, and writes \p header (no header line
-  /// when empty). With a header every row must have as many cells.
+  /// Opens a temporary file that will replace \p path (parent folders are created) and writes
+  /// \p header (no header line when empty). With a header every row must have as many cells.
   /// \throws vsr::IoError naming the path; vsr::InvalidArgument for invalid options.
   CsvWriter(const std::filesystem::path& path, const std::vector<std::string>& header,
             CsvOptions options = {});
-  CsvWriter(CsvWriter&&) noexcept = default;
-  CsvWriter& operator=(CsvWriter&&) noexcept = default;
+  CsvWriter(CsvWriter&& other) noexcept;
+  /// Abandons this writer's own unfinished file (see the destructor), then takes \p other's.
+  CsvWriter& operator=(CsvWriter&& other) noexcept;
   CsvWriter(const CsvWriter&) = delete;
   CsvWriter& operator=(const CsvWriter&) = delete;
-  /// Closes the file; errors are swallowed here, so call close() to see them.
+  /// Closes the file like close() and swallows its errors (call close() to see them); but while
+  /// an exception unwinds past the writer (the run failed) it removes the temporary file instead,
+  /// leaving the old file at path() unchanged.
   ~CsvWriter();
 
   /// Writes one row from any mix of numbers and strings: csv.row(1, 2.5, "ok").
@@ -103,10 +110,18 @@ class CsvWriter {
   CsvWriter& writeNumbers(const std::vector<double>& values);
 
   void flush();
-  /// Flushes and closes; further rows are errors. \throws vsr::IoError on a write error.
+  /// Flushes, closes and renames the temporary file over path(); further rows are errors.
+  /// \throws vsr::IoError on a write or rename error (the temporary file is then removed and
+  /// the old file at path() is unchanged).
   void close();
+  /// Closes and removes the temporary file, leaving the old file at path() unchanged; further
+  /// rows are errors. Never throws.
+  void abandon() noexcept;
 
+  /// The file the rows are for.
   [[nodiscard]] const std::filesystem::path& path() const { return path_; }
+  /// Where the rows are until close() (empty once closed or abandoned).
+  [[nodiscard]] const std::filesystem::path& temporaryPath() const { return temp_; }
   [[nodiscard]] std::size_t columns() const { return columns_; }
   /// Data rows written (the header not counted).
   [[nodiscard]] std::size_t rowCount() const { return rows_; }
@@ -120,10 +135,13 @@ class CsvWriter {
   void check(const char* what);
 
   std::filesystem::path path_;
+  std::filesystem::path target_;  // path_, or the file it links to
+  std::filesystem::path temp_;
   CsvOptions options_;
   std::ofstream out_;
   std::size_t columns_ = 0;
   std::size_t rows_ = 0;
+  int uncaught_ = 0;  // std::uncaught_exceptions() at construction: more at destruction = failure
 };
 
 }  // namespace vsr::report

@@ -67,6 +67,11 @@ struct RunOptions {
   double hideTargetFor = 0.0;
 };
 
+/// The files runClosedLoop() writes into options.out (none when out is empty): the list above,
+/// the figures only with options.plots. A program checks them against its inputs
+/// (report::refuseInputOverwrite()) before the run.
+[[nodiscard]] std::vector<std::filesystem::path> runOutputFiles(const RunOptions& options);
+
 /// Runs \p scenario closed-loop. \p telemetry (optional) receives every row.
 /// \throws vsr::Exception for invalid options or scenario files; a failed approach is a summary.
 RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& options,

@@ -73,7 +73,8 @@ struct StereoCalibration {
   /// checkSettings(CalibrationSettings::of(o, imageSize)), then sets o.rollDeg = rollDeg.
   void apply(RangeCorrelatorOptions& o, Size imageSize) const;
 
-  /// Writes the file. \throws vsr::IoError when it cannot be written.
+  /// Writes the file atomically (report::writeTextFile(): a temporary file renamed over it, so a
+  /// failed write leaves the old file whole). \throws vsr::IoError when it cannot be written.
   void save(const std::filesystem::path& file) const;
   /// Reads a file written by save() (any older supported version).
   /// \throws vsr::IoError (unreadable), vsr::ConfigError (malformed, wrong format or version,

@@ -67,7 +67,7 @@ struct CaptureSet {
 CaptureSet loadCaptureSet(const std::filesystem::path& dirOrManifest);
 
 /// Writes \p set as a YAML manifest to set.manifest (image paths are written relative to the
-/// manifest's folder when they lie inside it).
+/// manifest's folder when they lie inside it), atomically (report::writeTextFile()).
 /// \throws vsr::IoError when the file cannot be written.
 void saveCaptureManifest(const CaptureSet& set);
 
