@@ -18,6 +18,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/imageio/image_file.h"
+#include "vsrover/report/files.h"
 #include "vsrover/report/surface_png.h"
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
@@ -58,6 +59,11 @@ Rect anchorsInside(const SignImage& s, const Rect& roi) {
 }
 
 int run(const Args& args) {
+  // The heat map may not replace an image it is made from.
+  report::FileRoles roles;
+  roles.inputFiles = {args.reference, args.image};
+  roles.outputFiles = {args.surface};
+  report::refuseInputOverwrite(roles);
   FrontEndOptions fe;
   fe.subsample = config::parseSubsample(args.subsample);
   fe.dog = config::parseDog(args.dog);

@@ -1,8 +1,33 @@
 # Runs one command-line program and checks its exit status and output.
 #   cmake -DCOMMAND="prog|arg|..." -DEXPECT_RC=<n> [-DEXPECT_STDOUT=<regex>] [-DEXPECT_STDERR=<regex>]
-#         [-DEXPECT_FILE=<path>] [-DHALF_OF="source|copy"] -P run_cli.cmake
-# HALF_OF: first writes the first half of source's bytes to copy (CMake cannot write binary
-# bytes itself, so head(1) does).
+#         [-DREJECT_STDERR=<regex>] [-DEXPECT_FILE=<path>] [-DCLEAN="dir|..."]
+#         [-DCOPY="src>dst|..."] [-DHALF_OF="source|copy"] [-DPRE="prog|arg|..."]
+#         [-DUNCHANGED="path|..."] -P run_cli.cmake
+# Before the command: the CLEAN folders are removed, the COPY files copied (folders created), the
+# first half of HALF_OF's source written to its copy (CMake cannot write binary bytes itself, so
+# head(1) does), the PRE command run (it must exit 0), and each UNCHANGED file copied aside; after
+# it, each UNCHANGED file must hold the same bytes as its copy (an input the command must not
+# write over).
+if(DEFINED EXPECT_FILE)
+  file(REMOVE "${EXPECT_FILE}")
+endif()
+if(DEFINED CLEAN)
+  string(REPLACE "|" ";" clean "${CLEAN}")
+  foreach(d IN LISTS clean)
+    file(REMOVE_RECURSE "${d}")
+  endforeach()
+endif()
+if(DEFINED COPY)
+  string(REPLACE "|" ";" copies "${COPY}")
+  foreach(c IN LISTS copies)
+    string(REPLACE ">" ";" pair "${c}")
+    list(GET pair 0 src)
+    list(GET pair 1 dst)
+    get_filename_component(dir "${dst}" DIRECTORY)
+    file(MAKE_DIRECTORY "${dir}")
+    file(COPY_FILE "${src}" "${dst}")
+  endforeach()
+endif()
 if(DEFINED HALF_OF)
   string(REPLACE "|" ";" half "${HALF_OF}")
   list(GET half 0 source)
@@ -14,12 +39,35 @@ if(DEFINED HALF_OF)
     message(FATAL_ERROR "cannot write the first ${bytes} bytes of ${source} to ${copy}")
   endif()
 endif()
-if(DEFINED EXPECT_FILE)
-  file(REMOVE "${EXPECT_FILE}")
+if(DEFINED PRE)
+  string(REPLACE "|" ";" pre "${PRE}")
+  execute_process(COMMAND ${pre} RESULT_VARIABLE prc OUTPUT_VARIABLE pout ERROR_VARIABLE perr
+                  TIMEOUT 120)
+  if(NOT prc STREQUAL "0")
+    message(FATAL_ERROR "set-up command exited with ${prc}\nstdout:\n${pout}\nstderr:\n${perr}")
+  endif()
+endif()
+set(keep "")
+if(DEFINED UNCHANGED)
+  string(REPLACE "|" ";" keep "${UNCHANGED}")
+  foreach(f IN LISTS keep)
+    if(NOT EXISTS "${f}")
+      message(FATAL_ERROR "the input ${f} the command must not change does not exist")
+    endif()
+    file(COPY_FILE "${f}" "${f}.before-test")
+  endforeach()
 endif()
 string(REPLACE "|" ";" argv "${COMMAND}")
 execute_process(COMMAND ${argv} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err
                 TIMEOUT 120)
+foreach(f IN LISTS keep)
+  execute_process(COMMAND ${CMAKE_COMMAND} -E compare_files "${f}" "${f}.before-test"
+                  RESULT_VARIABLE differ)
+  file(REMOVE "${f}.before-test")
+  if(NOT differ STREQUAL "0")
+    message(FATAL_ERROR "the command changed its input ${f}\nstderr:\n${err}")
+  endif()
+endforeach()
 if(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "exit status ${rc}, expected ${EXPECT_RC}\nstdout:\n${out}\nstderr:\n${err}")
 endif()
@@ -28,6 +76,9 @@ if(DEFINED EXPECT_STDOUT AND NOT out MATCHES "${EXPECT_STDOUT}")
 endif()
 if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
   message(FATAL_ERROR "stderr does not match '${EXPECT_STDERR}':\n${err}")
+endif()
+if(DEFINED REJECT_STDERR AND err MATCHES "${REJECT_STDERR}")
+  message(FATAL_ERROR "stderr matches '${REJECT_STDERR}', which it must not:\n${err}")
 endif()
 if(DEFINED EXPECT_FILE AND NOT EXISTS "${EXPECT_FILE}")
   message(FATAL_ERROR "expected output file ${EXPECT_FILE} was not written")

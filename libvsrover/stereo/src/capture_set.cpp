@@ -13,6 +13,7 @@
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
 #include "vsrover/imageio/image_file.h"
+#include "vsrover/report/files.h"
 
 namespace vsr {
 namespace fs = std::filesystem;
@@ -268,10 +269,7 @@ void saveCaptureManifest(const CaptureSet& set) {
     out << YAML::EndMap;
   }
   out << YAML::EndSeq << YAML::EndMap;
-  std::ofstream f(set.manifest);
-  if (!f) throw IoError("cannot write capture manifest '" + set.manifest.string() + "'");
-  f << out.c_str() << "\n";
-  if (!f) throw IoError("cannot write capture manifest '" + set.manifest.string() + "'");
+  report::writeTextFile(set.manifest, std::string(out.c_str()) + "\n");  // atomic
 }
 
 }  // namespace vsr
