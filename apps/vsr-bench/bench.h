@@ -15,12 +15,12 @@
 /// and add it to apps/vsr-bench/CMakeLists.txt.
 #pragma once
 
-#include <benchmark/benchmark.h>
-
 #include <functional>
 #include <map>
 #include <string>
 #include <vector>
+
+#include <benchmark/benchmark.h>
 
 namespace vsr::bench {
 

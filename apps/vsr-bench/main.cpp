@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-bench <subcommand>|all|list [--json] [--quick] [-- google-benchmark flags]
-#include <benchmark/benchmark.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include <benchmark/benchmark.h>
 
 #include "bench.h"
 
@@ -114,7 +115,9 @@ double Results::counter(const std::string& name, const std::string& counter) con
   return c->second;
 }
 
-bool Results::has(const std::string& name) const { return entries_.contains(name); }
+bool Results::has(const std::string& name) const {
+  return entries_.contains(name);
+}
 
 Ratio speedup(std::string name, std::string baseline, std::string subject, double goal) {
   return Ratio{std::move(name),
@@ -237,8 +240,9 @@ static int run(int argc, char** argv) {
                     value, r.unit.c_str(), r.lowerIsBetter ? "<=" : ">=", r.goal,
                     error.empty() ? (met ? "met" : "NOT MET") : ("n/a: " + error).c_str());
       table << line;
-      nlohmann::json j{{"subcommand", s->name}, {"name", r.name},  {"goal", r.goal},
-                       {"unit", r.unit},         {"met", met},      {"lower_is_better", r.lowerIsBetter}};
+      nlohmann::json j{
+          {"subcommand", s->name}, {"name", r.name}, {"goal", r.goal},
+          {"unit", r.unit},        {"met", met},     {"lower_is_better", r.lowerIsBetter}};
       j["value"] = std::isfinite(value) ? nlohmann::json(value) : nlohmann::json(nullptr);
       if (!error.empty()) j["error"] = error;
       out["ratios"].push_back(j);

@@ -13,13 +13,13 @@
 //   vsr-dds param NODE YAML [--timeout S] [--linger S]
 //                                                   set parameters of a process (drive, pantilt)
 //   common: [--domain N] [--namespace NS]
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <iostream>
-#include <nlohmann/json.hpp>
 #include <optional>
 #include <thread>
+
+#include <nlohmann/json.hpp>
+#include <spdlog/spdlog.h>
 
 #include "vsrover/transport/camera.h"
 #include "vsrover/transport/drive.h"
@@ -36,9 +36,13 @@ namespace {
 namespace tr = vsr::transport;
 using Clock = std::chrono::steady_clock;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
-void sleepSeconds(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+void sleepSeconds(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
 
 // Repeats \p send at \p rate Hz for \p seconds (0: until Ctrl-C).
 void repeat(double rate, double seconds, const std::function<void()>& send) {
@@ -53,11 +57,19 @@ void repeat(double rate, double seconds, const std::function<void()>& send) {
 }
 
 nlohmann::json toJson(const tr::DriveReport& r) {
-  return {{"time", r.base.time}, {"v", r.base.v}, {"w", r.base.w}, {"stopped", r.base.stopped},
-          {"stop_reason", r.base.stopReason}, {"odometer", r.base.odometer},
-          {"commanded_v", r.commandedV}, {"commanded_w", r.commandedW},
-          {"command_latency", r.commandLatency}, {"accepted", r.accepted},
-          {"rejected", r.rejected}, {"dropped", r.dropped}, {"last_rejection", r.lastRejection}};
+  return {{"time", r.base.time},
+          {"v", r.base.v},
+          {"w", r.base.w},
+          {"stopped", r.base.stopped},
+          {"stop_reason", r.base.stopReason},
+          {"odometer", r.base.odometer},
+          {"commanded_v", r.commandedV},
+          {"commanded_w", r.commandedW},
+          {"command_latency", r.commandLatency},
+          {"accepted", r.accepted},
+          {"rejected", r.rejected},
+          {"dropped", r.dropped},
+          {"last_rejection", r.lastRejection}};
 }
 
 }  // namespace
@@ -88,25 +100,30 @@ int main(int argc, char** argv) {
   head->add_option("--pan-rate", panRate, "pan rate (rad/s)");
   head->add_option("--tilt-rate", tiltRate, "tilt rate (rad/s)");
   head->add_option("--rate", rate, "commands per second (default 10)");
-  head->add_option("--for", duration, "seconds (default: one command for angles, until Ctrl-C for rates)");
+  head->add_option("--for", duration,
+                   "seconds (default: one command for angles, until Ctrl-C for rates)");
 
-  auto* echo = app.add_subcommand("echo", "print samples of drive/state, head/joint_states, sim truth or camera frames");
+  auto* echo = app.add_subcommand(
+      "echo", "print samples of drive/state, head/joint_states, sim truth or camera frames");
   std::string what;
   int count = 0;
   double timeout = 0.0;
-  echo->add_option("what", what, "drive, head, truth or camera")->required()
+  echo->add_option("what", what, "drive, head, truth or camera")
+      ->required()
       ->check(CLI::IsMember({"drive", "head", "truth", "camera"}));
   echo->add_option("--count", count, "stop after N samples (default: until Ctrl-C)");
   echo->add_option("--timeout", timeout, "stop after S seconds (default: none)");
 
-  auto* param = app.add_subcommand("param", "send a parameter set to a process and print its answer");
+  auto* param =
+      app.add_subcommand("param", "send a parameter set to a process and print its answer");
   std::string node, yaml;
   double paramTimeout = 5.0;
   double paramLinger = 0.0;
   param->add_option("node", node, "process: drive or pantilt")->required();
   param->add_option("yaml", yaml, "YAML, e.g. 'max_speed: 0.05'")->required();
   param->add_option("--timeout", paramTimeout, "seconds to wait for the answer (default 5)");
-  param->add_option("--linger", paramLinger, "keep the set latched this many seconds after the answer");
+  param->add_option("--linger", paramLinger,
+                    "keep the set latched this many seconds after the answer");
   CLI11_PARSE(app, argc, argv);
 
   return vsr::app::runMain("vsr-dds", [&]() -> int {
@@ -119,8 +136,10 @@ int main(int argc, char** argv) {
     tr::Participant participant(domain);
 
     if (drive->parsed()) {
-      auto client = std::make_unique<tr::DdsDriveBase>(participant, tr::DdsDriveBaseOptions{common.ns, 0.3});
-      if (!client->waitForServer(10.0)) throw tr::DdsError("no drive answers on namespace '" + common.ns + "'");
+      auto client =
+          std::make_unique<tr::DdsDriveBase>(participant, tr::DdsDriveBaseOptions{common.ns, 0.3});
+      if (!client->waitForServer(10.0))
+        throw tr::DdsError("no drive answers on namespace '" + common.ns + "'");
       std::cout << "commanding " << v << " m/s, " << w << " rad/s" << std::endl;
       repeat(rate, duration, [&] { client->command(v, w); });
       std::cout << "commands stopped" << std::endl;
@@ -139,9 +158,11 @@ int main(int argc, char** argv) {
     if (head->parsed()) {
       const bool angles = pan || tilt;
       const bool rates = panRate || tiltRate;
-      if (angles == rates) throw vsr::InvalidArgument("give --pan/--tilt or --pan-rate/--tilt-rate");
+      if (angles == rates)
+        throw vsr::InvalidArgument("give --pan/--tilt or --pan-rate/--tilt-rate");
       tr::DdsPanTilt client(participant, tr::DdsPanTiltOptions{common.ns, 0.3});
-      if (!client.waitForServer(10.0)) throw tr::DdsError("no pan-tilt answers on namespace '" + common.ns + "'");
+      if (!client.waitForServer(10.0))
+        throw tr::DdsError("no pan-tilt answers on namespace '" + common.ns + "'");
       const vsr::robot::HeadState s = client.state();
       auto send = [&] {
         if (angles) {
@@ -164,10 +185,12 @@ int main(int argc, char** argv) {
       const auto start = Clock::now();
       int printed = 0;
       auto done = [&] {
-        return tr::stopRequested() || (count > 0 && printed >= count) || (timeout > 0.0 && since(start) >= timeout);
+        return tr::stopRequested() || (count > 0 && printed >= count) ||
+               (timeout > 0.0 && since(start) >= timeout);
       };
       if (what == "drive") {
-        tr::Topic<tr::DriveStateMsg> t(participant, tr::topicName(common.ns, tr::topic::kDriveState));
+        tr::Topic<tr::DriveStateMsg> t(participant,
+                                       tr::topicName(common.ns, tr::topic::kDriveState));
         tr::Reader<tr::DriveStateMsg> r(participant, t, tr::stateQos());
         while (!done()) {
           r.take([&](const tr::DriveStateMsg& m, const tr::SampleMeta&) {
@@ -177,13 +200,18 @@ int main(int argc, char** argv) {
           sleepSeconds(0.005);
         }
       } else if (what == "head") {
-        tr::Topic<tr::JointStateMsg> t(participant, tr::topicName(common.ns, tr::topic::kHeadJointStates));
+        tr::Topic<tr::JointStateMsg> t(participant,
+                                       tr::topicName(common.ns, tr::topic::kHeadJointStates));
         tr::Reader<tr::JointStateMsg> r(participant, t, tr::stateQos());
         while (!done()) {
           r.take([&](const tr::JointStateMsg& m, const tr::SampleMeta&) {
             if (auto s = tr::toHeadState(m)) {
-              std::cout << nlohmann::json{{"time", s->time}, {"pan", s->pan}, {"tilt", s->tilt},
-                                          {"pan_rate", s->panRate}, {"tilt_rate", s->tiltRate}}.dump()
+              std::cout << nlohmann::json{{"time", s->time},
+                                          {"pan", s->pan},
+                                          {"tilt", s->tilt},
+                                          {"pan_rate", s->panRate},
+                                          {"tilt_rate", s->tiltRate}}
+                               .dump()
                         << std::endl;
               ++printed;
             }
@@ -196,11 +224,13 @@ int main(int argc, char** argv) {
         while (!done()) {
           r.take([&](const tr::SimTruthMsg& m, const tr::SampleMeta&) {
             const tr::SimTruth s = tr::fromMessage(m);
-            std::cout << nlohmann::json{{"time", s.time}, {"x", s.x}, {"y", s.y}, {"yaw", s.yaw},
-                                        {"pan", s.pan}, {"tilt", s.tilt}, {"v", s.v}, {"w", s.w},
-                                        {"odometer", s.odometer}, {"range", s.range},
-                                        {"frame", s.frame}}.dump()
-                      << std::endl;
+            std::cout
+                << nlohmann::json{{"time", s.time},   {"x", s.x},        {"y", s.y},
+                                  {"yaw", s.yaw},     {"pan", s.pan},    {"tilt", s.tilt},
+                                  {"v", s.v},         {"w", s.w},        {"odometer", s.odometer},
+                                  {"range", s.range}, {"frame", s.frame}}
+                       .dump()
+                << std::endl;
             ++printed;
           });
           sleepSeconds(0.005);
@@ -210,9 +240,12 @@ int main(int argc, char** argv) {
         vsr::robot::StereoFrame f;
         while (!done()) {
           if (!cam.grab(f, 0.05)) continue;
-          std::cout << nlohmann::json{{"time", f.time}, {"sequence", f.sequence},
-                                      {"width", f.left.width()}, {"height", f.left.height()},
-                                      {"latency", cam.lastTiming().transportLatency}}.dump()
+          std::cout << nlohmann::json{{"time", f.time},
+                                      {"sequence", f.sequence},
+                                      {"width", f.left.width()},
+                                      {"height", f.left.height()},
+                                      {"latency", cam.lastTiming().transportLatency}}
+                           .dump()
                     << std::endl;
           ++printed;
         }
@@ -222,9 +255,14 @@ int main(int argc, char** argv) {
     // param
     tr::ParameterClient client(participant, common.ns, node);
     const auto a = client.set(yaml, paramTimeout);
-    if (!a) throw tr::DdsError("no answer from '" + node + "' within " + std::to_string(paramTimeout) + " s");
-    std::cout << nlohmann::json{{"revision", a->revision}, {"accepted", a->accepted},
-                                {"message", a->message}, {"effective", a->effectiveYaml}}.dump()
+    if (!a)
+      throw tr::DdsError("no answer from '" + node + "' within " + std::to_string(paramTimeout) +
+                         " s");
+    std::cout << nlohmann::json{{"revision", a->revision},
+                                {"accepted", a->accepted},
+                                {"message", a->message},
+                                {"effective", a->effectiveYaml}}
+                     .dump()
               << std::endl;
     const auto start = Clock::now();
     while (!tr::stopRequested() && since(start) < paramLinger) sleepSeconds(0.02);

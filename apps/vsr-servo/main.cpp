@@ -20,11 +20,11 @@
 // after max_dropped_frames of them (grab_timeout 0.25 s here, below the drive's deadline).
 // On-board command sequences (control/sequence.h) come in and their panorama frames and report
 // go out through transport::SequenceChannel.
-#include <spdlog/spdlog.h>
-
 #include <chrono>
 #include <cmath>
 #include <optional>
+
+#include <spdlog/spdlog.h>
 
 #include "vsrover/control/control_yaml.h"
 #include "vsrover/control/fresh_frame_camera.h"
@@ -49,13 +49,16 @@ using Clock = std::chrono::steady_clock;
 // vsr-servo's grab timeout (s): below vsr-drive's 0.3 s command deadline.
 constexpr double kGrabTimeout = 0.25;
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"The vision-based controller as a DDS process: VisualServo over the rover's DDS "
-               "devices; designations in, servo status out, run-time parameters as node 'servo'."};
+  CLI::App app{
+      "The vision-based controller as a DDS process: VisualServo over the rover's DDS "
+      "devices; designations in, servo status out, run-time parameters as node 'servo'."};
   vsr::transport::ProgramOptions common;
   vsr::app::addProgramOptions(app, common);
   std::string calibFile;
@@ -66,25 +69,31 @@ int main(int argc, char** argv) {
   double waitDevices = 60.0;
   ctl::ServoNodeOptions nodeOptions;
   ctl::FreshFrameOptions freshOptions;
-  app.add_option("--calib", calibFile, "stereo calibration file (vsr-calibrate, vsr-launch)")->required();
+  app.add_option("--calib", calibFile, "stereo calibration file (vsr-calibrate, vsr-launch)")
+      ->required();
   app.add_option("--preset", preset, "controller preset: default or paper")
       ->check(CLI::IsMember({"default", "paper"}));
   app.add_option("--config", config, "controller options YAML (docs/control.md), over the preset");
-  app.add_flag("--use-sim-time", useSimTime, "take time from rt/<ns>/clock (vsr-world), like ROS 2 use_sim_time");
+  app.add_flag("--use-sim-time", useSimTime,
+               "take time from rt/<ns>/clock (vsr-world), like ROS 2 use_sim_time");
   app.add_flag("--no-attitude", noAttitude, "do not read the chassis attitude from rt/<ns>/imu");
-  app.add_option("--max-designation-age", nodeOptions.maxDesignationAge,
-                 "refuse designations stamped further than this from the latest frame (s; default 5)");
-  app.add_option("--max-frame-age", freshOptions.maxAge,
-                 "drop frames captured longer ago than this on the controller's clock (s; default 0.3)");
+  app.add_option(
+      "--max-designation-age", nodeOptions.maxDesignationAge,
+      "refuse designations stamped further than this from the latest frame (s; default 5)");
+  app.add_option(
+      "--max-frame-age", freshOptions.maxAge,
+      "drop frames captured longer ago than this on the controller's clock (s; default 0.3)");
   app.add_option("--wait-for-devices", waitDevices,
-                 "give up when the drive, head and camera are not all there after this many seconds (default 60)");
+                 "give up when the drive, head and camera are not all there after this many "
+                 "seconds (default 60)");
   CLI11_PARSE(app, argc, argv);
 
   return vsr::app::runMain("vsr-servo", [&]() -> int {
     tr::DomainOptions domain;
     if (!vsr::transport::startProgram("vsr-servo", common, domain)) return 0;
     if (!(waitDevices > 0.0 && waitDevices <= 3600.0)) {
-      throw vsr::InvalidArgument("--wait-for-devices " + std::to_string(waitDevices) + " must be in (0, 3600] s");
+      throw vsr::InvalidArgument("--wait-for-devices " + std::to_string(waitDevices) +
+                                 " must be in (0, 3600] s");
     }
     nodeOptions.validate();
     freshOptions.validate();
@@ -96,7 +105,8 @@ int main(int argc, char** argv) {
     options.grabTimeout = kGrabTimeout;
     if (!config.empty()) {
       const vsr::config::Node root = vsr::config::loadFile(config);
-      vsr::config::read(root.isMap() && root.has("control") ? root.child("control") : root, options);
+      vsr::config::read(root.isMap() && root.has("control") ? root.child("control") : root,
+                        options);
     }
     const vsr::StereoCalibration calibration = vsr::StereoCalibration::load(calibFile);
 
@@ -113,7 +123,8 @@ int main(int argc, char** argv) {
       if (tr::stopRequested()) return 0;
       if (since(waitStart) >= waitDevices) {
         throw vsr::IoError("no " + missing + " after " + std::to_string(waitDevices) +
-                           " s (namespace '" + common.ns + "'): are vsr-drive, vsr-pantilt, "
+                           " s (namespace '" + common.ns +
+                           "'): are vsr-drive, vsr-pantilt, "
                            "vsr-camera (and vsr-world with --use-sim-time) running?");
       }
       spdlog::info("waiting for {}", missing);
@@ -123,14 +134,17 @@ int main(int argc, char** argv) {
     devices.camera = &fresh;
     ctl::ServoNode node(devices, calibration, options, nodeOptions);
     const vsr::robot::CameraModel cam = node.servo().camera();
-    spdlog::info("servo ready: preset {}{}, camera {}x{}, period {} s, {} time, attitude {}, "
-                 "max frame age {} s", preset, config.empty() ? "" : " + " + config, cam.width,
-                 cam.height, options.period, useSimTime ? "simulated" : "system",
-                 noAttitude ? "off" : "on", freshOptions.maxAge);
+    spdlog::info(
+        "servo ready: preset {}{}, camera {}x{}, period {} s, {} time, attitude {}, "
+        "max frame age {} s",
+        preset, config.empty() ? "" : " + " + config, cam.width, cam.height, options.period,
+        useSimTime ? "simulated" : "system", noAttitude ? "off" : "on", freshOptions.maxAge);
 
-    tr::Topic<tr::DesignationMsg> designationTopic(participant, tr::topicName(common.ns, tr::topic::kDesignation));
+    tr::Topic<tr::DesignationMsg> designationTopic(
+        participant, tr::topicName(common.ns, tr::topic::kDesignation));
     tr::Reader<tr::DesignationMsg> designations(participant, designationTopic, tr::latchedQos());
-    tr::Topic<tr::ServoStatusMsg> statusTopic(participant, tr::topicName(common.ns, tr::topic::kServoStatus));
+    tr::Topic<tr::ServoStatusMsg> statusTopic(participant,
+                                              tr::topicName(common.ns, tr::topic::kServoStatus));
     tr::Writer<tr::ServoStatusMsg> statusWriter(participant, statusTopic, tr::stateQos());
     std::uint32_t revision = 0;
     tr::ParameterServer params(
@@ -210,18 +224,20 @@ int main(int argc, char** argv) {
       publish();
       logMessage();
       if (fresh.stale() > staleLogged && since(lastStaleLog) >= 1.0) {
-        spdlog::warn("{} stale frame(s) dropped, not used (latest {:.3f} s old; max frame age {} s); "
-                     "{} in all", fresh.stale() - staleLogged, fresh.lastStaleAge(),
-                     freshOptions.maxAge, fresh.stale());
+        spdlog::warn(
+            "{} stale frame(s) dropped, not used (latest {:.3f} s old; max frame age {} s); "
+            "{} in all",
+            fresh.stale() - staleLogged, fresh.lastStaleAge(), freshOptions.maxAge, fresh.stale());
         staleLogged = fresh.stale();
         lastStaleLog = Clock::now();
       }
       if (since(lastReport) >= 10.0) {
         const vsr::robot::ServoStatus s = node.status();
-        spdlog::info("t = {:.1f} s: {} cycles ({:.1f}/s wall), state {}, range {:.2f} m, v {:.3f} m/s, "
-                     "{} without a frame, {} stale frames dropped", s.time, cycles,
-                     static_cast<double>(cycles - reportedCycles) / since(lastReport), s.state,
-                     s.range, s.vCommand, framesLost, fresh.stale());
+        spdlog::info(
+            "t = {:.1f} s: {} cycles ({:.1f}/s wall), state {}, range {:.2f} m, v {:.3f} m/s, "
+            "{} without a frame, {} stale frames dropped",
+            s.time, cycles, static_cast<double>(cycles - reportedCycles) / since(lastReport),
+            s.state, s.range, s.vCommand, framesLost, fresh.stale());
         reportedCycles = cycles;
         lastReport = Clock::now();
       }

@@ -4,8 +4,9 @@
 // add<Name>Command() and a line in main.cpp.
 #pragma once
 
-#include <CLI/CLI.hpp>
 #include <functional>
+
+#include <CLI/CLI.hpp>
 
 namespace vsr::simapp {
 

@@ -7,6 +7,7 @@
 #include <CLI/CLI.hpp>
 
 #include "commands.h"
+
 #include "vsrover_app/cli.h"
 
 int main(int argc, char** argv) {

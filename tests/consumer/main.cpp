@@ -2,7 +2,6 @@
 // Downstream use of an installed libvsrover: make a sign image, cut a template, find it again.
 #include <cstdio>
 #include <random>
-
 #include <vsrover/correlate/correlator.h>
 #include <vsrover/signal/sign_front_end.h>
 

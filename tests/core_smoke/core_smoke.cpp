@@ -63,7 +63,8 @@ int main() {
   // A shifted frame: the feature moves by (+7, -3) sign pixels = (+35, -12) camera pixels.
   vsr::GrayImage moved(640, 480);
   for (int y = 0; y < 480; ++y) {
-    for (int x = 0; x < 640; ++x) moved(x, y) = frame(std::clamp(x - 35, 0, 639), std::clamp(y + 12, 0, 479));
+    for (int x = 0; x < 640; ++x)
+      moved(x, y) = frame(std::clamp(x - 35, 0, 639), std::clamp(y + 12, 0, 479));
   }
   const vsr::Match s = correlator.search(t, frontEnd.process(vsr::view(moved)));
   check(s.best.x == 67 && s.best.y == 47, "shifted feature found at the shifted place");

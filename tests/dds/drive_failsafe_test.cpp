@@ -5,9 +5,9 @@
 // come; out-of-range, duplicate and late commands are never applied.
 //
 // The stop latencies are behavioural bounds (the requirement itself), measured and printed.
-#include <gtest/gtest.h>
-
 #include <cstdio>
+
+#include <gtest/gtest.h>
 
 #include "harness.h"
 
@@ -16,7 +16,7 @@ namespace {
 
 using transport::DriveReport;
 
-constexpr double kTimeout = 0.3;       // vsr-drive's default command timeout (= deadline)
+constexpr double kTimeout = 0.3;  // vsr-drive's default command timeout (= deadline)
 constexpr double kBound = 2 * kTimeout;
 
 class DriveFailsafe : public ::testing::Test {
@@ -82,13 +82,15 @@ TEST_F(DriveFailsafe, DeletingTheCommandersWriterStopsTheBase) {
   ASSERT_TRUE(observer_.waitFor([](const DriveReport& r) { return r.base.stopped; }, 5.0));
   const double fromLast = observer_.stoppedAt() - observer_.lastAccepted();
   const std::string why = observer_.poll().base.stopReason;
-  std::printf("writer deleted: base stopped %.3f s after the last command (%s)\n", fromLast, why.c_str());
+  std::printf("writer deleted: base stopped %.3f s after the last command (%s)\n", fromLast,
+              why.c_str());
   EXPECT_LE(fromLast, kBound);
   // Normally the writer's disappearance (the matched count drops) is seen within milliseconds;
   // on a loaded machine the watchdog may come first. Either is within the bound.
   EXPECT_TRUE(why.find("commander gone") != std::string::npos || silenceStop(why)) << why;
   EXPECT_TRUE(cmd->running());  // the participant is still there
-  EXPECT_TRUE(eventually([&] { return cmd->stdoutText().find("writer deleted") != std::string::npos; }, 3.0));
+  EXPECT_TRUE(eventually(
+      [&] { return cmd->stdoutText().find("writer deleted") != std::string::npos; }, 3.0));
   staysStill(1.0);
 }
 
@@ -98,7 +100,8 @@ TEST_F(DriveFailsafe, CommandsThatJustStopStopTheBase) {
   ASSERT_TRUE(observer_.waitFor([](const DriveReport& r) { return r.base.stopped; }, 5.0));
   const double fromLast = observer_.stoppedAt() - observer_.lastAccepted();
   const std::string why = observer_.poll().base.stopReason;
-  std::printf("commands stopped: base stopped %.3f s after the last command (%s)\n", fromLast, why.c_str());
+  std::printf("commands stopped: base stopped %.3f s after the last command (%s)\n", fromLast,
+              why.c_str());
   EXPECT_LE(fromLast, kBound);
   EXPECT_GE(fromLast, 0.8 * kTimeout);  // not before the timeout
   EXPECT_TRUE(silenceStop(why)) << why;
@@ -112,17 +115,21 @@ TEST_F(DriveFailsafe, OutOfRangeCommandsAreRejectedAndNeverApplied) {
   ASSERT_TRUE(observer_.waitFor([](const DriveReport& r) { return r.rejected >= 1; }, 5.0));
   const DriveReport r = observer_.poll();
   EXPECT_TRUE(r.base.stopped);
-  EXPECT_NE(r.lastRejection.find("linear.x = 0.5 m/s exceeds max_speed 0.09 m/s"), std::string::npos)
+  EXPECT_NE(r.lastRejection.find("linear.x = 0.5 m/s exceeds max_speed 0.09 m/s"),
+            std::string::npos)
       << r.lastRejection;
   EXPECT_EQ(r.accepted, 0U);
   EXPECT_EQ(observer_.maxCommandedV(), 0.0);
   EXPECT_EQ(r.base.odometer, 0.0);
-  EXPECT_NE(drive_->stderrText().find("rejected command on rt/" + ns() + "/cmd_vel"), std::string::npos);
+  EXPECT_NE(drive_->stderrText().find("rejected command on rt/" + ns() + "/cmd_vel"),
+            std::string::npos);
 }
 
 TEST_F(DriveFailsafe, DuplicateAndLateMessagesAreDroppedNotApplied) {
-  transport::Topic<transport::TwistMsg> topic(participant_, transport::topicName(ns(), transport::topic::kCmdVel));
-  transport::Writer<transport::TwistMsg> writer(participant_, topic, transport::commandWriterQos(kTimeout));
+  transport::Topic<transport::TwistMsg> topic(
+      participant_, transport::topicName(ns(), transport::topic::kCmdVel));
+  transport::Writer<transport::TwistMsg> writer(participant_, topic,
+                                                transport::commandWriterQos(kTimeout));
   ASSERT_TRUE(writer.waitForReaders(1, 10.0));
   transport::TwistMsg t{};
   t.linear.x = 0.04;
@@ -131,7 +138,7 @@ TEST_F(DriveFailsafe, DuplicateAndLateMessagesAreDroppedNotApplied) {
   ASSERT_TRUE(observer_.waitFor([](const DriveReport& r) { return r.accepted == 1; }, 5.0));
   // Keep-last 1 on both sides: one sample at a time, or a newer one replaces an older in flight.
   const dds_time_t bad[3] = {stamp, stamp - DDS_MSECS(20), dds_time() - DDS_SECS(2)};  // duplicate,
-  for (std::uint32_t k = 0; k < 3; ++k) {                                              // out of order, late
+  for (std::uint32_t k = 0; k < 3; ++k) {  // out of order, late
     writer.writeAt(t, bad[k]);
     ASSERT_TRUE(observer_.waitFor([k](const DriveReport& r) { return r.dropped >= k + 1; }, 5.0))
         << "sample " << k << ": dropped " << observer_.poll().dropped;
@@ -143,7 +150,8 @@ TEST_F(DriveFailsafe, DuplicateAndLateMessagesAreDroppedNotApplied) {
   ASSERT_TRUE(observer_.waitFor([](const DriveReport& d) { return d.base.stopped; }, 5.0));
   EXPECT_LE(observer_.stoppedAt() - observer_.lastAccepted(), kBound);
   EXPECT_GE(observer_.stoppedAt() - observer_.lastAccepted(), 0.8 * kTimeout);
-  EXPECT_NE(drive_->stderrText().find("dropped duplicate or out-of-order sample"), std::string::npos);
+  EXPECT_NE(drive_->stderrText().find("dropped duplicate or out-of-order sample"),
+            std::string::npos);
   EXPECT_NE(drive_->stderrText().find("dropped late sample"), std::string::npos);
 }
 

@@ -4,9 +4,6 @@
 // fails), ended by their process id, and an observer of drive/state.
 #pragma once
 
-#include <gtest/gtest.h>
-#include <unistd.h>
-
 #include <chrono>
 #include <csignal>
 #include <filesystem>
@@ -16,7 +13,10 @@
 #include <sstream>
 #include <string>
 #include <thread>
+#include <unistd.h>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/transport/drive.h"
 #include "vsrover/transport/process.h"
@@ -31,7 +31,9 @@ inline double since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
 }
 
-inline void sleepFor(double s) { std::this_thread::sleep_for(std::chrono::duration<double>(s)); }
+inline void sleepFor(double s) {
+  std::this_thread::sleep_for(std::chrono::duration<double>(s));
+}
 
 /// A domain id in 1 .. 230 for this test process.
 inline int domain() {
@@ -43,7 +45,9 @@ inline int domain() {
 }
 
 /// A namespace of this test process's own.
-inline std::string ns() { return "t" + std::to_string(::getpid()); }
+inline std::string ns() {
+  return "t" + std::to_string(::getpid());
+}
 
 inline transport::DomainOptions domainOptions() {
   ::unsetenv("CYCLONEDDS_URI");
@@ -96,8 +100,9 @@ class Process {
       EXPECT_EQ(proc_.terminate(5.0), 0) << name_ << " did not exit cleanly on SIGTERM";
     }
     if (::testing::Test::HasFailure()) {
-      std::cerr << "---- " << name_ << " (pid " << proc_.pid() << ") stderr:\n" << slurp(log_)
-                << "---- stdout:\n" << slurp(out_) << "----\n";
+      std::cerr << "---- " << name_ << " (pid " << proc_.pid() << ") stderr:\n"
+                << slurp(log_) << "---- stdout:\n"
+                << slurp(out_) << "----\n";
     }
   }
   Process(const Process&) = delete;
@@ -154,7 +159,12 @@ class DriveObserver {
     return latest_;
   }
   bool waitFor(const std::function<bool(const transport::DriveReport&)>& pred, double timeout) {
-    return eventually([&] { poll(); return seen_ && pred(latest_); }, timeout);
+    return eventually(
+        [&] {
+          poll();
+          return seen_ && pred(latest_);
+        },
+        timeout);
   }
   /// Drive's stamp of the state that first counted the last accepted command.
   [[nodiscard]] double lastAccepted() const { return lastAccepted_; }

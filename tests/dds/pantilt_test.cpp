@@ -2,11 +2,12 @@
 // vsr-pantilt across processes: the head holds position when the commanding process's rate
 // commands stop (it exits), out-of-limit commands are refused, and a restarted pan-tilt process
 // (kill -9, start again) is picked up by the client, which re-sends its position command.
-#include <gtest/gtest.h>
-
 #include <cmath>
 
+#include <gtest/gtest.h>
+
 #include "harness.h"
+
 #include "vsrover/transport/head.h"
 
 namespace vsr::ddstest {
@@ -20,10 +21,12 @@ class PanTiltProcess : public ::testing::Test {
     return std::make_unique<Process>("vsr-pantilt", VSR_PANTILT_EXE, std::vector<std::string>{});
   }
   bool at(double pan, double tilt, double timeout = 5.0) {
-    return eventually([&] {
-      const robot::HeadState s = client_.state();
-      return std::abs(s.pan - pan) < 1e-6 && std::abs(s.tilt - tilt) < 1e-6;
-    }, timeout);
+    return eventually(
+        [&] {
+          const robot::HeadState s = client_.state();
+          return std::abs(s.pan - pan) < 1e-6 && std::abs(s.tilt - tilt) < 1e-6;
+        },
+        timeout);
   }
   transport::Participant participant_{domainOptions()};
   transport::DdsPanTilt client_{participant_, transport::DdsPanTiltOptions{ns(), 0.3}};
@@ -33,13 +36,16 @@ TEST_F(PanTiltProcess, HoldsPositionWhenTheRateCommanderStops) {
   auto head = startHead();
   ASSERT_TRUE(client_.waitForServer(10.0));
   auto cmd = std::make_unique<Process>(
-      "vsr-dds", VSR_DDS_EXE, std::vector<std::string>{"head", "--pan-rate", "0.4", "--for", "0.6"});
+      "vsr-dds", VSR_DDS_EXE,
+      std::vector<std::string>{"head", "--pan-rate", "0.4", "--for", "0.6"});
   ASSERT_TRUE(eventually([&] { return client_.state().pan > 0.05; }, 10.0));
   EXPECT_EQ(cmd->wait(10.0), 0);
-  ASSERT_TRUE(eventually([&] {
-    auto s = client_.status();
-    return s && s->mode == HeadMode::kHold;
-  }, 3.0));
+  ASSERT_TRUE(eventually(
+      [&] {
+        auto s = client_.status();
+        return s && s->mode == HeadMode::kHold;
+      },
+      3.0));
   sleepFor(0.15);
   const double held = client_.state().pan;
   sleepFor(0.5);
@@ -52,13 +58,16 @@ TEST_F(PanTiltProcess, RefusesOutOfLimitCommands) {
   ASSERT_TRUE(client_.waitForServer(10.0));
   const robot::HeadLimits l = client_.limits();
   client_.commandAngles(0.0, l.tiltMax + 0.1);
-  ASSERT_TRUE(eventually([&] {
-    auto s = client_.status();
-    return s && s->rejected == 1;
-  }, 5.0));
+  ASSERT_TRUE(eventually(
+      [&] {
+        auto s = client_.status();
+        return s && s->rejected == 1;
+      },
+      5.0));
   EXPECT_NE(client_.status()->lastRejection.find("tilt angle"), std::string::npos);
   EXPECT_NEAR(client_.state().tilt, 0.0, 1e-12);
-  EXPECT_NE(head->stderrText().find("rejected command on rt/" + ns() + "/head/command"), std::string::npos);
+  EXPECT_NE(head->stderrText().find("rejected command on rt/" + ns() + "/head/command"),
+            std::string::npos);
 }
 
 TEST_F(PanTiltProcess, ARestartedHeadProcessIsPickedUpAndGetsThePositionAgain) {

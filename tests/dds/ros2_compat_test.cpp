@@ -7,17 +7,17 @@
 //
 // Nothing from vsrover's DDS wrappers is used on the DDS side here; vsrover's process helper
 // only starts and ends the programs.
-#include <gtest/gtest.h>
-#include <unistd.h>
-
-#include <dds/dds.h>
-#include <dds/ddsi/ddsi_serdata.h>
-
 #include <chrono>
 #include <cstring>
 #include <random>
 #include <string>
 #include <thread>
+#include <unistd.h>
+
+#include <dds/dds.h>
+#include <dds/ddsi/ddsi_serdata.h>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/dds/geometry_msgs.h"
 #include "vsrover/dds/sensor_msgs.h"
@@ -36,14 +36,17 @@ int domainId() {
   return id;
 }
 
-double since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+double since(Clock::time_point t) {
+  return std::chrono::duration<double>(Clock::now() - t).count();
+}
 
 // What a ROS 2 node does: CYCLONEDDS_URI, and a participant in ROS_DOMAIN_ID.
 class Ros2Side : public ::testing::Test {
  protected:
   void SetUp() override {
     ::setenv("CYCLONEDDS_URI", "file://" VSR_LOOPBACK_XML, 1);
-    participant_ = dds_create_participant(static_cast<dds_domainid_t>(domainId()), nullptr, nullptr);
+    participant_ =
+        dds_create_participant(static_cast<dds_domainid_t>(domainId()), nullptr, nullptr);
     ASSERT_GT(participant_, 0) << dds_strretcode(participant_);
   }
   void TearDown() override {
@@ -145,8 +148,9 @@ TEST_F(Ros2Side, TwistDrivesVsrDriveAndJointStatesComeFromVsrPantilt) {
   EXPECT_GE(last.commands_accepted, 5U);
 
   // sensor_msgs/JointState from vsr-pantilt, with a default ROS 2 subscription.
-  const dds_entity_t jsTopic = dds_create_topic(participant_, &sensor_msgs_msg_dds__JointState__desc,
-                                                "rt/head/joint_states", nullptr, nullptr);
+  const dds_entity_t jsTopic =
+      dds_create_topic(participant_, &sensor_msgs_msg_dds__JointState__desc, "rt/head/joint_states",
+                       nullptr, nullptr);
   const dds_entity_t jsReader = dds_create_reader(participant_, jsTopic, rq, nullptr);
   dds_delete_qos(rq);
   ASSERT_GT(jsReader, 0);
@@ -199,7 +203,8 @@ TEST_F(Ros2Side, TwistDrivesVsrDriveAndJointStatesComeFromVsrPantilt) {
     const dds_return_t n = dds_take(stateReader, samples, infos, 8, 8);
     for (int i = 0; i < n; ++i) {
       if (infos[i].valid_data) {
-        stopped = stopped || static_cast<const vsrover_msgs_msg_dds__DriveState_*>(samples[i])->stopped;
+        stopped =
+            stopped || static_cast<const vsrover_msgs_msg_dds__DriveState_*>(samples[i])->stopped;
       }
     }
     if (n > 0) dds_return_loan(stateReader, samples, n);

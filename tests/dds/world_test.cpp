@@ -4,12 +4,13 @@
 // robot/ interfaces a controller uses) with simulated time. One world: driving moves the body
 // and the images, the head command moves the head the cameras look from, frames are stamped on
 // the simulated clock. Killing vsr-drive stops the simulated base (vsr-world's own watchdog).
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <cstring>
 
+#include <gtest/gtest.h>
+
 #include "harness.h"
+
 #include "vsrover/transport/devices.h"
 #include "vsrover/transport/servo_messages.h"
 
@@ -29,7 +30,12 @@ class TruthObserver {
     return latest_;
   }
   bool waitFor(const std::function<bool(const transport::SimTruth&)>& pred, double timeout) {
-    return eventually([&] { poll(); return seen_ && pred(latest_); }, timeout);
+    return eventually(
+        [&] {
+          poll();
+          return seen_ && pred(latest_);
+        },
+        timeout);
   }
 
  private:
@@ -50,9 +56,9 @@ TEST(WorldProcesses, OneConsistentWorldAcrossProcesses) {
   const std::string worldNs = ns() + "/sim";
   const std::string scenario = std::string(VSR_SCENARIO_DIR) + "/ledge_8m.yaml";
   // The world publishes clock and imu in the controller's namespace.
-  Process world("vsr-world", VSR_WORLD_EXE,
-                {scenario, "--namespace", worldNs, "--public-namespace", ns(), "--camera-rate", "5"},
-                false);
+  Process world(
+      "vsr-world", VSR_WORLD_EXE,
+      {scenario, "--namespace", worldNs, "--public-namespace", ns(), "--camera-rate", "5"}, false);
   const std::vector<std::string> backend{"--backend", "world", "--world-namespace", worldNs};
   transport::Participant p(domainOptions());
   TruthObserver truth(p, worldNs);
@@ -110,9 +116,12 @@ TEST(WorldProcesses, OneConsistentWorldAcrossProcesses) {
 
   // The head: a command to the head process moves the head in the one world.
   dev.head->commandAngles(0.3, -0.2);
-  EXPECT_TRUE(truth.waitFor([](const transport::SimTruth& t) {
-    return std::abs(t.pan - 0.3) < 0.01 && std::abs(t.tilt + 0.2) < 0.01;
-  }, 5.0)) << truth.poll().pan;
+  EXPECT_TRUE(truth.waitFor(
+      [](const transport::SimTruth& t) {
+        return std::abs(t.pan - 0.3) < 0.01 && std::abs(t.tilt + 0.2) < 0.01;
+      },
+      5.0))
+      << truth.poll().pan;
   EXPECT_NEAR(dev.head->state().pan, truth.poll().pan, 0.01);
 }
 

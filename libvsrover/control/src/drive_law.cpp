@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "option_checks.h"
+
 #include "vsrover/core/format.h"
 #include "vsrover/core/units.h"
 

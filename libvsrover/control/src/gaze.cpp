@@ -9,6 +9,7 @@
 #include <visp3/vs/vpAdaptiveGain.h>
 
 #include "option_checks.h"
+
 #include "vsrover/core/format.h"
 
 namespace vsr::control {

@@ -15,15 +15,16 @@ namespace vsr::control::detail {
 inline void inRange(const std::string& component, const std::string& field, double v, double lo,
                     double hi) {
   if (!std::isfinite(v) || v < lo || v > hi) {
-    throw InvalidArgument(component + " option " + field + " = " + formatNumber(v) + " is outside [" +
-                          formatNumber(lo) + ", " + formatNumber(hi) + "]");
+    throw InvalidArgument(component + " option " + field + " = " + formatNumber(v) +
+                          " is outside [" + formatNumber(lo) + ", " + formatNumber(hi) + "]");
   }
 }
 
 /// Throws unless v > 0 and finite.
 inline void positive(const std::string& component, const std::string& field, double v) {
   if (!std::isfinite(v) || v <= 0.0) {
-    throw InvalidArgument(component + " option " + field + " = " + formatNumber(v) + " must be > 0");
+    throw InvalidArgument(component + " option " + field + " = " + formatNumber(v) +
+                          " must be > 0");
   }
 }
 

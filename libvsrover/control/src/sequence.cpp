@@ -8,8 +8,8 @@
 
 #include "option_checks.h"
 
-#include "vsrover/core/format.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/core/units.h"
 
 namespace vsr::control {
@@ -146,7 +146,8 @@ void SequenceExecutor::startPanorama(double now) {
   shot_ = 0;
   shotStart_ = now;
   reachedAt_.reset();
-  devices_.head->commandAngles(seq_.panorama->panDeg[0] * kRadPerDeg, seq_.panorama->tiltDeg * kRadPerDeg);
+  devices_.head->commandAngles(seq_.panorama->panDeg[0] * kRadPerDeg,
+                               seq_.panorama->tiltDeg * kRadPerDeg);
 }
 
 void SequenceExecutor::finish(double now) {
@@ -182,9 +183,10 @@ void SequenceExecutor::afterCycle(const CycleRecord& r) {
       const bool refused = node_.message().rfind(name, 0) == 0;
       if (refused || (std::isfinite(started_) && now - started_ > kNotHandled)) {
         outcome_ = "refused";
-        reason_ = refused ? node_.message()
-                          : "designation " + std::to_string(seq_.id) + " was not handled in " +
-                                formatFixed(kNotHandled, 0) + " s (an id not above the last one used?)";
+        reason_ = refused
+                      ? node_.message()
+                      : "designation " + std::to_string(seq_.id) + " was not handled in " +
+                            formatFixed(kNotHandled, 0) + " s (an id not above the last one used?)";
         if (seq_.panorama) {
           startPanorama(now);
         } else {
@@ -213,20 +215,20 @@ void SequenceExecutor::afterCycle(const CycleRecord& r) {
   const PanoramaStep& p = *seq_.panorama;
   const robot::HeadState h = r.frame ? r.head : devices_.head->state();
   const double pan = p.panDeg[shot_], tilt = p.tiltDeg;
-  const bool there =
-      std::abs(h.pan / kRadPerDeg - pan) <= p.tolerance && std::abs(h.tilt / kRadPerDeg - tilt) <= p.tolerance;
+  const bool there = std::abs(h.pan / kRadPerDeg - pan) <= p.tolerance &&
+                     std::abs(h.tilt / kRadPerDeg - tilt) <= p.tolerance;
   bool next = false;
   if (there && !reachedAt_) reachedAt_ = now;
   if (reachedAt_ && r.frame && now - *reachedAt_ >= p.settle - 1e-9) {
     const robot::StereoFrame& f = node_.servo().frame();
     if (!f.left.empty()) {
       ++taken_;
-      frames_.push_back(PanoramaFrame{f.time,
-                                      "sequence " + std::to_string(seq_.id) + " image " +
-                                          std::to_string(shot_ + 1) + "/" +
-                                          std::to_string(p.panDeg.size()) + " pan " +
-                                          formatFixed(h.pan / kRadPerDeg, 1) + " tilt " + formatFixed(h.tilt / kRadPerDeg, 1),
-                                      f.left});
+      frames_.push_back(PanoramaFrame{
+          f.time,
+          "sequence " + std::to_string(seq_.id) + " image " + std::to_string(shot_ + 1) + "/" +
+              std::to_string(p.panDeg.size()) + " pan " + formatFixed(h.pan / kRadPerDeg, 1) +
+              " tilt " + formatFixed(h.tilt / kRadPerDeg, 1),
+          f.left});
       next = true;
     }
   } else if (now - shotStart_ > p.timeout) {

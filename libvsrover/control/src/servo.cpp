@@ -9,8 +9,8 @@
 
 #include "option_checks.h"
 
-#include "vsrover/core/format.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/track/sign_correlation_tracker.h"
 
 namespace vsr::control {
@@ -291,7 +291,8 @@ bool VisualServo::designate(Point2d pixel) {
   m.havePrev = false;
   m.supervisor.designate(
       t, m.cycles,
-      "feature designated at (" + formatNumber(pixel.x) + ", " + formatNumber(pixel.y) + "), range " +
+      "feature designated at (" + formatNumber(pixel.x) + ", " + formatNumber(pixel.y) +
+          "), range " +
           (r.valid ? formatNumber(r.estimate.range) + " m" : "unknown (" + r.status + ")"));
   return true;
 }

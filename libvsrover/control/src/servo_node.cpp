@@ -9,8 +9,8 @@
 #include "option_checks.h"
 
 #include "vsrover/control/control_yaml.h"
-#include "vsrover/core/format.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::control {
 namespace {
@@ -32,8 +32,8 @@ ServoOptions forNode(ServoOptions o) {
 
 void ServoNodeOptions::validate() const {
   if (!(maxDesignationAge >= 0.0 && maxDesignationAge <= 3600.0)) {
-    throw InvalidArgument("servo node option max_designation_age = " + formatFixed(maxDesignationAge, 3) +
-                          " s is outside 0 .. 3600 s");
+    throw InvalidArgument("servo node option max_designation_age = " +
+                          formatFixed(maxDesignationAge, 3) + " s is outside 0 .. 3600 s");
   }
 }
 
@@ -114,8 +114,8 @@ DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   const double age = *latestFrame_ - d.time;
   if (std::abs(age) > nodeOptions_.maxDesignationAge + kStampTolerance) {
     return refuse(std::string("stamped ") + formatFixed(std::abs(age), 3) + " s " +
-                  (age > 0.0 ? "before" : "after") +
-                  " the latest frame (t = " + formatFixed(*latestFrame_, 3) + " s; max_designation_age " +
+                  (age > 0.0 ? "before" : "after") + " the latest frame (t = " +
+                  formatFixed(*latestFrame_, 3) + " s; max_designation_age " +
                   formatFixed(nodeOptions_.maxDesignationAge, 3) + " s)");
   }
 
@@ -147,8 +147,9 @@ DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   const robot::CameraModel& cam = servo_->camera();
   if (!std::isfinite(d.u) || !std::isfinite(d.v) || d.u < 0.0 || d.v < 0.0 ||
       d.u > cam.width - 1.0 || d.v > cam.height - 1.0) {
-    return refuse("pixel (" + formatFixed(d.u, 1) + ", " + formatFixed(d.v, 1) + ") is outside the " +
-                  std::to_string(cam.width) + "x" + std::to_string(cam.height) + " image");
+    return refuse("pixel (" + formatFixed(d.u, 1) + ", " + formatFixed(d.v, 1) +
+                  ") is outside the " + std::to_string(cam.width) + "x" +
+                  std::to_string(cam.height) + " image");
   }
   ServoOptions next = options_;
   if (!(std::isfinite(d.stoppingDistance) && d.stoppingDistance >= 0.0)) {
@@ -180,8 +181,9 @@ DesignationOutcome ServoNode::handle(const robot::Designation& d) {
   if (approach) servo_->approach();
   noteTransitions();
   o.accepted = true;
-  o.message = name + " accepted: " + (approach ? "approach" : "fixate") + " (" + formatFixed(d.u, 1) +
-              ", " + formatFixed(d.v, 1) + "), stopping distance " + formatFixed(next.drive.stopDistance, 2) + " m";
+  o.message = name + " accepted: " + (approach ? "approach" : "fixate") + " (" +
+              formatFixed(d.u, 1) + ", " + formatFixed(d.v, 1) + "), stopping distance " +
+              formatFixed(next.drive.stopDistance, 2) + " m";
   message_ = o.message;
   return o;
 }

@@ -2,6 +2,7 @@
 #include "vsrover/control/supervisor.h"
 
 #include "option_checks.h"
+
 #include "vsrover/core/format.h"
 
 namespace vsr::control {

@@ -45,9 +45,13 @@ DataPath DataPath::standard(const fs::path& firstDir) {
   return p;
 }
 
-void DataPath::prepend(const fs::path& folder) { folders_.insert(folders_.begin(), folder); }
+void DataPath::prepend(const fs::path& folder) {
+  folders_.insert(folders_.begin(), folder);
+}
 
-void DataPath::append(const fs::path& folder) { folders_.push_back(folder); }
+void DataPath::append(const fs::path& folder) {
+  folders_.push_back(folder);
+}
 
 fs::path DataPath::find(const std::string& name) const {
   std::error_code ec;

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-#include <gtest/gtest.h>
+#include "vsrover/core/data_path.h"
 
 #include <cstdlib>
 #include <fstream>
 
-#include "vsrover/core/data_path.h"
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
 
 namespace vsr {

@@ -20,10 +20,10 @@ void checkCompatible(const SignTemplate& t, const SignImage& image) {
   if (image.empty()) throw InvalidArgument("correlator: the sign image is empty");
   if (!(t.info().dog == image.info().dog)) {
     throw InvalidArgument("correlator: template made with DoG windows " + dogText(t.info().dog) +
-                          " cannot be searched in an image made with " +
-                          dogText(image.info().dog));
+                          " cannot be searched in an image made with " + dogText(image.info().dog));
   }
-  if (std::abs(t.scaleX() - image.scaleX()) > 1e-9 || std::abs(t.scaleY() - image.scaleY()) > 1e-9) {
+  if (std::abs(t.scaleX() - image.scaleX()) > 1e-9 ||
+      std::abs(t.scaleY() - image.scaleY()) > 1e-9) {
     throw InvalidArgument("correlator: template at " + std::to_string(t.scaleX()) + "x" +
                           std::to_string(t.scaleY()) +
                           " camera pixels per pixel cannot be searched in an image at " +
@@ -95,8 +95,7 @@ void SearchOptions::validate() const {
   }
 }
 
-Correlator::Correlator(Kernel kernel)
-    : kernel_(kernel == Kernel::kAuto ? bestKernel() : kernel) {
+Correlator::Correlator(Kernel kernel) : kernel_(kernel == Kernel::kAuto ? bestKernel() : kernel) {
   if (!kernelAvailable(kernel_)) {
     throw InvalidArgument("correlator kernel '" + std::string(kernelName(kernel_)) +
                           "' is not available on this machine");
@@ -149,9 +148,12 @@ Match Correlator::search(const SignTemplate& templ, const SignImage& image,
     for (int i = 1; i < w; ++i) top = std::max(top, row[i]);
     rowMax_[static_cast<std::size_t>(j)] = top;
   }
-  const auto bestRow = static_cast<int>(std::max_element(rowMax_.begin(), rowMax_.end()) - rowMax_.begin());
+  const auto bestRow =
+      static_cast<int>(std::max_element(rowMax_.begin(), rowMax_.end()) - rowMax_.begin());
   const std::int32_t* bestRowData = data + static_cast<std::ptrdiff_t>(bestRow) * w;
-  const int bi = static_cast<int>(std::find(bestRowData, bestRowData + w, rowMax_[static_cast<std::size_t>(bestRow)]) - bestRowData);
+  const int bi = static_cast<int>(
+      std::find(bestRowData, bestRowData + w, rowMax_[static_cast<std::size_t>(bestRow)]) -
+      bestRowData);
   const int bj = bestRow;
   const int bestAt = bj * w + bi;
   Match m;

@@ -9,6 +9,8 @@ SurfaceFn surfaceFunction(Kernel kernel) {
   return kernel == Kernel::kScalar ? &scoreSurfaceScalar : nullptr;
 }
 
-bool cpuSupports(Kernel kernel) { return kernel == Kernel::kScalar; }
+bool cpuSupports(Kernel kernel) {
+  return kernel == Kernel::kScalar;
+}
 
 }  // namespace vsr::detail

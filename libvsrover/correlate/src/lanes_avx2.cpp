@@ -3,11 +3,10 @@
 // counted with two 16-entry table look-ups (vpshufb on the low and high nibbles); byte counts
 // are summed with vpaddb for up to 31 template lanes (31 * 8 = 248 fits a byte) and then
 // widened with vpsadbw. Two vectors of four positions each are in flight per iteration.
-#include <immintrin.h>
-
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <immintrin.h>
 
 #include "lane_kernels_x86.h"
 
@@ -26,7 +25,8 @@ inline __m256i load(const std::uint64_t* p) {
 // Adds the four 64-bit sums to acc[0..3] (each sum < 2^31).
 inline void addSums(std::int32_t* acc, __m256i sums) {
   // Pick the low 32 bits of each 64-bit lane into the low 128 bits.
-  const __m256i packed = _mm256_permutevar8x32_epi32(sums, _mm256_setr_epi32(0, 2, 4, 6, 0, 0, 0, 0));
+  const __m256i packed =
+      _mm256_permutevar8x32_epi32(sums, _mm256_setr_epi32(0, 2, 4, 6, 0, 0, 0, 0));
   __m128i* a = reinterpret_cast<__m128i*>(acc);  // NOLINT: intrinsic store
   _mm_storeu_si128(a, _mm_add_epi32(_mm_loadu_si128(a), _mm256_castsi256_si128(packed)));
 }
@@ -50,8 +50,10 @@ inline void accumulateLanes(const std::uint64_t* lanes, int n, std::ptrdiff_t st
       const std::uint64_t* l = lanes + i + k0 * stride;
       for (int k = k0; k < k1; ++k, l += stride) {
         const __m256i t = _mm256_set1_epi64x(static_cast<long long>(templ[k]));
-        bytesA = _mm256_add_epi8(bytesA, popcountBytes(_mm256_xor_si256(load(l), t), table, lowNibble));
-        bytesB = _mm256_add_epi8(bytesB, popcountBytes(_mm256_xor_si256(load(l + 4), t), table, lowNibble));
+        bytesA =
+            _mm256_add_epi8(bytesA, popcountBytes(_mm256_xor_si256(load(l), t), table, lowNibble));
+        bytesB = _mm256_add_epi8(bytesB,
+                                 popcountBytes(_mm256_xor_si256(load(l + 4), t), table, lowNibble));
       }
       sumA = _mm256_add_epi64(sumA, _mm256_sad_epu8(bytesA, zero));
       sumB = _mm256_add_epi64(sumB, _mm256_sad_epu8(bytesB, zero));

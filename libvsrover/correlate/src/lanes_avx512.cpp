@@ -1,17 +1,18 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Compiled with -mavx512f -mavx512vpopcntdq (x86-64 only): vpopcntq counts eight 64-bit lanes
 // per instruction. Up to four vectors of eight positions each are in flight per iteration.
-#include <immintrin.h>
-
 #include <bit>
 #include <cstddef>
 #include <cstdint>
+#include <immintrin.h>
 
 #include "lane_kernels_x86.h"
 
 namespace {  // NOLINT(cert-dcl59-cpp)
 
-inline __m512i load(const std::uint64_t* p) { return _mm512_loadu_si512(p); }
+inline __m512i load(const std::uint64_t* p) {
+  return _mm512_loadu_si512(p);
+}
 
 // Adds eight 64-bit sums (each < 2^31) to acc[0..7].
 inline void addSums(std::int32_t* acc, __m512i sums) {

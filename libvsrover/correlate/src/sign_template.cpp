@@ -43,8 +43,8 @@ SignTemplate::SignTemplate(Size size, const SignImage& like)
 SignTemplate SignTemplate::cut(const SignImage& image, int anchorX, int anchorY, Size size) {
   checkSide(size);
   if (size.width > image.width() || size.height > image.height()) {
-    throw SizeError("template " + toString(size) + " is larger than the " +
-                    toString(image.size()) + " sign image");
+    throw SizeError("template " + toString(size) + " is larger than the " + toString(image.size()) +
+                    " sign image");
   }
   const Rect r{anchorX - size.width / 2, anchorY - size.height / 2, size.width, size.height};
   if (!Rect{0, 0, image.width(), image.height()}.contains(r)) {

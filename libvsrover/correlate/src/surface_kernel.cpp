@@ -6,13 +6,13 @@
 #include <string>
 
 #include "lane_kernels.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr {
 namespace {
 
-constexpr Kernel kConcrete[] = {Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2,
-                                Kernel::kAvx512};
+constexpr Kernel kConcrete[] = {Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2, Kernel::kAvx512};
 
 Kernel resolve(Kernel kernel) {
   if (kernel == Kernel::kAuto) return bestKernel();
@@ -55,8 +55,8 @@ std::string_view kernelName(Kernel kernel) {
 }
 
 Kernel parseKernel(std::string_view name) {
-  for (Kernel k : {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2,
-                   Kernel::kAvx512}) {
+  for (Kernel k :
+       {Kernel::kAuto, Kernel::kScalar, Kernel::kPopcnt, Kernel::kAvx2, Kernel::kAvx512}) {
     if (name == kernelName(k)) return k;
   }
   throw InvalidArgument("unknown correlator kernel '" + std::string(name) +
@@ -93,8 +93,8 @@ void SurfaceScratch::reserve(int ny, int templateHeight) {
 void scoreSurface(const SurfaceJob& job, SurfaceScratch& scratch, Kernel kernel) {
   const detail::SurfaceFn fn = detail::surfaceFunction(resolve(kernel));
   scratch.reserve(job.ny, job.templ.height);
-  fn(job, detail::SurfaceBuffers{scratch.lanes_.data(), scratch.paired_.data(),
-                                 scratch.templ_.data()});
+  fn(job,
+     detail::SurfaceBuffers{scratch.lanes_.data(), scratch.paired_.data(), scratch.templ_.data()});
 }
 
 }  // namespace vsr

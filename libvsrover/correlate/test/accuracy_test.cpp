@@ -3,12 +3,10 @@
 // motions: sub-pixel shifts, and photometric changes the paper says the sign of the DoG ignores.
 // OpenCV's normalised cross-correlation runs the same trials beside it; the table is printed
 // and written to correlator_accuracy.md in the working directory.
-#include <gtest/gtest.h>
-
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
-#include <cmath>
 #include <fstream>
 #include <map>
 #include <random>
@@ -17,6 +15,8 @@
 #include <vector>
 
 #include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/correlate/correlator.h"
 #include "vsrover/signal/adapt_opencv.h"
@@ -31,7 +31,9 @@ namespace {
 // onto the wrong period or a neighbouring brick edge: the accuracy goals apply to the first; the
 // second is reported beside them with a looser bound (NCC fares worse on it).
 const char* const kTextures[] = {"gravel.png", "grass.png", "moon.png", "brick.png"};
-bool periodic(const std::string& name) { return name == "brick.png"; }
+bool periodic(const std::string& name) {
+  return name == "brick.png";
+}
 
 struct Stats {
   std::vector<double> errors;  // Euclidean error per trial, pixels of the searched image
@@ -43,10 +45,11 @@ struct Stats {
     return errors.empty() ? 0 : s / static_cast<double>(errors.size());
   }
   [[nodiscard]] double fractionWithin(double limit) const {
-    return errors.empty() ? 0
-                          : static_cast<double>(std::count_if(errors.begin(), errors.end(),
-                                                              [&](double e) { return e <= limit; })) /
-                                static_cast<double>(errors.size());
+    return errors.empty()
+               ? 0
+               : static_cast<double>(std::count_if(errors.begin(), errors.end(),
+                                                   [&](double e) { return e <= limit; })) /
+                     static_cast<double>(errors.size());
   }
   [[nodiscard]] double worst() const {
     return errors.empty() ? 0 : *std::max_element(errors.begin(), errors.end());
@@ -56,7 +59,8 @@ struct Stats {
 // OpenCV NCC on the same 8-bit image the sign image was made from, with a parabola sub-pixel
 // fit (the usual companion of matchTemplate). Returns the template centre found.
 cv::Point2d nccFind(const cv::Mat& ref, cv::Point centre, const cv::Mat& img, cv::Size t) {
-  const cv::Mat templ = ref(cv::Rect(centre.x - t.width / 2, centre.y - t.height / 2, t.width, t.height));
+  const cv::Mat templ =
+      ref(cv::Rect(centre.x - t.width / 2, centre.y - t.height / 2, t.width, t.height));
   cv::Mat r;
   cv::matchTemplate(img, templ, r, cv::TM_CCOEFF_NORMED);
   cv::Point best;
@@ -67,8 +71,10 @@ cv::Point2d nccFind(const cv::Mat& ref, cv::Point centre, const cv::Mat& img, cv
   };
   double dx = 0;
   double dy = 0;
-  if (best.x > 0 && best.x + 1 < r.cols) dx = fit(r.at<float>(best.y, best.x - 1), r.at<float>(best), r.at<float>(best.y, best.x + 1));
-  if (best.y > 0 && best.y + 1 < r.rows) dy = fit(r.at<float>(best.y - 1, best.x), r.at<float>(best), r.at<float>(best.y + 1, best.x));
+  if (best.x > 0 && best.x + 1 < r.cols)
+    dx = fit(r.at<float>(best.y, best.x - 1), r.at<float>(best), r.at<float>(best.y, best.x + 1));
+  if (best.y > 0 && best.y + 1 < r.rows)
+    dy = fit(r.at<float>(best.y - 1, best.x), r.at<float>(best), r.at<float>(best.y + 1, best.x));
   return {best.x + dx + t.width / 2, best.y + dy + t.height / 2};
 }
 
@@ -151,13 +157,15 @@ std::string markdownTable(const std::map<std::string, std::pair<Stats, Stats>>& 
      << " px | NCC: mean err | NCC: within " << limit << " px |\n|---|---|---|---|---|---|---|\n";
   for (const auto& [name, s] : rows) {
     char sign[96];
-    std::snprintf(sign, sizeof sign, "%.3f | %.1f%%", s.first.mean(), 100 * s.first.fractionWithin(limit));
+    std::snprintf(sign, sizeof sign, "%.3f | %.1f%%", s.first.mean(),
+                  100 * s.first.fractionWithin(limit));
     char ncc[96] = "- | -";  // NCC runs beside the default sub-pixel method only
     if (!s.second.errors.empty()) {
-      std::snprintf(ncc, sizeof ncc, "%.3f | %.1f%%", s.second.mean(), 100 * s.second.fractionWithin(limit));
+      std::snprintf(ncc, sizeof ncc, "%.3f | %.1f%%", s.second.mean(),
+                    100 * s.second.fractionWithin(limit));
     }
-    os << "| " << name << " | " << s.first.errors.size() << " | " << s.first.refused << " | " << sign
-       << " | " << ncc << " |\n";
+    os << "| " << name << " | " << s.first.errors.size() << " | " << s.first.refused << " | "
+       << sign << " | " << ncc << " |\n";
   }
   return os.str();
 }
@@ -191,8 +199,9 @@ TEST(CorrelatorAccuracy, SubpixelShiftsOnRealTextures) {
           for (SubpixelMethod method : {SubpixelMethod::kEquiangular, SubpixelMethod::kParabola}) {
             const bool ncc = method == SubpixelMethod::kEquiangular;
             const TrialResult r = runTrial(textures[t], m, p, a, method, ncc);
-            const std::string key = std::string(subsampled ? "128x128 (4x4 area)" : "full 512x512") +
-                                    ", " + subpixelMethodName(method) + ", " + kTextures[t];
+            const std::string key =
+                std::string(subsampled ? "128x128 (4x4 area)" : "full 512x512") + ", " +
+                subpixelMethodName(method) + ", " + kTextures[t];
             if (!r.designatable) {
               ++rows[key].first.refused;
               continue;
@@ -209,12 +218,13 @@ TEST(CorrelatorAccuracy, SubpixelShiftsOnRealTextures) {
       }
     }
   }
-  appendReport("Sub-pixel shifts (error in pixels of the searched image)", markdownTable(rows, 0.5));
+  appendReport("Sub-pixel shifts (error in pixels of the searched image)",
+               markdownTable(rows, 0.5));
   const std::string method = subpixelMethodName(SearchOptions{}.subpixel);
   int pooledRows = 0;
   for (const auto& [name, st] : natural) {
-    std::cout << name << ": " << st.errors.size() << " trials, mean " << st.mean() << ", within 0.5 px "
-              << 100 * st.fractionWithin(0.5) << "%\n";
+    std::cout << name << ": " << st.errors.size() << " trials, mean " << st.mean()
+              << ", within 0.5 px " << 100 * st.fractionWithin(0.5) << "%\n";
     if (name.find(method) == std::string::npos) continue;
     ++pooledRows;
     EXPECT_GE(st.errors.size(), 150U) << name;
@@ -249,10 +259,10 @@ TEST(CorrelatorAccuracy, PeakStableUnderGainOffsetNoiseAndJpeg) {
     int jpeg;
   };
   const std::vector<Condition> conditions = {
-      {"gain 0.5", 0.5, 0, 0, 0},          {"gain 2.0", 2.0, -120, 0, 0},
-      {"offset +50", 1, 50, 0, 0},         {"offset -50", 1, -50, 0, 0},
-      {"noise sigma 5", 1, 0, 5, 0},       {"noise sigma 10", 1, 0, 10, 0},
-      {"JPEG quality 30", 1, 0, 0, 30},    {"gain 0.7 + noise 10 + JPEG 30", 0.7, 20, 10, 30},
+      {"gain 0.5", 0.5, 0, 0, 0},       {"gain 2.0", 2.0, -120, 0, 0},
+      {"offset +50", 1, 50, 0, 0},      {"offset -50", 1, -50, 0, 0},
+      {"noise sigma 5", 1, 0, 5, 0},    {"noise sigma 10", 1, 0, 10, 0},
+      {"JPEG quality 30", 1, 0, 0, 30}, {"gain 0.7 + noise 10 + JPEG 30", 0.7, 20, 10, 30},
   };
   std::map<std::string, std::pair<Stats, Stats>> rows;
   std::map<std::string, Stats> natural;

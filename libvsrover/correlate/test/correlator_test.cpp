@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/correlate/correlator.h"
+
 #include <gtest/gtest.h>
 
 #include "random_signs.h"
+
 #include "vsrover/core/error.h"
-#include "vsrover/correlate/correlator.h"
 
 namespace vsr {
 namespace {
@@ -56,7 +58,8 @@ TEST(Correlator, SecondPeakFindsARepeatedPattern) {
   const SignTemplate t = SignTemplate::cut(img, 30, 30);
   // Paste a copy with 40 bits flipped at anchor (90, 80).
   for (int y = 0; y < 32; ++y) {
-    for (int x = 0; x < 32; ++x) img.setSign(90 - 16 + x, 80 - 16 + y, t.sign(x, y) != (y * 32 + x < 40));
+    for (int x = 0; x < 32; ++x)
+      img.setSign(90 - 16 + x, 80 - 16 + y, t.sign(x, y) != (y * 32 + x < 40));
   }
   Correlator c;
   const Match m = c.search(t, img);
@@ -72,8 +75,8 @@ TEST(Correlator, SubpixelStaysOnIntegerPeakForSymmetricSurface) {
   const SignImage img = testing::randomSigns(Size{128, 120}, 24);
   const SignTemplate t = SignTemplate::cut(img, 64, 60);
   Correlator c;
-  for (SubpixelMethod method : {SubpixelMethod::kNone, SubpixelMethod::kParabola,
-                                SubpixelMethod::kEquiangular}) {
+  for (SubpixelMethod method :
+       {SubpixelMethod::kNone, SubpixelMethod::kParabola, SubpixelMethod::kEquiangular}) {
     SearchOptions o;
     o.subpixel = method;
     const Match m = c.search(t, img, o);

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
+#include "vsrover/correlate/sign_template.h"
+
 #include <gtest/gtest.h>
 
 #include "random_signs.h"
+
 #include "vsrover/core/error.h"
-#include "vsrover/correlate/sign_template.h"
 #include "vsrover/correlate/texture.h"
 
 namespace vsr {
@@ -40,9 +42,9 @@ TEST(SignTemplate, RefusesBorderCrossingAndOversizeWithSizesInMessage) {
     EXPECT_NE(msg.find("128x120"), std::string::npos) << msg;
     EXPECT_NE(msg.find("columns -6..25"), std::string::npos) << msg;
   }
-  EXPECT_NO_THROW((void)SignTemplate::cut(img, 16, 16));        // touches the corner
+  EXPECT_NO_THROW((void)SignTemplate::cut(img, 16, 16));           // touches the corner
   EXPECT_THROW((void)SignTemplate::cut(img, 113, 60), SizeError);  // one past the right edge
-  EXPECT_NO_THROW((void)SignTemplate::cut(img, 112, 60));       // touches the right edge
+  EXPECT_NO_THROW((void)SignTemplate::cut(img, 112, 60));          // touches the right edge
   const SignImage small = testing::randomSigns(Size{24, 24}, 33);
   try {
     (void)SignTemplate::cut(small, 12, 12);

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Texture scores on real imagery: what a designation must refuse.
-#include <gtest/gtest.h>
-
 #include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
 
 #include "vsrover/correlate/sign_template.h"
 #include "vsrover/correlate/texture.h"

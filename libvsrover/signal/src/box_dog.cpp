@@ -83,25 +83,22 @@ inline void combine(const T* sa, const T* sb, std::uint32_t wa, std::uint32_t wb
   }
 }
 
-VSR_MULTIVERSION void combine16(const std::uint16_t* sa, const std::uint16_t* sb,
-                                std::uint32_t wa, std::uint32_t wb, std::ptrdiff_t count,
-                                std::int32_t* out) {
+VSR_MULTIVERSION void combine16(const std::uint16_t* sa, const std::uint16_t* sb, std::uint32_t wa,
+                                std::uint32_t wb, std::ptrdiff_t count, std::int32_t* out) {
   combine(sa, sb, wa, wb, count, out);
 }
 
-VSR_MULTIVERSION void combine32(const std::uint32_t* sa, const std::uint32_t* sb,
-                                std::uint32_t wa, std::uint32_t wb, std::ptrdiff_t count,
-                                std::int32_t* out) {
+VSR_MULTIVERSION void combine32(const std::uint32_t* sa, const std::uint32_t* sb, std::uint32_t wa,
+                                std::uint32_t wb, std::ptrdiff_t count, std::int32_t* out) {
   combine(sa, sb, wa, wb, count, out);
 }
 
 template <class T>
-void windowSumsAndCombine(const std::vector<std::uint16_t>& ca, const std::vector<std::uint16_t>& cb,
-                          int a, int b, int pad, std::ptrdiff_t count, std::vector<T>& buffer,
-                          std::vector<std::int32_t>& dog,
-                          void (*sums)(const std::uint16_t*, int, std::ptrdiff_t, T*, std::ptrdiff_t, T*),
-                          void (*comb)(const T*, const T*, std::uint32_t, std::uint32_t,
-                                       std::ptrdiff_t, std::int32_t*)) {
+void windowSumsAndCombine(
+    const std::vector<std::uint16_t>& ca, const std::vector<std::uint16_t>& cb, int a, int b,
+    int pad, std::ptrdiff_t count, std::vector<T>& buffer, std::vector<std::int32_t>& dog,
+    void (*sums)(const std::uint16_t*, int, std::ptrdiff_t, T*, std::ptrdiff_t, T*),
+    void (*comb)(const T*, const T*, std::uint32_t, std::uint32_t, std::ptrdiff_t, std::int32_t*)) {
   // Run of n starting at padded column pad - n/2 + x is the window of side n at x.
   const std::ptrdiff_t levelStride = count + b + 1;
   const auto levels = static_cast<std::size_t>(7) * static_cast<std::size_t>(levelStride);

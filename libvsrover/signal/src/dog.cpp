@@ -5,6 +5,7 @@
 #include <string>
 
 #include "box_dog.h"
+
 #include "vsrover/core/error.h"
 
 namespace vsr {

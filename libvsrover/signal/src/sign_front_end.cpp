@@ -2,14 +2,16 @@
 #include "vsrover/signal/sign_front_end.h"
 
 #include <algorithm>
-#include <climits>
 #include <cmath>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 #include <vector>
 
+#include <climits>
+
 #include "box_dog.h"
+
 #include "vsrover/core/error.h"
 #include "vsrover/core/multiversion.h"
 #include "vsrover/signal/subsample.h"
@@ -108,10 +110,10 @@ void SignFrontEnd::process(const GrayView& src, SignImage& out) {
             SignImageInfo{src.size(), options_.dog, options_.weakThreshold});
   // |DoG| <= weakThreshold * scale, in integers. DoG values stay below 255 * 45^4 < 2^31, so a
   // larger limit means the same as INT32_MAX (every pixel weak).
-  const double limit = std::floor(options_.weakThreshold * static_cast<double>(options_.dog.scale()));
-  const std::int32_t weakLimit = limit >= static_cast<double>(INT32_MAX)
-                                     ? INT32_MAX
-                                     : static_cast<std::int32_t>(limit);
+  const double limit =
+      std::floor(options_.weakThreshold * static_cast<double>(options_.dog.scale()));
+  const std::int32_t weakLimit =
+      limit >= static_cast<double>(INT32_MAX) ? INT32_MAX : static_cast<std::int32_t>(limit);
   const auto w = static_cast<std::size_t>(work.width());
   flags_.resize(2 * ((w + 63) / 64 * 64));
   std::uint8_t* signFlags = flags_.data();

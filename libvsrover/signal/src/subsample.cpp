@@ -206,8 +206,8 @@ void subsampleGeneral(const GrayView& src, Size out, GrayImage& dst) {
 void subsampleArea(const GrayView& src, Size out, GrayImage& dst) {
   if (src.empty()) throw InvalidArgument("subsampleArea: the input image is empty");
   if (out.empty() || out.width > src.width() || out.height > src.height()) {
-    throw SizeError("subsampleArea: cannot area-average a " + toString(src.size()) +
-                    " image to " + toString(out) + " (the output must be non-empty and no larger)");
+    throw SizeError("subsampleArea: cannot area-average a " + toString(src.size()) + " image to " +
+                    toString(out) + " (the output must be non-empty and no larger)");
   }
   dst.resize(out.width, out.height);
   if (src.width() % out.width == 0 && src.height() % out.height == 0) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// The front end on real imagery from Debian packages (Debian packages: docs/references.md, section 4).
+// The front end on real imagery from Debian packages (Debian packages: docs/references.md, section
+// 4).
 #include <opencv2/imgproc.hpp>
 
 #include <gtest/gtest.h>

@@ -68,9 +68,8 @@ void print(const char* label, const Stats& s) {
   char p90[32];
   std::snprintf(p90, sizeof p90, s.p90Abs < 1e6 ? "%6.3f" : "  (>10%% fail)",
                 s.p90Abs < 1e6 ? s.p90Abs : 0.0);
-  std::printf("| %-42s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6s | %6.1f %% |\n", label,
-              s.points, 100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, p90,
-              100.0 * s.f05Centred());
+  std::printf("| %-42s | %6d | %6.1f %% | %6.1f %% | %+7.3f | %6s | %6.1f %% |\n", label, s.points,
+              100.0 * s.f05(), 100.0 * s.f10(), s.medianSigned, p90, 100.0 * s.f05Centred());
 }
 
 struct Aloe {

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
-// Test scenes for the track/ unit tests: real textures (docs/references.md, section 4) made into 640x480
-// camera frames, moved by known motions with vsr::test::warp().
+// Test scenes for the track/ unit tests: real textures (docs/references.md, section 4) made into
+// 640x480 camera frames, moved by known motions with vsr::test::warp().
 #pragma once
 
 #include <string>

@@ -10,7 +10,8 @@
 namespace vsr::transport {
 
 DdsClock::DdsClock(const Participant& participant, std::string_view ns)
-    : topic_(participant, topicName(ns, topic::kClock)), reader_(participant, topic_, sensorQos()) {}
+    : topic_(participant, topicName(ns, topic::kClock)),
+      reader_(participant, topic_, sensorQos()) {}
 
 void DdsClock::poll() const {
   reader_.take([&](const ClockMsg& m, const SampleMeta&) { latest_ = toSeconds(m.clock); });
@@ -106,10 +107,13 @@ robot::Devices DdsDevices::devices() {
 std::string DdsDevices::waitForServers(double timeoutSeconds) const {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeoutSeconds);
   auto left = [&] {
-    return std::max(0.0, std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count());
+    return std::max(0.0,
+                    std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count());
   };
   std::string missing;
-  auto add = [&](const char* what) { missing += missing.empty() ? what : std::string(", ") + what; };
+  auto add = [&](const char* what) {
+    missing += missing.empty() ? what : std::string(", ") + what;
+  };
   if (!drive_.waitForServer(left())) add("drive (vsr-drive)");
   if (!head_.waitForServer(left())) add("pan-tilt (vsr-pantilt)");
   if (!camera_.waitForServer(left())) add("camera (vsr-camera)");

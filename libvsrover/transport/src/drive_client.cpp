@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "check.h"
+
 #include "vsrover/transport/drive.h"
 #include "vsrover/transport/topics.h"
 
@@ -26,7 +27,9 @@ void DdsDriveBase::command(double v, double w) {
   writer_.write(t);
 }
 
-void DdsDriveBase::stop() { command(0.0, 0.0); }
+void DdsDriveBase::stop() {
+  command(0.0, 0.0);
+}
 
 void DdsDriveBase::poll() const {
   reader_.take([&](const DriveStateMsg& m, const SampleMeta&) { latest_ = toDriveReport(m); });
@@ -59,6 +62,8 @@ bool DdsDriveBase::waitForServer(double timeoutSeconds) const {
   }
 }
 
-bool DdsDriveBase::connected() const { return writer_.waitForReaders(1, 0.0); }
+bool DdsDriveBase::connected() const {
+  return writer_.waitForReaders(1, 0.0);
+}
 
 }  // namespace vsr::transport

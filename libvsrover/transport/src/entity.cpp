@@ -18,7 +18,9 @@ bool pollUntil(double timeoutSeconds, const auto& done) {
   }
 }
 
-int toInt(uint32_t v) { return static_cast<int>(v); }
+int toInt(uint32_t v) {
+  return static_cast<int>(v);
+}
 
 }  // namespace
 
@@ -65,8 +67,8 @@ std::string IncompatibleQosStatus::policyName() const {
 TopicBase::TopicBase(const Participant& participant, const dds_topic_descriptor_t& descriptor,
                      std::string name)
     : name_(std::move(name)) {
-  const dds_entity_t t = dds_create_topic(participant.handle(), &descriptor, name_.c_str(), nullptr,
-                                          nullptr);
+  const dds_entity_t t =
+      dds_create_topic(participant.handle(), &descriptor, name_.c_str(), nullptr, nullptr);
   checkDds(t, std::string("dds_create_topic (type ") + descriptor.m_typename + ")", name_);
   entity_ = Entity(t);
 }
@@ -141,9 +143,9 @@ ReaderBase::ReaderBase(const Participant& participant, const TopicBase& topic,
 
 void ReaderBase::enableStatusEvents() const {
   checkDds(dds_set_status_mask(handle(), DDS_SUBSCRIPTION_MATCHED_STATUS |
-                                              DDS_LIVELINESS_CHANGED_STATUS |
-                                              DDS_REQUESTED_DEADLINE_MISSED_STATUS |
-                                              DDS_REQUESTED_INCOMPATIBLE_QOS_STATUS),
+                                             DDS_LIVELINESS_CHANGED_STATUS |
+                                             DDS_REQUESTED_DEADLINE_MISSED_STATUS |
+                                             DDS_REQUESTED_INCOMPATIBLE_QOS_STATUS),
            "dds_set_status_mask", topic_);
 }
 

@@ -3,6 +3,7 @@
 #include <thread>
 
 #include "check.h"
+
 #include "vsrover/transport/head.h"
 #include "vsrover/transport/topics.h"
 
@@ -34,12 +35,12 @@ void DdsPanTilt::poll() const {
   stateReader_.take([&](const JointStateMsg& m, const SampleMeta&) {
     if (auto s = toHeadState(m)) state_ = *s;
   });
-  statusReader_.take([&](const HeadStatusMsg& m, const SampleMeta&) {
-    status_ = toHeadStatusReport(m);
-  });
+  statusReader_.take(
+      [&](const HeadStatusMsg& m, const SampleMeta&) { status_ = toHeadStatusReport(m); });
   // A head server that (re)appeared never saw a position command written before it matched.
   const int matched = writer_.matched().current;
-  if (matched > matched_ && lastAngles_) send(HeadMode::kPosition, lastAngles_->first, lastAngles_->second);
+  if (matched > matched_ && lastAngles_)
+    send(HeadMode::kPosition, lastAngles_->first, lastAngles_->second);
   matched_ = matched;
 }
 
@@ -91,6 +92,8 @@ bool DdsPanTilt::waitForServer(double timeoutSeconds) const {
   }
 }
 
-bool DdsPanTilt::connected() const { return writer_.waitForReaders(1, 0.0); }
+bool DdsPanTilt::connected() const {
+  return writer_.waitForReaders(1, 0.0);
+}
 
 }  // namespace vsr::transport

@@ -44,7 +44,9 @@ void setSequence(dds_sequence_string& field, const std::vector<std::string>& val
   }
 }
 
-std::string toString(const char* field) { return field == nullptr ? std::string() : std::string(field); }
+std::string toString(const char* field) {
+  return field == nullptr ? std::string() : std::string(field);
+}
 
 std::vector<double> toVector(const dds_sequence_double& field) {
   if (field._buffer == nullptr) return {};
@@ -70,9 +72,13 @@ double toSeconds(const TimeMsg& time) {
   return static_cast<double>(time.sec) + static_cast<double>(time.nanosec) * 1e-9;
 }
 
-double realtimeNow() { return toSeconds(dds_time()); }
+double realtimeNow() {
+  return toSeconds(dds_time());
+}
 
-double toSeconds(dds_time_t time) { return static_cast<double>(time) * 1e-9; }
+double toSeconds(dds_time_t time) {
+  return static_cast<double>(time) * 1e-9;
+}
 
 void viewImage(ImageMsg& msg, const GrayImage& image, double stamp, const char* frameId) {
   msg.header.stamp = toTimeMsg(stamp);

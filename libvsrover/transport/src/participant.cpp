@@ -17,8 +17,10 @@ namespace {
 constexpr int kMaxDomainId = 232;
 
 std::string trim(std::string_view s) {
-  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\n')) s.remove_prefix(1);
-  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n')) s.remove_suffix(1);
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t' || s.front() == '\n'))
+    s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t' || s.back() == '\n'))
+    s.remove_suffix(1);
   return std::string(s);
 }
 
@@ -85,11 +87,11 @@ void checkCycloneUri() {
     if (item.rfind("file://", 0) == 0) item = item.substr(7);
     std::error_code ec;
     if (!std::filesystem::is_regular_file(item, ec)) {
-      throw DdsError("CYCLONEDDS_URI names '" + item + "', which " +
-                     (std::filesystem::exists(item, ec) ? "is not a regular file"
-                                                        : "does not exist") +
-                     " (CYCLONEDDS_URI='" + std::string(all) +
-                     "'; unset it to use vsrover's built-in loopback configuration)");
+      throw DdsError(
+          "CYCLONEDDS_URI names '" + item + "', which " +
+          (std::filesystem::exists(item, ec) ? "is not a regular file" : "does not exist") +
+          " (CYCLONEDDS_URI='" + std::string(all) +
+          "'; unset it to use vsrover's built-in loopback configuration)");
     }
   }
 }
@@ -118,13 +120,13 @@ Participant::Participant(const DomainOptions& options) {
     if (!ref) {
       const dds_entity_t d = dds_create_domain(static_cast<dds_domainid_t>(id), xml.c_str());
       if (d < 0) {
-        throw DdsError("dds_create_domain(" + std::to_string(id) + ") with the " +
-                       (options.config.empty() ? std::string("built-in loopback")
-                                               : std::string("given")) +
-                       " configuration failed: " + dds_strretcode(d) +
-                       (d == DDS_RETCODE_PRECONDITION_NOT_MET
-                            ? " (the domain already exists in this process, created elsewhere)"
-                            : ""));
+        throw DdsError(
+            "dds_create_domain(" + std::to_string(id) + ") with the " +
+            (options.config.empty() ? std::string("built-in loopback") : std::string("given")) +
+            " configuration failed: " + dds_strretcode(d) +
+            (d == DDS_RETCODE_PRECONDITION_NOT_MET
+                 ? " (the domain already exists in this process, created elsewhere)"
+                 : ""));
       }
       ref = std::make_shared<DomainRef>();
       ref->handle = d;

@@ -22,8 +22,9 @@ void checkSeconds(double value, const char* field) {
 dds_qos_t* common(const QosProfile& p) {
   p.validate();
   dds_qos_t* q = dds_create_qos();
-  dds_qset_reliability(q, p.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
-                                                                   : DDS_RELIABILITY_BEST_EFFORT,
+  dds_qset_reliability(q,
+                       p.reliability == Reliability::kReliable ? DDS_RELIABILITY_RELIABLE
+                                                               : DDS_RELIABILITY_BEST_EFFORT,
                        DDS_MSECS(100));
   dds_qset_durability(q, p.durability == Durability::kTransientLocal
                              ? DDS_DURABILITY_TRANSIENT_LOCAL
@@ -80,7 +81,9 @@ Qos Qos::writer(const QosProfile& profile) {
   return Qos(q);
 }
 
-Qos Qos::reader(const QosProfile& profile) { return Qos(common(profile)); }
+Qos Qos::reader(const QosProfile& profile) {
+  return Qos(common(profile));
+}
 
 Qos::~Qos() {
   if (qos_ != nullptr) dds_delete_qos(qos_);

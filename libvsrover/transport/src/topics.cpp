@@ -11,8 +11,9 @@ void validateNamespace(std::string_view ns) {
   bool wordStart = true;
   for (std::size_t i = 0; i < ns.size(); ++i) {
     const auto c = static_cast<unsigned char>(ns[i]);
-    const bool ok = c == '/' ? !wordStart && i + 1 < ns.size()
-                             : (std::isalnum(c) != 0 || c == '_') && !(wordStart && std::isdigit(c) != 0);
+    const bool ok =
+        c == '/' ? !wordStart && i + 1 < ns.size()
+                 : (std::isalnum(c) != 0 || c == '_') && !(wordStart && std::isdigit(c) != 0);
     if (!ok) {
       throw InvalidArgument("namespace '" + std::string(ns) +
                             "' is not a ROS 2 namespace (words of letters, digits and '_' "
@@ -63,7 +64,9 @@ QosProfile commandReaderQos(double deadline, bool requireDeadline) {
   return q;
 }
 
-QosProfile stateQos() { return QosProfile{}; }
+QosProfile stateQos() {
+  return QosProfile{};
+}
 
 QosProfile stateQos(int depth) {
   QosProfile q = stateQos();

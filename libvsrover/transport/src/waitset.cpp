@@ -19,7 +19,9 @@ void WaitSet::attach(dds_entity_t entity) {
   checkDds(dds_waitset_attach(waitset_.handle(), entity, entity), "dds_waitset_attach", "");
 }
 
-void WaitSet::detach(dds_entity_t entity) { dds_waitset_detach(waitset_.handle(), entity); }
+void WaitSet::detach(dds_entity_t entity) {
+  dds_waitset_detach(waitset_.handle(), entity);
+}
 
 int WaitSet::wait(double timeoutSeconds) {
   double t = std::isfinite(timeoutSeconds) ? timeoutSeconds : 0.0;
@@ -32,6 +34,8 @@ int WaitSet::wait(double timeoutSeconds) {
   return static_cast<int>(n);
 }
 
-void WaitSet::wake() { dds_set_guardcondition(guard_.handle(), true); }
+void WaitSet::wake() {
+  dds_set_guardcondition(guard_.handle(), true);
+}
 
 }  // namespace vsr::transport

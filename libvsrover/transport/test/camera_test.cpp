@@ -1,16 +1,18 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // CameraServer and DdsStereoCamera in one process: real 640x480 imagery arrives pixel-exact and
 // paired, the camera model survives camera_info, and the fault drills drop and delay frames.
-#include <gtest/gtest.h>
-
-#include <opencv2/imgproc.hpp>
+#include "vsrover/transport/camera.h"
 
 #include <chrono>
 #include <cstring>
 #include <thread>
 
+#include <opencv2/imgproc.hpp>
+
+#include <gtest/gtest.h>
+
 #include "test_domain.h"
-#include "vsrover/transport/camera.h"
+
 #include "vsrover_test/data.h"
 
 namespace vsr::transport {
@@ -119,7 +121,8 @@ TEST_F(CameraTest, DelayDrillHoldsFramesBack) {
     ok = client.grab(got, 0.0);
   }
   ASSERT_TRUE(ok);
-  const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - handed).count();
+  const double waited =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - handed).count();
   EXPECT_GE(waited, 0.15);
   EXPECT_GE(client.lastTiming().age, 0.15);
   EXPECT_TRUE(same(got.left, sent.left));

@@ -2,15 +2,16 @@
 // DriveServer against DdsDriveBase and raw writers, in one process over the loopback domain:
 // limits, rejection, duplicates, late and stale samples, the watchdog, writer loss.
 // (tests/dds runs the same behaviour across processes, with kill -9.)
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <limits>
 #include <memory>
 #include <mutex>
 
+#include <gtest/gtest.h>
+
 #include "runner.h"
 #include "test_domain.h"
+
 #include "vsrover/devices/kinematic_drive.h"
 #include "vsrover/transport/drive.h"
 #include "vsrover/transport/topics.h"
@@ -76,7 +77,8 @@ class DriveServerTest : public ::testing::Test {
     runner_ = std::make_unique<test::Runner>(
         serverSide_, [this](WaitSet& ws) { server_->attach(ws); },
         [this] { return server_->process(); });
-    client_ = std::make_unique<DdsDriveBase>(clientSide_, DdsDriveBaseOptions{testNamespace(), 0.3});
+    client_ =
+        std::make_unique<DdsDriveBase>(clientSide_, DdsDriveBaseOptions{testNamespace(), 0.3});
     ASSERT_TRUE(client_->waitForServer(5.0));
   }
   void TearDown() override {
@@ -94,7 +96,8 @@ class DriveServerTest : public ::testing::Test {
   }
   // A raw writer on the same topic (what a foreign commander would use).
   std::unique_ptr<Writer<TwistMsg>> rawWriter() {
-    rawTopic_ = std::make_unique<Topic<TwistMsg>>(clientSide_, topicName(testNamespace(), topic::kCmdVel));
+    rawTopic_ =
+        std::make_unique<Topic<TwistMsg>>(clientSide_, topicName(testNamespace(), topic::kCmdVel));
     auto w = std::make_unique<Writer<TwistMsg>>(clientSide_, *rawTopic_, commandWriterQos(0.3));
     EXPECT_TRUE(w->waitForReaders(1, 5.0));
     return w;
@@ -150,7 +153,8 @@ TEST_F(DriveServerTest, OutOfRangeCommandsAreRejectedNeverAppliedAndStopTheBase)
 
   client_->command(0.0, 1.0);  // turn rate above 0.25 rad/s
   ASSERT_TRUE(waitFor([](const DriveReport& d) { return d.rejected >= 2; }));
-  EXPECT_NE(report().lastRejection.find("angular.z = 1 rad/s exceeds max_turn_rate"), std::string::npos);
+  EXPECT_NE(report().lastRejection.find("angular.z = 1 rad/s exceeds max_turn_rate"),
+            std::string::npos);
   client_->command(std::nan(""), 0.0);
   ASSERT_TRUE(waitFor([](const DriveReport& d) { return d.rejected >= 3; }));
   EXPECT_NE(report().lastRejection.find("not finite"), std::string::npos);
@@ -180,7 +184,8 @@ TEST_F(DriveServerTest, DuplicateLateAndStaleSamplesAreDroppedAndCounted) {
 
   raw->writeAt(t, dds_time() - DDS_SECS(1));  // a second old: late
   ASSERT_TRUE(waitFor([](const DriveReport& d) { return d.dropped == 2; }));
-  EXPECT_NE(report().lastRejection.find("late sample"), std::string::npos) << report().lastRejection;
+  EXPECT_NE(report().lastRejection.find("late sample"), std::string::npos)
+      << report().lastRejection;
   EXPECT_EQ(report().accepted, 1U);
 
   // The watchdog stops the base (no refresh came: duplicates and late samples do not count).
@@ -189,7 +194,8 @@ TEST_F(DriveServerTest, DuplicateLateAndStaleSamplesAreDroppedAndCounted) {
   // A sample written before the stop but arriving after it does not restart the base.
   raw->writeAt(t, dds_time() - DDS_MSECS(150));
   ASSERT_TRUE(waitFor([](const DriveReport& d) { return d.dropped == 3; }));
-  EXPECT_NE(report().lastRejection.find("before the stop"), std::string::npos) << report().lastRejection;
+  EXPECT_NE(report().lastRejection.find("before the stop"), std::string::npos)
+      << report().lastRejection;
   EXPECT_TRUE(report().base.stopped);
   // A fresh one does.
   raw->write(t);
@@ -220,7 +226,8 @@ TEST_F(DriveServerTest, DeletingTheCommandWriterStopsTheBase) {
   drive(0.06, 0.0, 0.5);
   ASSERT_FALSE(report().base.stopped);
   // The commanding participant stays; only its writer goes.
-  auto other = std::make_unique<DdsDriveBase>(clientSide_, DdsDriveBaseOptions{testNamespace(), 0.3});
+  auto other =
+      std::make_unique<DdsDriveBase>(clientSide_, DdsDriveBaseOptions{testNamespace(), 0.3});
   ASSERT_TRUE(other->waitForServer(5.0));
   for (int i = 0; i < 6; ++i) {
     other->command(0.07, 0.0);
@@ -232,7 +239,8 @@ TEST_F(DriveServerTest, DeletingTheCommandWriterStopsTheBase) {
   ASSERT_TRUE(waitFor([](const DriveReport& d) { return d.base.stopped; }, 2.0));
   const double latency = secondsSince(gone);
   EXPECT_LE(latency, 2 * 0.3);
-  EXPECT_NE(report().base.stopReason.find("commander"), std::string::npos) << report().base.stopReason;
+  EXPECT_NE(report().base.stopReason.find("commander"), std::string::npos)
+      << report().base.stopReason;
 }
 
 TEST(DriveServerQos, RequiringTheDeadlineRefusesWritersWithoutOneAndSaysWhy) {
@@ -240,7 +248,8 @@ TEST(DriveServerQos, RequiringTheDeadlineRefusesWritersWithoutOneAndSaysWhy) {
   KinematicDriveBase base;
   test::Events events;
   DriveServer server(p, base, DriveServerOptions{}, testNamespace(), events.handler());
-  test::Runner runner(p, [&](WaitSet& ws) { server.attach(ws); }, [&] { return server.process(); });
+  test::Runner runner(
+      p, [&](WaitSet& ws) { server.attach(ws); }, [&] { return server.process(); });
   Topic<TwistMsg> topic(p, topicName(testNamespace(), topic::kCmdVel));
   Writer<TwistMsg> rosDefault(p, topic, QosProfile{});  // reliable, no deadline
   EXPECT_FALSE(rosDefault.waitForReaders(1, 1.0));
@@ -254,7 +263,8 @@ TEST(DriveServerQos, WithoutTheDeadlineRequirementAnyReliableWriterDrives) {
   DriveServerOptions o;
   o.requireDeadline = false;
   DriveServer server(p, base, o, testNamespace());
-  test::Runner runner(p, [&](WaitSet& ws) { server.attach(ws); }, [&] { return server.process(); });
+  test::Runner runner(
+      p, [&](WaitSet& ws) { server.attach(ws); }, [&] { return server.process(); });
   Topic<TwistMsg> topic(p, topicName(testNamespace(), topic::kCmdVel));
   QosProfile rosDefault;
   rosDefault.depth = 10;
@@ -264,10 +274,12 @@ TEST(DriveServerQos, WithoutTheDeadlineRequirementAnyReliableWriterDrives) {
   TwistMsg t{};
   t.linear.x = 0.03;
   writer.write(t);
-  EXPECT_TRUE(eventually([&] {
-    auto r = observer.report();
-    return r && r->commandedV == 0.03;
-  }, 3.0));
+  EXPECT_TRUE(eventually(
+      [&] {
+        auto r = observer.report();
+        return r && r->commandedV == 0.03;
+      },
+      3.0));
 }
 
 TEST(DriveOptions, ValidateReadAndRuntimeRules) {
@@ -282,7 +294,8 @@ TEST(DriveOptions, ValidateReadAndRuntimeRules) {
   EXPECT_THROW(readDriveOptions(config::parse("max_sped: 0.05\n"), o), ConfigError);
   EXPECT_THROW(readDriveOptions(config::parse("command_timeout: 0.001\n"), o), InvalidArgument);
   DriveServerOptions run;
-  EXPECT_THROW(readDriveRuntimeParameters(config::parse("command_timeout: 0.5\n"), run), ConfigError);
+  EXPECT_THROW(readDriveRuntimeParameters(config::parse("command_timeout: 0.5\n"), run),
+               ConfigError);
   readDriveRuntimeParameters(config::parse("max_turn_rate: 0.1\n"), run);
   EXPECT_DOUBLE_EQ(run.maxTurnRate, 0.1);
   DriveServerOptions back;

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // PanTiltServer against DdsPanTilt and raw writers, in one process: angles, rates, limits,
 // rejection, the rate timeout (the head holds), writer loss.
-#include <gtest/gtest.h>
-
 #include <cmath>
 #include <memory>
 
+#include <gtest/gtest.h>
+
 #include "runner.h"
 #include "test_domain.h"
+
 #include "vsrover/devices/kinematic_pan_tilt.h"
 #include "vsrover/transport/head.h"
 #include "vsrover/transport/topics.h"
@@ -72,7 +73,8 @@ TEST_F(HeadServerTest, OutOfLimitCommandsAreRejectedAndNeverApplied) {
   ASSERT_TRUE(waitState([](const robot::HeadState& s) { return std::abs(s.pan - 0.2) < 1e-9; }));
   client_->commandAngles(0.1, 0.9);  // tilt above 0.5
   ASSERT_TRUE(waitStatus([](const HeadStatusReport& r) { return r.rejected == 1; }));
-  EXPECT_NE(status().lastRejection.find("tilt angle = 0.9 rad is outside -1 .. 0.5"), std::string::npos)
+  EXPECT_NE(status().lastRejection.find("tilt angle = 0.9 rad is outside -1 .. 0.5"),
+            std::string::npos)
       << status().lastRejection;
   client_->commandRates(2.5, 0.0);  // above 2 rad/s
   ASSERT_TRUE(waitStatus([](const HeadStatusReport& r) { return r.rejected == 2; }));

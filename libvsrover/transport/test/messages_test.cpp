@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Conversions between messages and vsrover's value types.
-#include <gtest/gtest.h>
+#include "vsrover/transport/messages.h"
 
 #include <cmath>
 #include <numbers>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/transport/devices.h"
 #include "vsrover/transport/head.h"
-#include "vsrover/transport/messages.h"
 #include "vsrover/transport/servo_messages.h"
 
 namespace vsr::transport {

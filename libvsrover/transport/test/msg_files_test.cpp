@@ -2,14 +2,14 @@
 // The ROS 2 .msg files shipped for vsrover's own messages (msg/vsrover_msgs/msg/*.msg) and the
 // IDL that vsrover compiles (idl/vsrover/dds/vsrover_msgs.idl) describe the same types: the
 // same fields, in the same order, with the types rosidl maps them to, and the same constants.
-#include <gtest/gtest.h>
-
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include <gtest/gtest.h>
 
 namespace {
 
@@ -30,9 +30,9 @@ using Fields = std::vector<std::string>;
 
 std::string idlType(const std::string& rosType) {
   static const std::map<std::string, std::string> prim = {
-      {"float64", "double"}, {"float32", "float"},   {"bool", "boolean"}, {"uint8", "octet"},
-      {"byte", "octet"},     {"int8", "int8"},       {"uint16", "uint16"}, {"int16", "int16"},
-      {"uint32", "uint32"},  {"int32", "int32"},     {"uint64", "uint64"}, {"int64", "int64"},
+      {"float64", "double"}, {"float32", "float"}, {"bool", "boolean"},  {"uint8", "octet"},
+      {"byte", "octet"},     {"int8", "int8"},     {"uint16", "uint16"}, {"int16", "int16"},
+      {"uint32", "uint32"},  {"int32", "int32"},   {"uint64", "uint64"}, {"int64", "int64"},
       {"string", "string"}};
   if (auto it = prim.find(rosType); it != prim.end()) return it->second;
   const auto slash = rosType.find('/');
@@ -85,7 +85,8 @@ Msg parseMsg(const std::string& text) {
     } else {
       const std::string base = idlType(type.substr(0, bracket));
       const std::string n = type.substr(bracket + 1, type.size() - bracket - 2);
-      m.fields.push_back(n.empty() ? "sequence<" + base + "> " + rest : base + " " + rest + "[" + n + "]");
+      m.fields.push_back(n.empty() ? "sequence<" + base + "> " + rest
+                                   : base + " " + rest + "[" + n + "]");
     }
   }
   return m;
@@ -102,7 +103,8 @@ std::map<std::string, Msg> parseIdl(const std::string& text) {
   std::map<std::string, Msg> out;
   const std::string structKey = "@final struct ";
   for (auto at = text.find(structKey); at != std::string::npos; at = text.find(structKey, at + 1)) {
-    std::string name = trim(text.substr(at + structKey.size(), text.find('{', at) - at - structKey.size()));
+    std::string name =
+        trim(text.substr(at + structKey.size(), text.find('{', at) - at - structKey.size()));
     if (!name.empty() && name.back() == '_') name.pop_back();
     Msg m;
     std::istringstream body(braceBody(text, at));
@@ -118,7 +120,8 @@ std::map<std::string, Msg> parseIdl(const std::string& text) {
     out[name] = m;
   }
   const std::string moduleKey = "module ";
-  for (auto at = text.find("_Constants"); at != std::string::npos; at = text.find("_Constants", at + 1)) {
+  for (auto at = text.find("_Constants"); at != std::string::npos;
+       at = text.find("_Constants", at + 1)) {
     const auto mod = text.rfind(moduleKey, at);
     const std::string name = text.substr(mod + moduleKey.size(), at - mod - moduleKey.size());
     std::istringstream body(braceBody(text, at));
@@ -126,7 +129,7 @@ std::map<std::string, Msg> parseIdl(const std::string& text) {
     while (std::getline(body, line)) {
       line = trim(line);
       if (line.rfind("const ", 0) != 0) continue;
-      line = trim(line.substr(6, line.find(';') - 6));          // "octet NAME = 0"
+      line = trim(line.substr(6, line.find(';') - 6));  // "octet NAME = 0"
       const auto [type, rest] = splitFirst(line);
       const std::string cname = trim(rest.substr(0, rest.find('=')));
       out[name].constants[cname] = type + " " + trim(rest.substr(rest.find('=') + 1));
@@ -136,7 +139,8 @@ std::map<std::string, Msg> parseIdl(const std::string& text) {
 }
 
 TEST(MsgFiles, AgreeWithTheIdl) {
-  const std::map<std::string, Msg> idl = parseIdl(slurp(kSource / "idl/vsrover/dds/vsrover_msgs.idl"));
+  const std::map<std::string, Msg> idl =
+      parseIdl(slurp(kSource / "idl/vsrover/dds/vsrover_msgs.idl"));
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kSource / "msg/vsrover_msgs/msg")) {
     if (entry.path().extension() != ".msg") continue;

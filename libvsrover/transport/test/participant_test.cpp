@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Participant, loopback configuration, QoS on the wire-relevant side, typed entities and errors.
-#include <gtest/gtest.h>
+#include "vsrover/transport/participant.h"
 
 #include <cstdlib>
 #include <string>
 
+#include <gtest/gtest.h>
+
 #include "test_domain.h"
+
 #include "vsrover/transport/entity.h"
 #include "vsrover/transport/messages.h"
-#include "vsrover/transport/participant.h"
 #include "vsrover/transport/topics.h"
 #include "vsrover/transport/waitset.h"
 
@@ -67,8 +69,10 @@ TEST(Participant, JoinsTheLoopbackDomainAndSharesIt) {
   EXPECT_EQ(a.domainId(), o.domainId);
   Participant moved(std::move(a));
   EXPECT_GT(moved.handle(), 0);
-  EXPECT_EQ(configurationSummary(), std::string(
-      "built-in loopback configuration (interface lo, unicast peer 127.0.0.1, no multicast)"));
+  EXPECT_EQ(
+      configurationSummary(),
+      std::string(
+          "built-in loopback configuration (interface lo, unicast peer 127.0.0.1, no multicast)"));
 }
 
 TEST(Participant, RefusesAnotherConfigurationForTheSameDomain) {
@@ -103,7 +107,8 @@ TEST(Participant, ReportsAMissingCycloneUriFile) {
 
 TEST(Participant, UsesAnExistingCycloneUriFile) {
   EnvGuard guard("CYCLONEDDS_URI");
-  const std::string file = std::string(VSR_TRANSPORT_SOURCE_DIR) + "/config/cyclonedds-loopback.xml";
+  const std::string file =
+      std::string(VSR_TRANSPORT_SOURCE_DIR) + "/config/cyclonedds-loopback.xml";
   ::setenv("CYCLONEDDS_URI", ("file://" + file).c_str(), 1);
   DomainOptions o;
   o.domainId = test::testDomain();
@@ -212,8 +217,9 @@ TEST(Entities, ReaderRequestingADeadlineRefusesAWriterOfferingNone) {
 }
 
 TEST(Qos, ProfilesValidateAndDescribe) {
-  EXPECT_EQ(commandWriterQos(0.3).describe(),
-            "reliable, volatile, keep-last 1, deadline 0.300 s, liveliness manual-by-topic 0.300 s");
+  EXPECT_EQ(
+      commandWriterQos(0.3).describe(),
+      "reliable, volatile, keep-last 1, deadline 0.300 s, liveliness manual-by-topic 0.300 s");
   EXPECT_EQ(sensorQos().describe(), "best-effort, volatile, keep-last 1");
   EXPECT_EQ(latchedQos().describe(), "reliable, transient-local, keep-last 1");
   EXPECT_EQ(commandReaderQos(0.3, false).describe(), "reliable, volatile, keep-last 1");

@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // Child processes: posix_spawn, exit codes, kill by pid, redirection, environment.
-#include <gtest/gtest.h>
+#include "vsrover/transport/process.h"
 
 #include <csignal>
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "vsrover/core/error.h"
-#include "vsrover/transport/process.h"
 
 namespace vsr::transport {
 namespace {
@@ -20,7 +21,8 @@ std::string slurp(const std::filesystem::path& p) {
 }
 
 TEST(Subprocess, ExitCodeRedirectAndEnvironment) {
-  const auto dir = std::filesystem::temp_directory_path() / ("vsr_process_" + std::to_string(::getpid()));
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("vsr_process_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   SpawnOptions o;
   o.args = {"-c", "echo \"$VSR_X\"; echo err >&2; exit 3"};

@@ -3,11 +3,10 @@
 // own, so tests running at the same time on this machine never see each other's samples.
 #pragma once
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <unistd.h>
 
 #include "vsrover/transport/participant.h"
 
@@ -23,7 +22,9 @@ inline int testDomain() {
 }
 
 /// A namespace unique to this process ("t<pid>").
-inline std::string testNamespace() { return "t" + std::to_string(::getpid()); }
+inline std::string testNamespace() {
+  return "t" + std::to_string(::getpid());
+}
 
 /// Participant options for tests: the test domain, the built-in loopback configuration
 /// (CYCLONEDDS_URI is cleared for the test process).

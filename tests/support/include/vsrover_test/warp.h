@@ -11,13 +11,13 @@ namespace vsr::test {
 
 /// A similarity motion of image content about a centre point, plus photometric changes.
 struct Motion {
-  double dx = 0.0;        ///< Shift right, pixels.
-  double dy = 0.0;        ///< Shift down, pixels.
-  double rollDeg = 0.0;   ///< Rotation about (cx, cy), degrees, counter-clockwise on screen.
-  double scale = 1.0;     ///< Magnification about (cx, cy).
-  double cx = 0.0;        ///< Centre of rotation and scale (source pixels).
+  double dx = 0.0;       ///< Shift right, pixels.
+  double dy = 0.0;       ///< Shift down, pixels.
+  double rollDeg = 0.0;  ///< Rotation about (cx, cy), degrees, counter-clockwise on screen.
+  double scale = 1.0;    ///< Magnification about (cx, cy).
+  double cx = 0.0;       ///< Centre of rotation and scale (source pixels).
   double cy = 0.0;
-  double gain = 1.0;      ///< Output = gain * I + offset ...
+  double gain = 1.0;  ///< Output = gain * I + offset ...
   double offset = 0.0;
   double noiseSigma = 0.0;  ///< ... + Gaussian noise (grey levels), then clamped to 0..255.
   int jpegQuality = 0;      ///< > 0: round-trip through JPEG at this quality.

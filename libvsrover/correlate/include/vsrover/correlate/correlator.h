@@ -57,7 +57,8 @@ class Correlator {
   /// \throws vsr::SizeError when the template is larger than the image or the window holds no
   /// valid position; vsr::InvalidArgument when template and image were made with different DoG
   /// windows or resolutions, or for invalid options.
-  Match search(const SignTemplate& templ, const SignImage& image, const SearchOptions& options = {});
+  Match search(const SignTemplate& templ, const SignImage& image,
+               const SearchOptions& options = {});
 
   /// Scores of the last search (empty before the first).
   [[nodiscard]] const CorrelationSurface& surface() const { return surface_; }

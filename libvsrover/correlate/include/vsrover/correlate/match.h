@@ -60,9 +60,9 @@ struct Match {
 /// Scores at every searched anchor position: scores(i, j) belongs to anchor
 /// (anchors.x + i, anchors.y + j).
 struct CorrelationSurface {
-  Rect anchors;                 ///< Anchor positions covered.
-  int maxScore = 0;             ///< Perfect score.
-  Image<std::int32_t> scores;   ///< anchors.width x anchors.height.
+  Rect anchors;                ///< Anchor positions covered.
+  int maxScore = 0;            ///< Perfect score.
+  Image<std::int32_t> scores;  ///< anchors.width x anchors.height.
 
   /// Score at anchor (ax, ay), which must lie inside `anchors`.
   [[nodiscard]] std::int32_t at(int ax, int ay) const {

@@ -14,13 +14,13 @@ namespace vsr::robot {
 /// Pinhole model of the stereo pair (left camera; the right one has the same intrinsics and
 /// sits `baseline` metres to its right).
 struct CameraModel {
-  int width = 640;        ///< Image columns.
-  int height = 480;       ///< Image rows.
-  double px = 1282.0;     ///< Focal length in pixels, horizontally (f / pixel width).
-  double py = 1041.0;     ///< Focal length in pixels, vertically.
-  double u0 = 319.5;      ///< Principal point, column.
-  double v0 = 239.5;      ///< Principal point, row.
-  double baseline = 0.25; ///< Distance between the optical centres (m).
+  int width = 640;         ///< Image columns.
+  int height = 480;        ///< Image rows.
+  double px = 1282.0;      ///< Focal length in pixels, horizontally (f / pixel width).
+  double py = 1041.0;      ///< Focal length in pixels, vertically.
+  double u0 = 319.5;       ///< Principal point, column.
+  double v0 = 239.5;       ///< Principal point, row.
+  double baseline = 0.25;  ///< Distance between the optical centres (m).
 };
 
 /// One stereo pair, taken at the same instant.
@@ -52,11 +52,11 @@ struct HeadState {
 /// What the base reports.
 struct BaseState {
   double time = 0.0;
-  double v = 0.0;            ///< Forward speed being executed (m/s).
-  double w = 0.0;            ///< Turn rate being executed (rad/s, positive to the left).
-  bool stopped = true;       ///< Not moving and not accepting motion until a fresh command.
-  std::string stopReason;    ///< Why it stopped (watchdog, command, e-stop), empty when moving.
-  double odometer = 0.0;     ///< Distance driven (m), from wheel odometry.
+  double v = 0.0;          ///< Forward speed being executed (m/s).
+  double w = 0.0;          ///< Turn rate being executed (rad/s, positive to the left).
+  bool stopped = true;     ///< Not moving and not accepting motion until a fresh command.
+  std::string stopReason;  ///< Why it stopped (watchdog, command, e-stop), empty when moving.
+  double odometer = 0.0;   ///< Distance driven (m), from wheel odometry.
 };
 
 /// Chassis attitude, when the rover measures it (inclinometers, IMU).

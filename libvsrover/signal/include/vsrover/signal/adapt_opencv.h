@@ -4,8 +4,9 @@
 /// OpenCV's headers on the include path (vsrover::vsrover provides them); signal/ does not.
 #pragma once
 
-#include <opencv2/core/mat.hpp>
 #include <string>
+
+#include <opencv2/core/mat.hpp>
 
 #include "vsrover/core/error.h"
 #include "vsrover/core/image.h"

@@ -66,7 +66,7 @@ class SignFrontEnd {
   FrontEndOptions options_;
   GrayImage subsampled_;
   std::unique_ptr<detail::DogRows> rows_;  // DoG buffers, reused between frames
-  std::vector<std::uint8_t> flags_;  // per-pixel sign and weak flags of one row
+  std::vector<std::uint8_t> flags_;        // per-pixel sign and weak flags of one row
 };
 
 }  // namespace vsr

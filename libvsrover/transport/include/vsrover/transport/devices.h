@@ -74,9 +74,10 @@ void quaternionFromRollPitchYaw(double roll, double pitch, double yaw, double& x
 
 /// Options of DdsDevices.
 struct DdsDevicesOptions {
-  std::string ns;             ///< Namespace of the device topics. Default empty.
-  bool useSimTime = false;    ///< Clock from `clock` in the namespace (vsr-world) instead of the system clock.
-  bool attitude = false;      ///< Also read `imu` (vsr-world publishes it). Default false.
+  std::string ns;  ///< Namespace of the device topics. Default empty.
+  bool useSimTime =
+      false;  ///< Clock from `clock` in the namespace (vsr-world) instead of the system clock.
+  bool attitude = false;         ///< Also read `imu` (vsr-world publishes it). Default false.
   double commandDeadline = 0.3;  ///< Offered by the command writers (s, 0.01 .. 10). Default 0.3.
   /// \throws vsr::InvalidArgument naming the field.
   void validate() const;

@@ -44,10 +44,10 @@ class CommandGate;
 
 /// Everything DriveState carries.
 struct DriveReport {
-  robot::BaseState base;         ///< time, v, w, stopped, stopReason, odometer.
-  double commandedV = 0.0;       ///< Command in force (0 while stopped).
+  robot::BaseState base;    ///< time, v, w, stopped, stopReason, odometer.
+  double commandedV = 0.0;  ///< Command in force (0 while stopped).
   double commandedW = 0.0;
-  double commandLatency = 0.0;   ///< Last accepted command: source timestamp to application (s).
+  double commandLatency = 0.0;  ///< Last accepted command: source timestamp to application (s).
   std::uint32_t accepted = 0;
   std::uint32_t rejected = 0;
   std::uint32_t dropped = 0;
@@ -150,7 +150,7 @@ class DriveServer {
 
 /// Options of the controller-side drive client.
 struct DdsDriveBaseOptions {
-  std::string ns;            ///< Namespace of the drive's topics. Default empty.
+  std::string ns;  ///< Namespace of the drive's topics. Default empty.
   /// Deadline the command writer offers (s, 0.01 .. 10); must not exceed the server's
   /// commandTimeout, and the controller must command at least this often. Default 0.3.
   double commandDeadline = 0.3;

@@ -18,11 +18,11 @@
 /// \endcode
 #pragma once
 
-#include <dds/dds.h>
-
 #include <cstdint>
 #include <string>
 #include <string_view>
+
+#include <dds/dds.h>
 
 #include "vsrover/transport/participant.h"
 #include "vsrover/transport/qos.h"
@@ -113,8 +113,8 @@ struct IncompatibleQosStatus {
 
 /// What a reader knows about one sample besides its data.
 struct SampleMeta {
-  dds_time_t sourceTimestamp = 0;          ///< Writer's clock (ns since the epoch).
-  dds_instance_handle_t publication = 0;   ///< The writer it came from.
+  dds_time_t sourceTimestamp = 0;         ///< Writer's clock (ns since the epoch).
+  dds_instance_handle_t publication = 0;  ///< The writer it came from.
 };
 
 /// A writer of any type.

@@ -49,7 +49,7 @@ struct HeadStatusReport {
   HeadMode mode = HeadMode::kHold;
   double targetPan = 0.0;
   double targetTilt = 0.0;
-  double panRate = 0.0;   ///< Rate command in force.
+  double panRate = 0.0;  ///< Rate command in force.
   double tiltRate = 0.0;
   robot::HeadLimits limits;
   double rateTimeout = 0.0;
@@ -65,8 +65,9 @@ struct PanTiltServerOptions {
   double rateTimeout = 0.3;
   /// Samples older than this at arrival are dropped as late (s, 0 .. 10; 0: no check). Default 0.3.
   double maxCommandAge = 0.3;
-  double statePeriod = 0.05;    ///< JointState period (s, 0.005 .. 1). Default 0.05.
-  double statusPeriod = 0.5;    ///< HeadStatus period (s, 0.01 .. 10; also sent on change). Default 0.5.
+  double statePeriod = 0.05;  ///< JointState period (s, 0.005 .. 1). Default 0.05.
+  double statusPeriod =
+      0.5;  ///< HeadStatus period (s, 0.01 .. 10; also sent on change). Default 0.5.
   /// Rate commands are re-sent to the backend at least this often (s, 0.005 .. 1). Default 0.05.
   double backendPeriod = 0.05;
   /// Narrower limits than the backend's (rad, rad/s); unset keeps the backend's.
@@ -139,7 +140,7 @@ class PanTiltServer {
   HeadMode mode_ = HeadMode::kHold;
   double targetPan_ = 0.0;
   double targetTilt_ = 0.0;
-  double panRate_ = 0.0;      // requested rates
+  double panRate_ = 0.0;  // requested rates
   double tiltRate_ = 0.0;
   double sentPanRate_ = 0.0;  // after joint-limit stops
   double sentTiltRate_ = 0.0;
@@ -153,8 +154,9 @@ class PanTiltServer {
 
 /// Options of the controller-side head client.
 struct DdsPanTiltOptions {
-  std::string ns;               ///< Namespace of the head's topics. Default empty.
-  double commandDeadline = 0.3; ///< Deadline the command writer offers (s, 0.01 .. 10). Default 0.3.
+  std::string ns;  ///< Namespace of the head's topics. Default empty.
+  double commandDeadline =
+      0.3;  ///< Deadline the command writer offers (s, 0.01 .. 10). Default 0.3.
   void validate() const;
 };
 

@@ -10,14 +10,14 @@
 /// (ROS 2 .msg files in libvsrover/transport/msg/vsrover_msgs/).
 #pragma once
 
-#include <dds/dds.h>
-
 #include <cstring>
 #include <optional>
 #include <span>
 #include <string>
 #include <string_view>
 #include <vector>
+
+#include <dds/dds.h>
 
 #include "vsrover/dds/builtin_interfaces.h"
 #include "vsrover/dds/geometry_msgs.h"
@@ -47,25 +47,34 @@ using ParameterStatusMsg = vsrover_msgs_msg_dds__ParameterStatus_;
 using SimTruthMsg = vsrover_msgs_msg_dds__SimTruth_;
 
 /// Topic descriptor and ROS 2 type name of each message type.
-#define VSR_TRANSPORT_MESSAGE(T, desc, ros)                                      \
-  template <>                                                                    \
-  struct MessageTraits<T> {                                                      \
-    static const dds_topic_descriptor_t& descriptor() { return desc; }           \
-    static constexpr const char* kRosType = ros;                                 \
+#define VSR_TRANSPORT_MESSAGE(T, desc, ros)                            \
+  template <>                                                          \
+  struct MessageTraits<T> {                                            \
+    static const dds_topic_descriptor_t& descriptor() { return desc; } \
+    static constexpr const char* kRosType = ros;                       \
   };
 VSR_TRANSPORT_MESSAGE(TwistMsg, geometry_msgs_msg_dds__Twist__desc, "geometry_msgs/msg/Twist")
 VSR_TRANSPORT_MESSAGE(ImageMsg, sensor_msgs_msg_dds__Image__desc, "sensor_msgs/msg/Image")
-VSR_TRANSPORT_MESSAGE(CameraInfoMsg, sensor_msgs_msg_dds__CameraInfo__desc, "sensor_msgs/msg/CameraInfo")
-VSR_TRANSPORT_MESSAGE(JointStateMsg, sensor_msgs_msg_dds__JointState__desc, "sensor_msgs/msg/JointState")
+VSR_TRANSPORT_MESSAGE(CameraInfoMsg, sensor_msgs_msg_dds__CameraInfo__desc,
+                      "sensor_msgs/msg/CameraInfo")
+VSR_TRANSPORT_MESSAGE(JointStateMsg, sensor_msgs_msg_dds__JointState__desc,
+                      "sensor_msgs/msg/JointState")
 VSR_TRANSPORT_MESSAGE(ImuMsg, sensor_msgs_msg_dds__Imu__desc, "sensor_msgs/msg/Imu")
 VSR_TRANSPORT_MESSAGE(ClockMsg, rosgraph_msgs_msg_dds__Clock__desc, "rosgraph_msgs/msg/Clock")
-VSR_TRANSPORT_MESSAGE(DriveStateMsg, vsrover_msgs_msg_dds__DriveState__desc, "vsrover_msgs/msg/DriveState")
-VSR_TRANSPORT_MESSAGE(HeadStatusMsg, vsrover_msgs_msg_dds__HeadStatus__desc, "vsrover_msgs/msg/HeadStatus")
-VSR_TRANSPORT_MESSAGE(DesignationMsg, vsrover_msgs_msg_dds__Designation__desc, "vsrover_msgs/msg/Designation")
-VSR_TRANSPORT_MESSAGE(ServoStatusMsg, vsrover_msgs_msg_dds__ServoStatus__desc, "vsrover_msgs/msg/ServoStatus")
-VSR_TRANSPORT_MESSAGE(ParametersMsg, vsrover_msgs_msg_dds__Parameters__desc, "vsrover_msgs/msg/Parameters")
-VSR_TRANSPORT_MESSAGE(ParameterStatusMsg, vsrover_msgs_msg_dds__ParameterStatus__desc, "vsrover_msgs/msg/ParameterStatus")
-VSR_TRANSPORT_MESSAGE(SimTruthMsg, vsrover_msgs_msg_dds__SimTruth__desc, "vsrover_msgs/msg/SimTruth")
+VSR_TRANSPORT_MESSAGE(DriveStateMsg, vsrover_msgs_msg_dds__DriveState__desc,
+                      "vsrover_msgs/msg/DriveState")
+VSR_TRANSPORT_MESSAGE(HeadStatusMsg, vsrover_msgs_msg_dds__HeadStatus__desc,
+                      "vsrover_msgs/msg/HeadStatus")
+VSR_TRANSPORT_MESSAGE(DesignationMsg, vsrover_msgs_msg_dds__Designation__desc,
+                      "vsrover_msgs/msg/Designation")
+VSR_TRANSPORT_MESSAGE(ServoStatusMsg, vsrover_msgs_msg_dds__ServoStatus__desc,
+                      "vsrover_msgs/msg/ServoStatus")
+VSR_TRANSPORT_MESSAGE(ParametersMsg, vsrover_msgs_msg_dds__Parameters__desc,
+                      "vsrover_msgs/msg/Parameters")
+VSR_TRANSPORT_MESSAGE(ParameterStatusMsg, vsrover_msgs_msg_dds__ParameterStatus__desc,
+                      "vsrover_msgs/msg/ParameterStatus")
+VSR_TRANSPORT_MESSAGE(SimTruthMsg, vsrover_msgs_msg_dds__SimTruth__desc,
+                      "vsrover_msgs/msg/SimTruth")
 #undef VSR_TRANSPORT_MESSAGE
 
 /// A zero-initialised sample whose strings and sequences are allocated with Cyclone's allocator

@@ -16,10 +16,10 @@
 /// \endcode
 #pragma once
 
-#include <dds/dds.h>
-
 #include <memory>
 #include <string>
+
+#include <dds/dds.h>
 
 #include "vsrover/core/error.h"
 

@@ -6,9 +6,9 @@
 /// representation XCDR1 and autodispose off. Readers accept what ROS 2 writers send.
 #pragma once
 
-#include <dds/dds.h>
-
 #include <string>
+
+#include <dds/dds.h>
 
 namespace vsr::transport {
 
@@ -24,7 +24,7 @@ struct QosProfile {
   /// Deadline period (s, 0 .. 3600; 0: none). A writer offers it (it promises a sample at least
   /// this often); a reader requests it (it matches only writers offering as much). Default 0.
   double deadline = 0.0;
-  Liveliness liveliness = Liveliness::kAutomatic;    ///< Default automatic.
+  Liveliness liveliness = Liveliness::kAutomatic;  ///< Default automatic.
   /// Liveliness lease (s, 0 .. 3600; 0: infinite). Default 0.
   double lease = 0.0;
 

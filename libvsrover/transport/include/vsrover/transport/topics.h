@@ -16,20 +16,25 @@ namespace vsr::transport {
 
 /// Relative topic names.
 namespace topic {
-inline constexpr std::string_view kCmdVel = "cmd_vel";                    ///< geometry_msgs/Twist
-inline constexpr std::string_view kDriveState = "drive/state";            ///< vsrover_msgs/DriveState
-inline constexpr std::string_view kHeadCommand = "head/command";          ///< sensor_msgs/JointState
-inline constexpr std::string_view kHeadJointStates = "head/joint_states"; ///< sensor_msgs/JointState
-inline constexpr std::string_view kHeadStatus = "head/status";            ///< vsrover_msgs/HeadStatus
-inline constexpr std::string_view kLeftImage = "camera/left/image_raw";   ///< sensor_msgs/Image
-inline constexpr std::string_view kRightImage = "camera/right/image_raw"; ///< sensor_msgs/Image
-inline constexpr std::string_view kLeftInfo = "camera/left/camera_info";  ///< sensor_msgs/CameraInfo
-inline constexpr std::string_view kRightInfo = "camera/right/camera_info";///< sensor_msgs/CameraInfo
-inline constexpr std::string_view kClock = "clock";                       ///< rosgraph_msgs/Clock
-inline constexpr std::string_view kImu = "imu";                           ///< sensor_msgs/Imu
-inline constexpr std::string_view kDesignation = "vsrover/designation";   ///< vsrover_msgs/Designation
-inline constexpr std::string_view kServoStatus = "vsrover/servo/status";  ///< vsrover_msgs/ServoStatus
-inline constexpr std::string_view kTruth = "truth";                       ///< vsrover_msgs/SimTruth
+inline constexpr std::string_view kCmdVel = "cmd_vel";            ///< geometry_msgs/Twist
+inline constexpr std::string_view kDriveState = "drive/state";    ///< vsrover_msgs/DriveState
+inline constexpr std::string_view kHeadCommand = "head/command";  ///< sensor_msgs/JointState
+inline constexpr std::string_view kHeadJointStates =
+    "head/joint_states";                                        ///< sensor_msgs/JointState
+inline constexpr std::string_view kHeadStatus = "head/status";  ///< vsrover_msgs/HeadStatus
+inline constexpr std::string_view kLeftImage = "camera/left/image_raw";    ///< sensor_msgs/Image
+inline constexpr std::string_view kRightImage = "camera/right/image_raw";  ///< sensor_msgs/Image
+inline constexpr std::string_view kLeftInfo =
+    "camera/left/camera_info";  ///< sensor_msgs/CameraInfo
+inline constexpr std::string_view kRightInfo =
+    "camera/right/camera_info";                      ///< sensor_msgs/CameraInfo
+inline constexpr std::string_view kClock = "clock";  ///< rosgraph_msgs/Clock
+inline constexpr std::string_view kImu = "imu";      ///< sensor_msgs/Imu
+inline constexpr std::string_view kDesignation =
+    "vsrover/designation";  ///< vsrover_msgs/Designation
+inline constexpr std::string_view kServoStatus =
+    "vsrover/servo/status";                          ///< vsrover_msgs/ServoStatus
+inline constexpr std::string_view kTruth = "truth";  ///< vsrover_msgs/SimTruth
 /// sensor_msgs/Image: an on-board sequence's panorama frames (sequence_channel.h).
 inline constexpr std::string_view kSequencePanorama = "vsrover/sequence/panorama";
 /// vsrover_msgs/Parameters: an on-board sequence's report, YAML (sequence_channel.h).
