@@ -122,7 +122,14 @@ TEST(WorldProcesses, OneConsistentWorldAcrossProcesses) {
       },
       5.0))
       << truth.poll().pan;
-  EXPECT_NEAR(dev.head->state().pan, truth.poll().pan, 0.01);
+  // The head process reports the same pan once its joint state has caught up with the world's
+  // truth (they arrive on separate topics; on a loaded machine one can lag): a bounded wait.
+  double headPan = dev.head->state().pan;
+  for (int i = 0; i < 100 && std::abs(headPan - truth.poll().pan) >= 0.01; ++i) {
+    sleepFor(0.05);
+    headPan = dev.head->state().pan;
+  }
+  EXPECT_NEAR(headPan, truth.poll().pan, 0.01);
 }
 
 }  // namespace
