@@ -17,8 +17,26 @@ find_package(Threads REQUIRED)
 # layout of httplib::Request: they must match).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(VSR_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+
+# The HTTP API onto the console (http_api.h: routes, body limit, error answers): a static
+# library of this program's, so that its test serves it as vsr-operator does (not installed).
+add_library(vsr_operator_http STATIC http_api.cpp)
+target_include_directories(vsr_operator_http PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vsr_operator_http PUBLIC vsrover::console PkgConfig::VSR_HTTPLIB
+                                        PRIVATE spdlog::spdlog vsr_warnings)
+
 vsr_add_executable(vsr-operator SOURCES main.cpp ${_assets}
-  LIBS vsrover::console vsrover::report CLI11::CLI11 spdlog::spdlog vsr_app_common
-       PkgConfig::VSR_HTTPLIB Threads::Threads)
+  LIBS vsr_operator_http vsrover::console vsrover::report CLI11::CLI11 spdlog::spdlog
+       vsr_app_common Threads::Threads)
 target_include_directories(vsr-operator PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 add_dependencies(vsr-operator vsr-launch)
+
+if(VSR_BUILD_TESTS)
+  # The API served on 127.0.0.1 by the test itself and asked with cpp-httplib's client: body
+  # limits, malformed queries and bodies, refusals, notices.
+  vsr_add_test(vsr_operator_http_test SOURCES test/http_api_test.cpp
+    LIBS vsr_operator_http Threads::Threads LABELS unit TIMEOUT 120)
+  # The DDS test domain and namespace of the transport layer's tests.
+  target_include_directories(vsr_operator_http_test
+    PRIVATE ${PROJECT_SOURCE_DIR}/libvsrover/transport/test)
+endif()

@@ -1,12 +1,14 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsr-operator: the operator console, a web page served on 127.0.0.1 that talks to the rover
 // over DDS through a link with configurable delays (vsrover/console/console.h). This file is
-// the command line, the HTTP routes onto the console, and the output of a scripted run.
+// the command line, the page's files, and the output of a scripted run; the HTTP API onto the
+// console, its body limit and its error answers are http_api.h's.
 //
 //   vsr-operator [--launch SCENARIO.yaml [--launch-out DIR] [--bin-dir DIR]] [--port N]
 //                [--delay S | --uplink-delay S --downlink-delay S] [--image-rate HZ]
 //                [--script sequence --out DIR [--pan-deg LIST] [--tilt-deg D]]
-//                [--url-file FILE] [--domain N] [--namespace NS] [--log-level L]
+//                [--url-file FILE] [--max-body-bytes N] [--domain N] [--namespace NS]
+//                [--log-level L]
 //
 // With --launch it starts the simulated rover first (vsr-launch SCENARIO --no-designate:
 // vsr-world --lockstep, vsr-drive, vsr-pantilt, vsr-camera, vsr-servo on loopback) and ends it
@@ -19,7 +21,6 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -34,6 +35,7 @@
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include "http_api.h"
 #include "web_assets.h"
 
 #include "vsrover/console/console.h"
@@ -57,23 +59,8 @@ void sleepFor(double s) {
   std::this_thread::sleep_for(std::chrono::duration<double>(s));
 }
 
-void sendJson(httplib::Response& res, const json& j, int status = 200) {
-  res.status = status;
-  res.set_header("Cache-Control", "no-store");
-  res.set_content(j.dump(), "application/json");
-}
-
-json body(const httplib::Request& req) {
-  if (req.body.empty()) return json::object();
-  return json::parse(req.body);
-}
-
-double field(const json& j, const char* key, double fallback = std::nan("")) {
-  if (!j.contains(key) || j[key].is_null()) return fallback;
-  return j[key].get<double>();
-}
-
-void routes(httplib::Server& svr, con::Console& console) {
+// The page's own files (GET /, /console.js, /console.css); the API is http_api.h's.
+void pageRoutes(httplib::Server& svr) {
   for (const op::WebAsset& a : op::webAssets()) {
     const std::string path = a.path == "index.html" ? "/" : "/" + a.path;
     svr.Get(path, [a](const httplib::Request&, httplib::Response& res) {
@@ -81,65 +68,6 @@ void routes(httplib::Server& svr, con::Console& console) {
       res.set_content(std::string(reinterpret_cast<const char*>(a.data), a.size), a.type);
     });
   }
-  svr.Get("/api/state", [&](const httplib::Request& req, httplib::Response& res) {
-    const double from = req.has_param("since") ? std::stod(req.get_param_value("since")) : -1e300;
-    sendJson(res, console.state(from));
-  });
-  svr.Get("/api/truth",
-          [&](const httplib::Request&, httplib::Response& res) { sendJson(res, console.truth()); });
-  auto jpeg = [](httplib::Response& res, const std::string& data) {
-    res.set_header("Cache-Control", "no-store");
-    if (data.empty()) {
-      res.status = 404;
-      res.set_content("no image yet", "text/plain");
-    } else {
-      res.set_content(data, "image/jpeg");
-    }
-  };
-  svr.Get("/api/image.jpg", [&, jpeg](const httplib::Request&, httplib::Response& res) {
-    std::uint64_t seq = 0;
-    double stamp = 0.0;
-    const std::string data = console.imageJpeg(&seq, &stamp);
-    res.set_header("X-Image-Seq", std::to_string(seq));
-    res.set_header("X-Image-Stamp", vsr::formatFixed(stamp, 9));
-    jpeg(res, data);
-  });
-  svr.Get("/api/template.jpg", [&, jpeg](const httplib::Request&, httplib::Response& res) {
-    jpeg(res, console.templateJpeg());
-  });
-  svr.Get(R"(/api/panorama/(\d+)\.jpg)",
-          [&, jpeg](const httplib::Request& req, httplib::Response& res) {
-            jpeg(res, console.panoramaJpeg(static_cast<std::size_t>(std::stoul(req.matches[1]))));
-          });
-  auto post = [&](const char* path, std::function<con::CommandReceipt(const json&)> f) {
-    svr.Post(path, [f](const httplib::Request& req, httplib::Response& res) {
-      try {
-        const con::CommandReceipt r = f(body(req));
-        sendJson(res, r.toJson(), r.queued ? 200 : 409);
-      } catch (const std::exception& e) {
-        sendJson(res, {{"queued", false}, {"message", std::string("bad request: ") + e.what()}},
-                 400);
-      }
-    });
-  };
-  post("/api/designate", [&](const json& j) {
-    return console.designate(field(j, "u"), field(j, "v"), field(j, "stamp"),
-                             j.value("approach", false), field(j, "stopping_distance", 0.0));
-  });
-  post("/api/approach", [&](const json&) { return console.approach(); });
-  post("/api/stop", [&](const json&) { return console.stop(); });
-  post("/api/estop", [&](const json&) { return console.emergencyStop(); });
-  post("/api/estop/reset", [&](const json&) { return console.resetEmergencyStop(); });
-  post("/api/look",
-       [&](const json& j) { return console.lookAt(field(j, "pan_deg"), field(j, "tilt_deg")); });
-  post("/api/parameters",
-       [&](const json& j) { return console.setServoParameters(j.value("yaml", std::string())); });
-  post("/api/sequence", [&](const json& j) {
-    std::vector<double> pans = j.value("pan_deg", std::vector<double>{});
-    return console.uploadSequence(field(j, "u"), field(j, "v"), field(j, "stamp"),
-                                  field(j, "stopping_distance", 0.0), pans,
-                                  field(j, "tilt_deg", 0.0));
-  });
 }
 
 // The output of a scripted run: OUT/table.csv (the Table 1 columns), OUT/run.json,
@@ -235,6 +163,7 @@ int main(int argc, char** argv) {
       "telemetry and sends designations, drive, stop, head and parameter commands over "
       "DDS, through a link with configurable delays."};
   con::ConsoleOptions options;
+  op::HttpOptions http;
   RoverLaunch launch;
   launch.time = "lockstep";
   int port = 0;
@@ -253,6 +182,9 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--port", port, "HTTP port on 127.0.0.1 (default 0: a free one)");
   app.add_option("--url-file", urlFile, "write the console's URL to this file too");
+  app.add_option("--max-body-bytes", http.maxBodyBytes,
+                 "largest HTTP request body the console reads (bytes, 1024 .. 16777216; "
+                 "default 65536); a larger one is refused with 413");
   app.add_option("--delay", delay, "uplink and downlink delay, simulated seconds (e.g. 360)");
   app.add_option("--uplink-delay", options.link.uplink, "operator -> rover delay (simulated s)");
   app.add_option("--downlink-delay", options.link.downlink,
@@ -295,6 +227,7 @@ int main(int argc, char** argv) {
       spdlog::info("isolated: domain {}, namespace '{}'", launch.domain, options.ns);
     }
     options.validate();
+    http.validate();
     if (port < 0 || port > 65535)
       throw vsr::InvalidArgument("--port " + std::to_string(port) + " is outside 0 .. 65535");
     if (!scriptName.empty()) {
@@ -326,7 +259,8 @@ int main(int argc, char** argv) {
     con::Console console(participant, options);
 
     httplib::Server svr;
-    routes(svr, console);
+    op::addApiRoutes(svr, console, http);
+    pageRoutes(svr);
     const int bound = port == 0 ? svr.bind_to_any_port("127.0.0.1")
                                 : (svr.bind_to_port("127.0.0.1", port) ? port : -1);
     if (bound <= 0) throw vsr::IoError("cannot listen on 127.0.0.1:" + std::to_string(port));

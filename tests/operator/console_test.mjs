@@ -4,9 +4,12 @@
 // (vsr-operator --launch: vsr-world --lockstep, vsr-drive, vsr-pantilt, vsr-camera, vsr-servo)
 // and chromedriver itself, on 127.0.0.1 with free ports, in a random DDS domain and a namespace
 // of its own; opens the console; sends a parameter set the rover accepts and one it refuses and
-// checks both echoes; clicks on the scenario's feature in the image; checks that the
-// designation's acceptance reaches the page; starts the drive; checks that the arrival reaches
-// the page with the telemetry (score, range, trajectory); ends everything by pid.
+// checks both echoes; pans the head and back, and checks that a look-around beyond the head's
+// limits shows as the pan-tilt's refusal; clicks on the scenario's feature in the image; checks
+// that the designation's acceptance reaches the page; starts the drive; checks that the arrival
+// reaches the page with the telemetry (score, range, trajectory); the emergency stop, a
+// designation refused while it is in force (the refusal stays through later polls), the reset;
+// ends everything by pid.
 //
 //   node console_test.mjs --operator BIN --scenario FILE [--delay S] [--screenshots DIR]
 //                         [--timeout S] [--chromedriver BIN] [--chromium BIN]
@@ -118,6 +121,18 @@ async function waitFor(what, pred, seconds) {
   }
   throw new Error(`timed out after ${seconds} s waiting for ${what}`);
 }
+// Clicks the camera image at (dx, dy) from its centre (CSS pixels).
+async function clickImage(dx, dy) {
+  const img = await find('#camera');
+  await call('POST', s('/actions'), { actions: [{ type: 'pointer', id: 'mouse', parameters: { pointerType: 'mouse' },
+    actions: [{ type: 'pointerMove', duration: 0, origin: { [ELEMENT]: img }, x: dx, y: dy },
+              { type: 'pointerDown', button: 0 }, { type: 'pointerUp', button: 0 }] }] });
+  await call('DELETE', s('/actions'));
+}
+// The notice the box shows: its id, class and text.
+const notice = async (id) => exec(`const e = document.getElementById("${id}");
+  return { id: e.dataset.notice || '', cls: e.className, text: e.textContent };`);
+
 async function screenshot(name) {
   if (!shots) return;
   fs.mkdirSync(shots, { recursive: true });
@@ -191,6 +206,16 @@ async function main() {
     const h = await exec('return window.consoleView.state.head;');
     return h && Math.abs(h.pan_deg - pan0) < 0.5;
   }, 60 + 2 * delay);
+  // Beyond the head's limits: the pan-tilt refuses it, and the page says so (it once said only
+  // that the command reached the rover).
+  await exec('document.getElementById("pan").value = "400";');
+  await click('#look');
+  const lookRefused = await waitFor('the pan-tilt\'s refusal on the page', async () => {
+    const n = await notice('designation');
+    return /refused/.test(n.cls) && /pan-tilt/.test(n.text) ? n.text : false;
+  }, 60 + 2 * delay);
+  check(/head to pan 400 deg, tilt [-\d.]+ deg: refused by the pan-tilt: pan angle = [\d.]+ rad is outside/.test(lookRefused),
+        `a look-around beyond the head's limits shows as the pan-tilt's refusal: "${lookRefused}"`);
   await sleep(500);
 
   // Click on the feature where the simulator's truth shows it in the image shown.
@@ -202,15 +227,13 @@ async function main() {
   const h = await exec('return window.consoleView.imageH;');
   const dx = Math.round(truth.target_u * rect.width / w - rect.width / 2);
   const dy = Math.round(truth.target_v * rect.height / h - rect.height / 2);
-  await call('POST', s('/actions'), { actions: [{ type: 'pointer', id: 'mouse', parameters: { pointerType: 'mouse' },
-    actions: [{ type: 'pointerMove', duration: 0, origin: { [ELEMENT]: img }, x: dx, y: dy },
-              { type: 'pointerDown', button: 0 }, { type: 'pointerUp', button: 0 }] }] });
-  await call('DELETE', s('/actions'));
+  const before = (await notice('designation')).id;
+  await clickImage(dx, dy);
   log(`clicked at (${truth.target_u.toFixed(1)}, ${truth.target_v.toFixed(1)}) in the ${w}x${h} image`);
   const clickedAt = await exec('return window.consoleView.state.time;');
   const outcome = await waitFor('the designation\'s outcome on the page', async () => {
-    const cls = await exec('return document.getElementById("designation").className;');
-    return /accepted|refused/.test(cls) ? { cls, t: await text('#designation') } : false;
+    const n = await notice('designation');
+    return n.id !== before && /accepted|refused/.test(n.cls) ? { cls: n.cls, t: n.text } : false;
   }, 120 + 2 * delay);
   check(/accepted/.test(outcome.cls) && /designation \d+ accepted: fixate/.test(outcome.t),
         `the designation reached the page: "${outcome.t}"`);
@@ -252,6 +275,20 @@ async function main() {
   const limit = await exec('return window.consoleView.state.parameters.drive.yaml;');
   check(/max_speed: 0(\.0+)?\n/.test(limit), 'emergency stop: vsr-drive reports max_speed 0');
   check(await exec('return !document.getElementById("estop-reset").hidden;'), 'the reset button shows');
+  // A designation while it is in force: refused by the console, and the refusal stays through
+  // later polls (it once gave way to the previous designation's "accepted" within 0.1 s).
+  const beforeRefusal = (await notice('designation')).id;
+  await clickImage(0, 0);
+  const refusal = await waitFor('the console\'s refusal on the page', async () => {
+    const n = await notice('designation');
+    return n.id !== beforeRefusal && /refused/.test(n.cls) ? n : false;
+  }, 30);
+  check(/emergency stop in force/.test(refusal.text), `a designation during the emergency stop is refused: "${refusal.text}"`);
+  const polls0 = await exec('return window.consoleView.polls;');
+  await waitFor('eight more polls', async () => (await exec('return window.consoleView.polls;')) >= polls0 + 8, 60);
+  const still = await notice('designation');
+  check(still.id === refusal.id && still.text === refusal.text && /refused/.test(still.cls),
+        `the refusal is still shown eight polls later: "${still.text}"`);
   await click('#estop-reset');
   await waitFor('the drive\'s answer to the reset', async () =>
     /drive parameters revision 2: accepted/.test(await text('#log')), 60 + 2 * delay);

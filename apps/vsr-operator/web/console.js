@@ -1,6 +1,13 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // vsrover operator console: plain JavaScript, no framework. Polls /api/state, shows the image
 // that came down the link, sends commands as POSTs (they travel on the uplink).
+//
+// Notices (docs/operator.md): every command's answer and /api/state carry notices with an id
+// (larger for a newer command) and a sequence number (larger for every change). Each box shows
+// the newest notice it has seen and replaces it only with a higher id, or the same id at a
+// higher sequence number; a poll that was answered before a command's POST returned therefore
+// never brings back an older state. A message of the page's own (an HTTP error, "nothing
+// changed") stays until a newer notice than any seen arrives.
 'use strict';
 
 const $ = (id) => document.getElementById(id);
@@ -16,6 +23,9 @@ const view = {
   logCount: -1,
   paramsFilled: -1,
   busyImage: false,
+  polls: 0,         // answered polls (tests wait on it)
+  noticeId: 0,      // the highest notice id seen
+  shown: {},        // box element id -> { id, seq } of the notice it shows
 };
 window.consoleView = view;  // for tests and the screenshot script
 
@@ -23,7 +33,10 @@ async function post(path, payload) {
   const res = await fetch(path, { method: 'POST', headers: { 'Content-Type': 'application/json' },
                                   body: JSON.stringify(payload || {}) });
   let r;
-  try { r = await res.json(); } catch (e) { r = { queued: false, message: 'HTTP ' + res.status }; }
+  try { r = await res.json(); } catch (e) { r = null; }
+  if (!r || typeof r.message !== 'string') {
+    r = { queued: false, message: (r && r.error) || 'HTTP ' + res.status };
+  }
   return r;
 }
 
@@ -101,9 +114,29 @@ $('camera').addEventListener('click', async (e) => {
   showReceipt($('designation'), res);
 });
 
+// Shows notice n in box el unless what el shows is newer (see the file comment).
+function showNotice(el, n) {
+  if (!n) return;
+  view.noticeId = Math.max(view.noticeId, n.id);
+  const cur = view.shown[el.id];
+  if (cur && (n.id < cur.id || (n.id === cur.id && n.seq <= cur.seq))) return;
+  view.shown[el.id] = { id: n.id, seq: n.seq };
+  el.textContent = n.message;
+  el.className = 'outcome ' + n.outcome;
+  el.dataset.notice = String(n.id);
+}
+
+// A message of the page's own: it stays until a notice newer than any seen so far.
+function showLocal(el, message) {
+  view.shown[el.id] = { id: view.noticeId, seq: Infinity };
+  el.textContent = message;
+  el.className = 'outcome refused';
+  el.dataset.notice = '';
+}
+
+// A command's answer: its notice, or the HTTP error it got instead.
 function showReceipt(el, r) {
-  el.textContent = r.message;
-  el.className = 'outcome ' + (r.queued ? 'pending' : 'refused');
+  if (r.notice) showNotice(el, r.notice); else showLocal(el, r.message);
 }
 
 // ---- commands -------------------------------------------------------------------------------
@@ -142,7 +175,7 @@ $('params').addEventListener('submit', async (e) => {
   if (f.min_score.value !== '' && changed('min_score', f.min_score.value)) track.push('accept: {min_score: ' + f.min_score.value + '}');
   if (changed('refresh_policy', f.refresh_policy.value)) track.push('refresh: {policy: ' + f.refresh_policy.value + '}');
   if (track.length) lines.push('track: {' + track.join(', ') + '}');
-  if (!lines.length) { $('param-answer').textContent = 'nothing changed'; return; }
+  if (!lines.length) { showLocal($('param-answer'), 'nothing changed'); return; }
   const r = await post('/api/parameters', { yaml: lines.join('\n') + '\n' });
   showReceipt($('param-answer'), r);
   view.paramsFilled = -1;  // refill from the echo
@@ -233,10 +266,9 @@ function render(s) {
     $('message').textContent = st.message;
   }
   if (s.head) $('head-info').textContent = 'pan ' + fmt(s.head.pan_deg, 1) + '°, tilt ' + fmt(s.head.tilt_deg, 1) + '°';
-  const d = s.designation;
-  if (d && d.id !== undefined && d.outcome !== 'pending') {
-    const el = $('designation');
-    el.textContent = d.message; el.className = 'outcome ' + d.outcome;
+  if (s.notices) {
+    showNotice($('designation'), s.notices.command);
+    showNotice($('param-answer'), s.notices.parameters);
   }
   append(view.hist, s.history, ['score', 'range', 'state']);
   append(view.traj, s.trajectory, ['x', 'y']);
@@ -249,8 +281,6 @@ function render(s) {
   if (p) {
     $('param-info').textContent = 'revision ' + p.revision + (p.accepted ? ' accepted' : ' refused');
     fillParams(p);
-    if (!p.accepted) { $('param-answer').textContent = 'rover: ' + p.message; $('param-answer').className = 'outcome refused'; }
-    else if (p.revision > 0) { $('param-answer').textContent = 'rover: revision ' + p.revision + ' accepted, in force'; $('param-answer').className = 'outcome accepted'; }
   }
   const ul = $('uplink'); ul.innerHTML = '';
   for (const u of s.link.uplink) {
@@ -284,9 +314,13 @@ async function poll() {
   try {
     const since = Math.min(view.hist.t.length ? view.hist.t[view.hist.t.length - 1] : -1e300,
                            view.traj.t.length ? view.traj.t[view.traj.t.length - 1] : -1e300);
-    const res = await fetch('/api/state?since=' + (since > -1e299 ? since : -1e300), { cache: 'no-store' });
+    // Encoded: the server reads '+' in a query as a space ("1e+21").
+    const q = since > -1e299 ? '?since=' + encodeURIComponent(String(since)) : '';
+    const res = await fetch('/api/state' + q, { cache: 'no-store' });
     const s = await res.json();
+    if (!res.ok) throw new Error(s.error || 'HTTP ' + res.status);
     view.state = s;
+    view.polls++;
     render(s);
     if (s.image.seq > 0) refreshImage(s.image.seq);
     document.body.dataset.ready = '1';

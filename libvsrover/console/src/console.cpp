@@ -38,7 +38,7 @@ void ConsoleOptions::validate() const {
 }
 
 json CommandReceipt::toJson() const {
-  return {{"queued", queued}, {"message", message}, {"due", num(due)}};
+  return {{"queued", queued}, {"message", message}, {"due", num(due)}, {"notice", notice.toJson()}};
 }
 
 Console::Impl::Impl(const transport::Participant& participant, const ConsoleOptions& options)
@@ -47,9 +47,9 @@ Console::Impl::Impl(const transport::Participant& participant, const ConsoleOpti
       downlink(options.link.downlink),
       view(options.historyLimit) {}
 
-CommandReceipt Console::Impl::queue(const std::string& label, std::function<void()> send) {
+CommandReceipt Console::Impl::queue(const std::string& label, std::optional<NoticeBox> box,
+                                    std::function<void(std::uint64_t)> send) {
   const double t = link.now();
-  uplink.push(t, Uplinked{label, std::move(send)});
   CommandReceipt r;
   r.queued = true;
   r.due = t + uplink.delay();
@@ -58,12 +58,17 @@ CommandReceipt Console::Impl::queue(const std::string& label, std::function<void
                    ? ": on the uplink, reaches the rover at t = " + formatFixed(r.due, 1) + " s"
                    : ": sent");
   view.log(t, "console", r.message);
+  if (box) r.notice = view.notices().post(t, *box, NoticeOutcome::kPending, r.message);
+  uplink.push(t, Uplinked{label, r.notice.id, std::move(send)});
   return r;
 }
 
-CommandReceipt Console::Impl::refused(const std::string& message) {
+CommandReceipt Console::Impl::refused(NoticeBox box, const std::string& message) {
+  const double t = link.now();
   CommandReceipt r;
   r.message = message;
+  view.log(t, "console", message);
+  r.notice = view.notices().post(t, box, NoticeOutcome::kRefused, message);
   return r;
 }
 
@@ -83,11 +88,26 @@ void Console::poll() {
   std::vector<Uplinked> due;
   m.uplink.release(now, [&](Uplinked&& u, double) { due.push_back(std::move(u)); });
   for (Uplinked& u : due) {
+    std::string failure;
     try {
-      u.send();
+      u.send(u.notice);
+    } catch (const vsr::Exception& e) {
+      failure = e.what();  // the library's own messages name the problem
+    } catch (const std::exception&) {
+      failure = "the DDS write failed";  // no library internals on the page
+    }
+    if (failure.empty()) {
       m.view.log(now, "link", u.label + ": reached the rover");
-    } catch (const std::exception& e) {
-      m.view.log(now, "link", u.label + ": could not be sent: " + e.what());
+      if (u.notice != 0) {
+        m.view.notices().update(u.notice, now, NoticeOutcome::kPending,
+                                u.label + ": reached the rover, waiting for its answer");
+      }
+    } else {
+      m.view.log(now, "link", u.label + ": could not be sent: " + failure);
+      if (u.notice != 0) {
+        m.view.notices().update(u.notice, now, NoticeOutcome::kRefused,
+                                u.label + ": could not be sent: " + failure);
+      }
     }
   }
 }

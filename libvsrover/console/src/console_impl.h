@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <functional>
 #include <mutex>
+#include <optional>
 #include <string>
 
 #include "rover_link.h"
@@ -16,19 +17,26 @@
 
 namespace vsr::console {
 
-/// A command on the uplink: what the log calls it, and what writes it when it arrives.
+/// A command on the uplink: what the log calls it, its notice (0: none), and what writes it
+/// when it arrives (given the notice, called with the mutex held).
 struct Uplinked {
   std::string label;
-  std::function<void()> send;
+  std::uint64_t notice = 0;
+  std::function<void(std::uint64_t notice)> send;
 };
 
 struct Console::Impl {
   Impl(const transport::Participant& participant, const ConsoleOptions& options);
 
-  /// Puts \p send on the uplink as \p label and logs it. Called with the mutex held.
-  CommandReceipt queue(const std::string& label, std::function<void()> send);
-  /// A receipt that refuses a command with \p message (nothing queued).
-  static CommandReceipt refused(const std::string& message);
+  /// Puts \p send on the uplink as \p label, logs it and posts its notice in \p box (none
+  /// without one). Called with the mutex held.
+  CommandReceipt queue(const std::string& label, std::optional<NoticeBox> box,
+                       std::function<void(std::uint64_t notice)> send);
+  /// A receipt that refuses a command with \p message (nothing queued), logged and posted as a
+  /// refused notice in \p box. Called with the mutex held.
+  CommandReceipt refused(NoticeBox box, const std::string& message);
+  /// Queues a stop (a cancel designation). Called with the mutex held.
+  CommandReceipt queueStop();
 
   detail::RoverLink link;
   DelayLine<Uplinked> uplink;

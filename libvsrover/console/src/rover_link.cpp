@@ -48,7 +48,7 @@ struct RoverLink::ParameterChannel {
   tr::Reader<tr::ParameterStatusMsg> reader;
   std::uint32_t seen = 0;     // highest revision answered (rover side, not delayed)
   std::uint32_t written = 0;  // highest revision written
-  void send(const std::string& yaml) {
+  std::uint32_t send(const std::string& yaml) {
     const std::uint32_t rev = std::max(seen, written) + 1;
     written = rev;
     tr::Owned<tr::ParametersMsg> m;
@@ -56,6 +56,7 @@ struct RoverLink::ParameterChannel {
     m->revision = rev;
     tr::setString(m->yaml, yaml);
     writer.write(*m);
+    return rev;
   }
 };
 
@@ -136,6 +137,19 @@ void RoverLink::receive(DelayLine<Down>& downlink) {
     lastHeadIn_ = h.time;
     downlink.push(t, h);
   }
+  if (const std::optional<tr::HeadStatusReport> s = head_.status()) {
+    const tr::HeadStatusReport* last = lastHeadStatus_ ? &*lastHeadStatus_ : nullptr;
+    const bool refusals = !last || s->rejected != last->rejected || s->dropped != last->dropped ||
+                          s->lastRejection != last->lastRejection;
+    const bool other =
+        last && (s->accepted != last->accepted || s->mode != last->mode ||
+                 s->targetPan != last->targetPan || s->targetTilt != last->targetTilt);
+    if (refusals || (other && t >= lastHeadStatusIn_ + 0.1)) {
+      lastHeadStatus_ = s;
+      lastHeadStatusIn_ = t;
+      downlink.push(t, *s);
+    }
+  }
 }
 
 void RoverLink::writeDesignation(const robot::Designation& d) {
@@ -144,12 +158,16 @@ void RoverLink::writeDesignation(const robot::Designation& d) {
   designationWriter_.write(*m);
 }
 
-void RoverLink::sendParameters(std::string_view node, const std::string& yaml) {
-  parameters_.at(std::string(node))->send(yaml);
+std::uint32_t RoverLink::sendParameters(std::string_view node, const std::string& yaml) {
+  return parameters_.at(std::string(node))->send(yaml);
 }
 
 void RoverLink::commandHead(double pan, double tilt) {
   head_.commandAngles(pan, tilt);
+}
+
+std::optional<transport::HeadStatusReport> RoverLink::headStatus() const {
+  return head_.status();
 }
 
 }  // namespace vsr::console::detail

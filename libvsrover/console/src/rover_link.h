@@ -16,6 +16,7 @@
 #include <cstdint>
 #include <map>
 #include <memory>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -41,7 +42,9 @@ class RoverLink {
   RoverLink& operator=(const RoverLink&) = delete;
 
   /// Takes what arrived: the clock first, then everything else pushed onto \p downlink at the
-  /// time now() then says. Frames are thinned to the image rate, head angles to 10 per second.
+  /// time now() then says. Frames are thinned to the image rate, head angles to 10 per second;
+  /// the head's status goes down when its rejected or dropped count or its last rejection
+  /// changes, and at most 10 times a second when only its accepted count does.
   void receive(DelayLine<Down>& downlink);
 
   /// Rover time (s): the clock topic's time once one came, the wall clock since the link was
@@ -53,10 +56,13 @@ class RoverLink {
   /// Writes a designation.
   void writeDesignation(const robot::Designation& d);
   /// Writes a parameter set (YAML) to \p node ("servo", "drive" or "sequence") with the next
-  /// revision after every one written or answered. \throws std::out_of_range for another node.
-  void sendParameters(std::string_view node, const std::string& yaml);
+  /// revision after every one written or answered, and returns that revision.
+  /// \throws std::out_of_range for another node.
+  std::uint32_t sendParameters(std::string_view node, const std::string& yaml);
   /// Points the head (rad).
   void commandHead(double pan, double tilt);
+  /// The pan-tilt's latest status as it arrived here (not delayed); none before one came.
+  [[nodiscard]] std::optional<transport::HeadStatusReport> headStatus() const;
   /// vsr-drive's start-up parameters (its revision 0 answer; empty before it came). Seen as it
   /// arrives, not after the downlink delay: the console restores it after an emergency stop.
   [[nodiscard]] const std::string& driveStartupYaml() const { return driveStartupYaml_; }
@@ -88,6 +94,8 @@ class RoverLink {
   double simNow_ = 0.0;
   double lastImageIn_ = -1e300;
   double lastHeadIn_ = -1e300;
+  std::optional<transport::HeadStatusReport> lastHeadStatus_;  // the latest sent down
+  double lastHeadStatusIn_ = -1e300;
   std::string driveStartupYaml_;
 };
 

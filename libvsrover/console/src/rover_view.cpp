@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/console/rover_view.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <initializer_list>
+#include <string_view>
 #include <utility>
 
 #include <yaml-cpp/yaml.h>
@@ -48,6 +50,20 @@ json statusJson(const robot::ServoStatus& x) {
           {"message", x.message}};
 }
 
+// Awaits kept per kind: the latest commands' (older ones are left pending).
+constexpr std::size_t kAwaitsKept = 16;
+
+template <class T>
+void keepLatest(std::vector<T>& v) {
+  if (v.size() > kAwaitsKept)
+    v.erase(v.begin(), v.end() - static_cast<std::ptrdiff_t>(kAwaitsKept));
+}
+
+// Whether \p text starts with \p prefix.
+bool startsWith(std::string_view text, std::string_view prefix) {
+  return text.substr(0, prefix.size()) == prefix;
+}
+
 }  // namespace
 
 RoverView::RoverView(int historyLimit)
@@ -73,6 +89,25 @@ void RoverView::designationSent(std::uint32_t id, double u, double v, double sta
   designation_ = {{"id", id},       {"u", u},           {"v", v},
                   {"stamp", stamp}, {"action", action}, {"outcome", "pending"},
                   {"message", ""}};
+}
+
+void RoverView::awaitDesignation(std::uint32_t id, std::uint64_t notice) {
+  designationAwaits_[id] = notice;
+  while (designationAwaits_.size() > kAwaitsKept)
+    designationAwaits_.erase(designationAwaits_.begin());
+}
+
+void RoverView::awaitParameterAnswer(const std::string& node, std::uint32_t revision,
+                                     std::uint64_t notice, const std::string& what,
+                                     bool refusalOnly) {
+  parameterAwaits_.push_back(ParameterAwait{node, revision, notice, what, refusalOnly});
+  keepLatest(parameterAwaits_);
+}
+
+void RoverView::awaitHeadAnswer(std::uint64_t notice, const std::string& label, double pan,
+                                double tilt, const transport::HeadStatusReport& before) {
+  headAwaits_.push_back(HeadAwait{notice, label, pan, tilt, before});
+  keepLatest(headAwaits_);
 }
 
 void RoverView::append(json& series, const json& point) const {
@@ -104,6 +139,8 @@ void RoverView::deliver(Down&& item, double now) {
   } else if (auto* r = std::get_if<DownReport>(&item)) {
     log(now, "rover", "sequence report:\n" + r->yaml);
     reports_.push_back(r->yaml);
+  } else if (auto* hs = std::get_if<transport::HeadStatusReport>(&item)) {
+    deliverHeadStatus(*hs, now);
   }
 }
 
@@ -116,6 +153,18 @@ void RoverView::deliverStatus(const robot::ServoStatus& s, double now) {
       const bool refused = s.message.find(" refused") != std::string::npos;
       designation_["outcome"] = refused ? "refused" : "accepted";
       designation_["message"] = s.message;
+    }
+    // The notices of the designations waiting for the servo's answer.
+    for (auto it = designationAwaits_.begin(); it != designationAwaits_.end(); ++it) {
+      const std::string prefix = "designation " + std::to_string(it->first) + " ";
+      if (!startsWith(s.message, prefix)) continue;
+      const std::string_view verdict = std::string_view(s.message).substr(prefix.size());
+      const bool accepted = startsWith(verdict, "accepted");
+      if (!accepted && !startsWith(verdict, "refused") && !startsWith(verdict, "ignored")) break;
+      notices_.update(it->second, now,
+                      accepted ? NoticeOutcome::kAccepted : NoticeOutcome::kRefused, s.message);
+      designationAwaits_.erase(it);
+      break;
     }
   }
   if (s.time - lastHistoryT_ >= 0.2 || !status_ || s.state != status_->state) {
@@ -136,7 +185,48 @@ void RoverView::deliverAnswer(DownAnswer&& a, double now) {
         a.node + " parameters revision " + std::to_string(a.answer.revision) + ": " +
             (a.answer.accepted ? "accepted" : "refused: " + a.answer.message));
   }
+  for (auto it = parameterAwaits_.begin(); it != parameterAwaits_.end(); ++it) {
+    if (it->node != a.node || it->revision != a.answer.revision) continue;
+    if (a.answer.accepted && it->refusalOnly) {
+      parameterAwaits_.erase(it);
+      break;
+    }
+    const std::string name = "rover: " + a.node + " parameters revision " +
+                             std::to_string(a.answer.revision) +
+                             (it->what.empty() ? "" : " (" + it->what + ")");
+    notices_.update(
+        it->notice, now, a.answer.accepted ? NoticeOutcome::kAccepted : NoticeOutcome::kRefused,
+        name + (a.answer.accepted ? " accepted, in force" : " refused: " + a.answer.message));
+    parameterAwaits_.erase(it);
+    break;
+  }
+  if (a.node == "servo" &&
+      (old == answers_.end() || old->second.effectiveYaml != a.answer.effectiveYaml)) {
+    servoFields_ = servoFields(a.answer.effectiveYaml);  // read once, not on every page poll
+  }
   answers_[a.node] = std::move(a.answer);
+}
+
+void RoverView::deliverHeadStatus(const transport::HeadStatusReport& r, double now) {
+  const auto near = [](double a, double b) { return std::abs(a - b) < 1e-6; };
+  for (auto it = headAwaits_.begin(); it != headAwaits_.end();) {
+    const transport::HeadStatusReport& b = it->before;
+    if (r.rejected > b.rejected) {
+      notices_.update(it->notice, now, NoticeOutcome::kRefused,
+                      it->label + ": refused by the pan-tilt: " + r.lastRejection);
+    } else if (r.dropped > b.dropped) {
+      notices_.update(it->notice, now, NoticeOutcome::kRefused,
+                      it->label + ": dropped by the pan-tilt (late, duplicate or out of order)");
+    } else if (r.accepted > b.accepted && r.mode == transport::HeadMode::kPosition &&
+               near(r.targetPan, it->pan) && near(r.targetTilt, it->tilt)) {
+      notices_.update(it->notice, now, NoticeOutcome::kAccepted,
+                      it->label + ": accepted by the pan-tilt");
+    } else {
+      ++it;
+      continue;
+    }
+    it = headAwaits_.erase(it);
+  }
 }
 
 void RoverView::deliverTruth(const transport::SimTruth& t) {
@@ -186,10 +276,11 @@ json RoverView::toJson(double since) const {
                     {"accepted", a.accepted},
                     {"message", a.message},
                     {"yaml", a.effectiveYaml}};
-    if (node == "servo") params[node]["fields"] = servoFields(a.effectiveYaml);
+    if (node == "servo") params[node]["fields"] = servoFields_;
   }
   s["parameters"] = params;
   s["designation"] = designation_;
+  s["notices"] = notices_.toJson();
   json pano = json::array();
   for (std::size_t i = 0; i < panorama_.size(); ++i) {
     pano.push_back({{"index", i}, {"stamp", panorama_[i].stamp}, {"label", panorama_[i].label}});
@@ -206,9 +297,8 @@ std::optional<TemplateWindow> RoverView::templateWindow() const {
   w.jpeg = image_.jpeg;
   w.u = status_->u;
   w.v = status_->v;
-  const auto a = answers_.find("servo");
-  if (a != answers_.end()) {
-    const json f = servoFields(a->second.effectiveYaml);
+  {
+    const json& f = servoFields_;
     // The template is in the tracker's subsampled image: scale it to the full image.
     if (f.contains("template_size") && f["template_size"].size() == 2) {
       double sx = 1.0, sy = 1.0;

@@ -2,8 +2,10 @@
 // The console's commands over DDS against a stand-in rover in this process: each reaches the
 // rover's topic as the rover reads it (a sequence parses as the executor parses it), the
 // emergency stop and its reset set the drive's limits, the link holds commands and telemetry
-// for its delays in rover time, and what the console judges itself is refused without
-// sending anything.
+// for its delays in rover time, what the console judges itself (absurd pixels and stamps) is
+// refused without sending anything, naming the field, and each command's notice learns the
+// rover's answer (the servo's, the drive's, the pan-tilt's refusal) without an older answer
+// replacing a newer notice.
 #include <atomic>
 #include <cmath>
 #include <functional>
@@ -18,6 +20,10 @@
 
 #include "vsrover/console/console.h"
 #include "vsrover/control/sequence.h"
+#include "vsrover/core/image.h"
+#include "vsrover/devices/kinematic_pan_tilt.h"
+#include "vsrover/transport/head.h"
+#include "vsrover/transport/messages.h"
 #include "vsrover/transport/parameters.h"
 #include "vsrover/transport/sequence_channel.h"
 #include "vsrover/transport/servo_messages.h"
@@ -42,9 +48,12 @@ class StandInRover {
       : designationTopic_(p, tr::topicName(ns, tr::topic::kDesignation)),
         statusTopic_(p, tr::topicName(ns, tr::topic::kServoStatus)),
         clockTopic_(p, tr::topicName(ns, tr::topic::kClock)),
+        imageTopic_(p, tr::topicName(ns, tr::topic::kLeftImage)),
         designations_(p, designationTopic_, tr::latchedQos()),
         status_(p, statusTopic_, tr::stateQos()),
         clock_(p, clockTopic_, tr::sensorQos()),
+        image_(p, imageTopic_, tr::sensorQos()),
+        headServer_(p, head_, tr::PanTiltServerOptions{}, ns),
         sequences_(
             p, ns, tr::kSequenceNode,
             [this](const config::Node& root) {
@@ -65,6 +74,7 @@ class StandInRover {
   void process() {
     sequences_.process();
     drive_.process();
+    (void)headServer_.process();
     designations_.take([&](const tr::DesignationMsg& m, const tr::SampleMeta&) {
       designations.push_back(tr::fromMessage(m));
     });
@@ -79,6 +89,13 @@ class StandInRover {
     m.clock = tr::toTimeMsg(t);
     clock_.write(m);
   }
+  // A 64 x 48 left frame captured at \p t.
+  void publishFrame(double t) {
+    const GrayImage img(64, 48, 128);
+    tr::ImageMsg m{};
+    tr::viewImage(m, img, t, "camera_left");
+    image_.write(m);
+  }
 
   std::vector<robot::Designation> designations;
   std::vector<control::Sequence> sequences;
@@ -88,9 +105,14 @@ class StandInRover {
   tr::Topic<tr::DesignationMsg> designationTopic_;
   tr::Topic<tr::ServoStatusMsg> statusTopic_;
   tr::Topic<tr::ClockMsg> clockTopic_;
+  tr::Topic<tr::ImageMsg> imageTopic_;
   tr::Reader<tr::DesignationMsg> designations_;
   tr::Writer<tr::ServoStatusMsg> status_;
   tr::Writer<tr::ClockMsg> clock_;
+  tr::Writer<tr::ImageMsg> image_;
+  // The pan-tilt: pan -3 .. 3 rad, tilt -1 .. 0.5 rad.
+  devices::KinematicPanTilt head_{robot::HeadLimits{-3.0, 3.0, -1.0, 0.5, 2.0}};
+  tr::PanTiltServer headServer_;
   tr::ParameterServer sequences_;
   tr::ParameterServer drive_;
 };
@@ -205,6 +227,133 @@ TEST_F(ConsoleCommands, RefusesWhatItCanJudgeWithoutSendingIt) {
   EXPECT_FALSE(console_.setServoParameters("{unclosed").queued);
   EXPECT_FALSE(console_.resetEmergencyStop().queued);
   EXPECT_TRUE(console_.state(-1e300)["link"]["uplink"].empty());
+}
+
+// Whether \p text contains \p part.
+bool has(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
+
+TEST_F(ConsoleCommands, AbsurdStampsAndPixelsAreRefusedNamingTheFieldAndItsValue) {
+  // A stamp no DDS time stamp can carry: refused here, not sent to be read as t = 0 on board.
+  const CommandReceipt huge = console_.designate(320.0, 240.0, 1e308, false, 0.0);
+  EXPECT_FALSE(huge.queued);
+  EXPECT_TRUE(has(huge.message, "stamp = 1e+308 s is outside 0 .. 2147483647 s")) << huge.message;
+  EXPECT_FALSE(has(huge.message, "0.000")) << huge.message;
+  EXPECT_EQ(huge.notice.outcome, NoticeOutcome::kRefused);
+  EXPECT_EQ(huge.notice.message, huge.message);
+  const CommandReceipt nan = console_.designate(320.0, 240.0, std::nan(""), false, 0.0);
+  EXPECT_TRUE(has(nan.message,
+                  "stamp (the capture time of the frame designated in) is not a finite number"))
+      << nan.message;
+  EXPECT_TRUE(
+      has(console_.designate(320.0, 240.0, -1.0, false, 0.0).message, "stamp = -1 s is outside"));
+  EXPECT_TRUE(
+      has(console_.designate(1e308, 240.0, 1.0, false, 0.0).message, "u = 1e+308 is outside"));
+  EXPECT_TRUE(has(console_.uploadSequence(1.0, 1.0, 1e308, 0.0, {0.0}, 0.0).message,
+                  "stamp = 1e+308 s is outside"));
+  EXPECT_TRUE(has(console_.uploadSequence(1.0, 1.0, 1.0, 0.0, {0.0, std::nan("")}, 0.0).message,
+                  "pan_deg[1] is not a finite number"));
+  EXPECT_TRUE(has(console_.lookAt(0.0, std::nan("")).message, "tilt_deg is not a finite number"));
+
+  // Once a frame came down (64 x 48, captured at 12.5 s) the pixel and the stamp must fit it.
+  ASSERT_TRUE(until([&] {
+    rover_.publishFrame(12.5);
+    return console_.state(-1e300)["image"]["seq"].get<int>() > 0;
+  }));
+  const CommandReceipt off = console_.designate(65.0, 10.0, 12.5, false, 0.0);
+  EXPECT_TRUE(has(off.message, "u = 65 is outside the latest frame (0 .. 64)")) << off.message;
+  const CommandReceipt future = console_.designate(10.0, 10.0, 13.0, false, 0.0);
+  EXPECT_TRUE(
+      has(future.message, "stamp = 13 s is after the latest frame that came down (t = 12.5 s)"))
+      << future.message;
+  EXPECT_TRUE(console_.state(-1e300)["link"]["uplink"].empty());  // nothing of these was sent
+  EXPECT_TRUE(console_.designate(10.0, 10.0, 12.5, false, 0.0).queued);
+}
+
+TEST_F(ConsoleCommands, AnOlderCommandsAnswerDoesNotReplaceTheNewestNotice) {
+  ASSERT_TRUE(until([&] { return console_.state(-1e300)["parameters"].contains("drive"); }));
+  const CommandReceipt d = console_.designate(320.0, 240.0, 1.5, false, 0.0);
+  ASSERT_TRUE(until([&] { return !rover_.designations.empty(); }));
+  // Reached the rover: still pending, waiting for the servo.
+  json n = console_.state(-1e300)["notices"]["command"];
+  EXPECT_EQ(n["id"], d.notice.id);
+  EXPECT_EQ(n["outcome"], "pending");
+  EXPECT_TRUE(has(n["message"].get<std::string>(), "reached the rover")) << n.dump();
+
+  const CommandReceipt e = console_.emergencyStop();
+  const CommandReceipt refused = console_.designate(10.0, 10.0, 1.5, false, 0.0);
+  ASSERT_FALSE(refused.queued);
+  EXPECT_GT(refused.notice.id, e.notice.id);
+  EXPECT_GT(e.notice.id, d.notice.id);
+  // The servo's answer to the first designation and the drive's to the emergency stop come down
+  // after the refusal: they change their own notices, not the newest one.
+  robot::ServoStatus s;
+  s.time = 2.0;
+  s.state = "fixating";
+  s.message = "designation 1 accepted: fixate (320.0, 240.0)";
+  ASSERT_TRUE(until([&] {
+    rover_.publishStatus(s);
+    const json st = console_.state(-1e300);
+    return !st["status"].is_null() && st["status"]["message"] == s.message &&
+           !rover_.driveLimits.empty() && st["parameters"]["drive"]["revision"] == 1;
+  }));
+  n = console_.state(-1e300)["notices"]["command"];
+  EXPECT_EQ(n["id"], refused.notice.id);
+  EXPECT_EQ(n["outcome"], "refused");
+  EXPECT_TRUE(has(n["message"].get<std::string>(), "emergency stop in force")) << n.dump();
+  EXPECT_EQ(n["seq"], refused.notice.seq);  // unchanged since it was posted
+}
+
+TEST_F(ConsoleCommands, TheEmergencyStopsNoticeLearnsTheDrivesAnswer) {
+  ASSERT_TRUE(until([&] { return console_.state(-1e300)["parameters"].contains("drive"); }));
+  const CommandReceipt e = console_.emergencyStop();
+  ASSERT_TRUE(e.queued) << e.message;
+  json n;
+  ASSERT_TRUE(until([&] {
+    n = console_.state(-1e300)["notices"]["command"];
+    return n["id"] == e.notice.id && n["outcome"] == "accepted";
+  })) << n.dump();
+  EXPECT_EQ(n["message"], "rover: drive parameters revision 1 (emergency stop) accepted, in force");
+}
+
+TEST_F(ConsoleCommands, ALookAroundThePanTiltRefusesIsShownAsARefusal) {
+  ASSERT_TRUE(until([&] { return !console_.state(-1e300)["head"].is_null(); }));
+  const CommandReceipt r = console_.lookAt(0.0, 80.0);  // tilt 1.396 rad, above the head's 0.5
+  ASSERT_TRUE(r.queued) << r.message;
+  json n;
+  ASSERT_TRUE(until([&] {
+    n = console_.state(-1e300)["notices"]["command"];
+    return n["id"] == r.notice.id && n["outcome"] != "pending";
+  })) << n.dump();
+  EXPECT_EQ(n["outcome"], "refused");
+  const std::string m = n["message"].get<std::string>();
+  EXPECT_TRUE(
+      has(m,
+          "head to pan 0 deg, tilt 80 deg: refused by the pan-tilt: tilt angle = 1.39626 rad "
+          "is outside -1 .. 0.5 rad"))
+      << m;
+
+  const CommandReceipt ok = console_.lookAt(10.0, -5.0);
+  ASSERT_TRUE(until([&] {
+    n = console_.state(-1e300)["notices"]["command"];
+    return n["id"] == ok.notice.id && n["outcome"] != "pending";
+  })) << n.dump();
+  EXPECT_EQ(n["outcome"], "accepted");
+  EXPECT_EQ(n["message"], "head to pan 10 deg, tilt -5 deg: accepted by the pan-tilt");
+}
+
+TEST_F(ConsoleCommands, ParameterSetsThatAreNotYamlAreRefusedWithoutLibraryNames) {
+  const CommandReceipt bad = console_.setServoParameters("track: {accept: [1, 2");
+  EXPECT_FALSE(bad.queued);
+  EXPECT_EQ(bad.notice.box, NoticeBox::kParameters);
+  EXPECT_TRUE(has(bad.message, "refused by the console: the parameter set is not YAML at line 1"))
+      << bad.message;
+  EXPECT_FALSE(has(bad.message, "yaml-cpp")) << bad.message;
+  // A parameter notice goes to its own box: the command box has none.
+  const json notices = console_.state(-1e300)["notices"];
+  EXPECT_EQ(notices["parameters"]["id"], bad.notice.id);
+  EXPECT_TRUE(notices["command"].is_null());
 }
 
 class DelayedConsole : public ConsoleCommands {

@@ -1,8 +1,12 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 // The console's view of the rover: what became of the designation sent last, the thinned and
-// bounded time series, the log, the servo's fields, the template's window and the truth.
+// bounded time series, the log, the servo's fields, the template's window and the truth; the
+// notices (ids and sequence numbers, the newest per box) and what the servo's, a node's and the
+// pan-tilt's answers do to them.
 #include "vsrover/console/rover_view.h"
 
+#include <cstddef>
+#include <cstdint>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -151,6 +155,129 @@ TEST(RoverView, TruthForThePageAndForReports) {
   const json page = view.toJson(-1e300)["truth"];
   EXPECT_TRUE(page["target_in_image"].get<bool>());
   EXPECT_FALSE(page.contains("ground_distance"));
+}
+
+TEST(NoticeBoard, TheNewestOfEachBoxIsTheHighestIdAndEveryChangeBumpsTheSequence) {
+  NoticeBoard board;
+  EXPECT_EQ(board.newest(NoticeBox::kCommand), nullptr);
+  EXPECT_TRUE(board.toJson()["command"].is_null());
+  const Notice a = board.post(1.0, NoticeBox::kCommand, NoticeOutcome::kPending, "a: sent");
+  const Notice p = board.post(1.5, NoticeBox::kParameters, NoticeOutcome::kPending, "p: sent");
+  const Notice b = board.post(2.0, NoticeBox::kCommand, NoticeOutcome::kRefused, "b: refused");
+  EXPECT_LT(a.id, p.id);
+  EXPECT_LT(p.id, b.id);
+  EXPECT_LT(a.seq, b.seq);
+  // The older notice changes (its answer came down): a new sequence number, but it is not the
+  // newest of its box.
+  ASSERT_TRUE(board.update(a.id, 3.0, NoticeOutcome::kAccepted, "a: accepted"));
+  const Notice* a2 = board.find(a.id);
+  ASSERT_NE(a2, nullptr);
+  EXPECT_GT(a2->seq, b.seq);
+  EXPECT_EQ(a2->outcome, NoticeOutcome::kAccepted);
+  EXPECT_EQ(board.newest(NoticeBox::kCommand)->id, b.id);
+  const json j = board.toJson();
+  EXPECT_EQ(j["command"]["id"], b.id);
+  EXPECT_EQ(j["command"]["outcome"], "refused");
+  EXPECT_EQ(j["command"]["message"], "b: refused");
+  EXPECT_EQ(j["parameters"]["id"], p.id);
+  EXPECT_EQ(j["parameters"]["box"], "parameters");
+  // Only the latest kKept are kept; an update to a dropped one is refused.
+  for (std::size_t i = 0; i < NoticeBoard::kKept; ++i) {
+    (void)board.post(4.0, NoticeBox::kCommand, NoticeOutcome::kPending, "more");
+  }
+  EXPECT_EQ(board.find(a.id), nullptr);
+  EXPECT_FALSE(board.update(a.id, 5.0, NoticeOutcome::kRefused, "late"));
+}
+
+TEST(RoverView, AnAnswerChangesItsOwnNoticeAndNotTheNewest) {
+  RoverView view(1000);
+  const std::uint64_t a =
+      view.notices().post(1.0, NoticeBox::kCommand, NoticeOutcome::kPending, "designation 3").id;
+  view.awaitDesignation(3, a);
+  const std::uint64_t b = view.notices()
+                              .post(1.1, NoticeBox::kCommand, NoticeOutcome::kRefused,
+                                    "refused by the console: emergency stop in force")
+                              .id;
+  // Another designation's answer, and a message about designation 3 that is no answer, change
+  // nothing.
+  view.deliver(status(1.2, "idle", "designation 2 accepted: fixate"), 1.2);
+  view.deliver(status(1.3, "idle", "designation 3 is being served"), 1.3);
+  EXPECT_EQ(view.notices().find(a)->outcome, NoticeOutcome::kPending);
+  view.deliver(status(1.4, "fixating", "designation 3 refused: patch has too little texture"), 1.4);
+  EXPECT_EQ(view.notices().find(a)->outcome, NoticeOutcome::kRefused);
+  EXPECT_EQ(view.notices().find(a)->message, "designation 3 refused: patch has too little texture");
+  const json n = view.toJson(-1e300)["notices"]["command"];
+  EXPECT_EQ(n["id"], b);
+  EXPECT_EQ(n["message"], "refused by the console: emergency stop in force");
+}
+
+TEST(RoverView, ParameterAnswersResolveTheNoticeOfTheirRevision) {
+  RoverView view(1000);
+  const std::uint64_t p =
+      view.notices()
+          .post(1.0, NoticeBox::kParameters, NoticeOutcome::kPending, "servo parameters")
+          .id;
+  view.awaitParameterAnswer("servo", 2, p, "", false);
+  const std::uint64_t q =
+      view.notices().post(1.0, NoticeBox::kCommand, NoticeOutcome::kPending, "sequence 5").id;
+  view.awaitParameterAnswer("sequence", 1, q, "sequence 5", true);
+  transport::ParameterAnswer a;
+  a.revision = 1;  // another revision of the servo's: not this notice's
+  a.accepted = true;
+  view.deliver(DownAnswer{"servo", a}, 1.1);
+  EXPECT_EQ(view.notices().find(p)->outcome, NoticeOutcome::kPending);
+  a.revision = 2;
+  a.accepted = false;
+  a.message = "tracker option accept.minScore = 7 is outside [0.5, 1]";
+  view.deliver(DownAnswer{"servo", a}, 1.2);
+  EXPECT_EQ(view.notices().find(p)->outcome, NoticeOutcome::kRefused);
+  EXPECT_EQ(view.notices().find(p)->message,
+            "rover: servo parameters revision 2 refused: tracker option accept.minScore = 7 is "
+            "outside [0.5, 1]");
+  // A sequence's acceptance by its node leaves the notice to the servo's answer.
+  a.revision = 1;
+  a.accepted = true;
+  view.deliver(DownAnswer{"sequence", a}, 1.3);
+  EXPECT_EQ(view.notices().find(q)->outcome, NoticeOutcome::kPending);
+}
+
+TEST(RoverView, ThePanTiltsRejectionRefusesTheLookAroundCommand) {
+  RoverView view(1000);
+  transport::HeadStatusReport before;
+  before.accepted = 10;
+  before.rejected = 2;
+  const std::uint64_t n =
+      view.notices().post(1.0, NoticeBox::kCommand, NoticeOutcome::kPending, "head").id;
+  view.awaitHeadAnswer(n, "head to pan 0 deg, tilt 80 deg", 0.0, 1.4, before);
+  transport::HeadStatusReport r = before;  // a status from before the command: no change
+  r.lastRejection = "an older rejection";
+  view.deliver(r, 1.1);
+  EXPECT_EQ(view.notices().find(n)->outcome, NoticeOutcome::kPending);
+  r.rejected = 3;
+  r.lastRejection = "tilt angle = 1.4 rad is outside -1 .. 0.5 rad";
+  view.deliver(r, 1.2);
+  EXPECT_EQ(view.notices().find(n)->outcome, NoticeOutcome::kRefused);
+  EXPECT_EQ(view.notices().find(n)->message,
+            "head to pan 0 deg, tilt 80 deg: refused by the pan-tilt: tilt angle = 1.4 rad is "
+            "outside -1 .. 0.5 rad");
+
+  // Accepted: its accepted count rose and it holds a position target at those angles.
+  const std::uint64_t m =
+      view.notices().post(2.0, NoticeBox::kCommand, NoticeOutcome::kPending, "head").id;
+  view.awaitHeadAnswer(m, "head to pan 10 deg, tilt 0 deg", 0.17, 0.0, r);
+  transport::HeadStatusReport s = r;
+  s.accepted = 11;
+  s.mode = transport::HeadMode::kRate;  // someone else's rate command
+  view.deliver(s, 2.1);
+  EXPECT_EQ(view.notices().find(m)->outcome, NoticeOutcome::kPending);
+  s.accepted = 12;
+  s.mode = transport::HeadMode::kPosition;
+  s.targetPan = 0.17;
+  s.targetTilt = 0.0;
+  view.deliver(s, 2.2);
+  EXPECT_EQ(view.notices().find(m)->outcome, NoticeOutcome::kAccepted);
+  EXPECT_EQ(view.notices().find(m)->message,
+            "head to pan 10 deg, tilt 0 deg: accepted by the pan-tilt");
 }
 
 }  // namespace

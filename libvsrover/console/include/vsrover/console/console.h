@@ -28,6 +28,7 @@
 #include <nlohmann/json.hpp>
 
 #include "vsrover/console/link.h"
+#include "vsrover/console/notices.h"
 #include "vsrover/transport/participant.h"
 
 namespace vsr::console {
@@ -52,12 +53,23 @@ struct CommandReceipt {
   bool queued = false;  ///< On the uplink; false: refused (message says why).
   std::string message;  ///< What the console logged.
   double due = 0.0;     ///< When it reaches the rover (rover time).
-  /// {"queued", "message", "due"} (due null when not finite).
+  /// Its notice as posted (notices.h): pending when queued, refused when not. Later changes
+  /// (reached the rover, the rover's answer) are in state()'s notices.
+  Notice notice;
+  /// {"queued", "message", "due", "notice"} (due null when not finite; notice: Notice::toJson).
   [[nodiscard]] nlohmann::json toJson() const;
 };
 
 /// The console's model. poll() runs in one thread (the DDS side); everything else may be
-/// called from the HTTP threads at the same time.
+/// called from the HTTP threads at the same time. Every call holds the console's lock only to
+/// read or apply, never to parse what the operator sent (a parameter set is parsed before the
+/// lock is taken), so a large request never stalls the images, the telemetry or the uplink.
+///
+/// The console refuses itself what it can judge (naming the field): non-finite pixels, angles
+/// and stamps; a pixel outside the latest frame that came down; a stamp outside 0 ..
+/// 2147483647 s (what a DDS time stamp carries) or after the latest frame that came down; a
+/// parameter set that is not a YAML mapping; designations and sequences while the emergency
+/// stop is in force. The rover validates the rest.
 class Console {
  public:
   /// \throws vsr::InvalidArgument (options), transport::DdsError.
@@ -82,6 +94,7 @@ class Console {
   [[nodiscard]] std::string panoramaJpeg(std::size_t index) const;
 
   /// Designate the pixel (u, v) of the image stamped \p stamp: fixate, or approach at once.
+  /// Its notice learns the servo's answer.
   CommandReceipt designate(double u, double v, double stamp, bool approach,
                            double stoppingDistance);
   /// Drive to the designated feature.
@@ -93,9 +106,11 @@ class Console {
   /// Undoes the emergency stop: restores vsr-drive's start-up speed and turn-rate limits.
   CommandReceipt resetEmergencyStop();
   /// Point the head (degrees); a finished designation is released first (the servo leaves the
-  /// head alone when idle).
+  /// head alone when idle). Its notice learns the pan-tilt's answer (accepted, or refused with
+  /// the pan-tilt's reason, e.g. an angle outside its limits).
   CommandReceipt lookAt(double panDeg, double tiltDeg);
-  /// A servo parameter set (YAML onto vsr-servo's options); the rover validates and echoes it.
+  /// A servo parameter set (YAML onto vsr-servo's options); the rover validates and echoes it,
+  /// and its notice (parameters box) learns the answer. Parsed before the lock is taken.
   CommandReceipt setServoParameters(const std::string& yaml);
   /// Upload a command sequence (docs/operator.md): approach the pixel, then a panorama of
   /// \p pansDeg at \p tiltDeg, then a report. All in one uplink.

@@ -2,7 +2,9 @@
 /// \file
 /// What travels down the link from the rover to the operator: the left camera's frames (as
 /// JPEG, at the console's image rate), the servo's status, parameter answers, the simulator's
-/// ground truth, the head's angles, and an on-board sequence's panorama frames and report.
+/// ground truth, the head's angles and its status (the pan-tilt's command counters and its
+/// last rejection: what became of a look-around command), and an on-board sequence's panorama
+/// frames and report.
 /// The console's DDS side turns samples into these items as they arrive; they wait on the
 /// downlink (link.h) and then reach the console's view of the rover (rover_view.h).
 #pragma once
@@ -12,6 +14,7 @@
 
 #include "vsrover/robot/operator.h"
 #include "vsrover/robot/state.h"
+#include "vsrover/transport/head.h"
 #include "vsrover/transport/parameters.h"
 #include "vsrover/transport/servo_messages.h"
 
@@ -45,6 +48,6 @@ struct DownReport {
 
 /// One item on the downlink.
 using Down = std::variant<DownImage, robot::ServoStatus, DownAnswer, transport::SimTruth,
-                          robot::HeadState, DownPanorama, DownReport>;
+                          robot::HeadState, DownPanorama, DownReport, transport::HeadStatusReport>;
 
 }  // namespace vsr::console
