@@ -38,7 +38,9 @@ class BadRequest : public std::runtime_error {
 void sendJson(httplib::Response& res, const json& j, int status = 200) {
   res.status = status;
   res.set_header("Cache-Control", "no-store");
-  res.set_content(j.dump(), "application/json");
+  // Text from the rover (its messages, its refusals quoting what it was sent) need not be UTF-8:
+  // replaced, not a failure of every poll.
+  res.set_content(j.dump(-1, ' ', false, json::error_handler_t::replace), "application/json");
 }
 
 void sendError(httplib::Response& res, int status, const std::string& message) {
@@ -315,16 +317,17 @@ void addApiRoutes(httplib::Server& server, con::Console& console, const HttpOpti
 
   using Command = std::function<con::CommandReceipt(const json&)>;
   const auto post = [&server, limit](const char* path, Command f) {
-    server.Post(path, [f = std::move(f), limit](const httplib::Request& req, httplib::Response& res,
+    server.Post(path,
+                [command = std::move(f), limit](const httplib::Request& req, httplib::Response& res,
                                                 const httplib::ContentReader& reader) {
-      guarded(req, res, true, [&] {
-        std::string body;
-        if (!readBody(req, res, reader, limit, body)) return;
-        const json j = parseBody(body);
-        const con::CommandReceipt r = f(j);
-        sendJson(res, r.toJson(), r.queued ? 200 : 409);
-      });
-    });
+                  guarded(req, res, true, [&] {
+                    std::string body;
+                    if (!readBody(req, res, reader, limit, body)) return;
+                    const json j = parseBody(body);
+                    const con::CommandReceipt r = command(j);
+                    sendJson(res, r.toJson(), r.queued ? 200 : 409);
+                  });
+                });
   };
   post("/api/designate", [&console](const json& j) {
     return console.designate(number(j, "u"), number(j, "v"), number(j, "stamp"),

@@ -15,7 +15,9 @@
 ///  - no response carries an exception's type name or a library's what(): an unexpected
 ///    failure is 500 "internal error" and its details go to the console's log;
 ///  - the body is parsed (JSON) in the HTTP thread, before the console is called, so the
-///    console's lock is never held while the operator's input is read.
+///    console's lock is never held while the operator's input is read;
+///  - text that is not UTF-8 (a rover's message may quote what it was sent) is replaced by
+///    U+FFFD in the JSON, not a failure of every GET /api/state.
 #pragma once
 
 #include <cstddef>

@@ -24,6 +24,8 @@
 
 #include "vsrover/console/console.h"
 #include "vsrover/core/error.h"
+#include "vsrover/transport/servo_messages.h"
+#include "vsrover/transport/topics.h"
 
 namespace vsr::operatorapp {
 namespace {
@@ -96,7 +98,7 @@ class OperatorHttp : public ::testing::Test {
   std::thread thread_;
 };
 
-TEST(HttpOptions, TheBodyLimitIsValidated) {
+TEST(OperatorHttpOptions, TheBodyLimitIsValidated) {
   EXPECT_NO_THROW(HttpOptions{}.validate());
   EXPECT_EQ(HttpOptions{}.maxBodyBytes, 65536U);
   try {
@@ -115,7 +117,7 @@ TEST(HttpOptions, TheBodyLimitIsValidated) {
   EXPECT_THROW(addApiRoutes(server, console, HttpOptions{0}), InvalidArgument);
 }
 
-TEST(HttpNumbers, OnlyWholeFiniteTextIsANumber) {
+TEST(OperatorHttpNumbers, OnlyWholeFiniteTextIsANumber) {
   EXPECT_EQ(parseFiniteNumber("-1e+300"), -1e300);
   EXPECT_EQ(parseFiniteNumber("12.5"), 12.5);
   for (const char* bad :
@@ -312,6 +314,34 @@ TEST_F(OperatorHttp, EveryAnswerCarriesItsNoticeAndARefusalStaysTheNewest) {
   const json after = state()["notices"];
   EXPECT_EQ(after["command"], refused);
   EXPECT_EQ(after["parameters"]["id"], json::parse(p->body)["notice"]["id"]);
+}
+
+TEST_F(OperatorHttp, TextFromTheRoverThatIsNotUtf8DoesNotBreakTheState) {
+  start();
+  // The rover's servo status with a message that is not UTF-8 (a refusal may quote what it was
+  // sent): the state is still served, the bytes replaced.
+  tr::Participant rover(tr::test::testDomainOptions());
+  const tr::Topic<tr::ServoStatusMsg> topic(rover,
+                                            tr::topicName(options().ns, tr::topic::kServoStatus));
+  tr::Writer<tr::ServoStatusMsg> writer(rover, topic, tr::stateQos());
+  robot::ServoStatus s;
+  s.time = 1.0;
+  s.state = "idle";
+  s.message = "refused: unknown key 'a\xff\xfe'";
+  ASSERT_TRUE(tr::test::eventually(
+      [&] {
+        tr::Owned<tr::ServoStatusMsg> m;
+        tr::toMessage(s, m);
+        writer.write(*m);
+        console_.poll();
+        return console_.state(-1e300)["log"].size() > 0U;
+      },
+      10.0));
+  const httplib::Result r = get("/api/state");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200) << r->body;
+  const json j = json::parse(r->body);
+  EXPECT_EQ(j["status"]["message"], "refused: unknown key 'a\ufffd\ufffd'");
 }
 
 }  // namespace

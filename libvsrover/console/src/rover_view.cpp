@@ -211,16 +211,17 @@ void RoverView::deliverHeadStatus(const transport::HeadStatusReport& r, double n
   const auto near = [](double a, double b) { return std::abs(a - b) < 1e-6; };
   for (auto it = headAwaits_.begin(); it != headAwaits_.end();) {
     const transport::HeadStatusReport& b = it->before;
-    if (r.rejected > b.rejected) {
+    // Its targets in force first: a later command's rejection must not refuse this one.
+    if (r.accepted > b.accepted && r.mode == transport::HeadMode::kPosition &&
+        near(r.targetPan, it->pan) && near(r.targetTilt, it->tilt)) {
+      notices_.update(it->notice, now, NoticeOutcome::kAccepted,
+                      it->label + ": accepted by the pan-tilt");
+    } else if (r.rejected > b.rejected) {
       notices_.update(it->notice, now, NoticeOutcome::kRefused,
                       it->label + ": refused by the pan-tilt: " + r.lastRejection);
     } else if (r.dropped > b.dropped) {
       notices_.update(it->notice, now, NoticeOutcome::kRefused,
                       it->label + ": dropped by the pan-tilt (late, duplicate or out of order)");
-    } else if (r.accepted > b.accepted && r.mode == transport::HeadMode::kPosition &&
-               near(r.targetPan, it->pan) && near(r.targetTilt, it->tilt)) {
-      notices_.update(it->notice, now, NoticeOutcome::kAccepted,
-                      it->label + ": accepted by the pan-tilt");
     } else {
       ++it;
       continue;
