@@ -41,12 +41,12 @@ enum class NoticeOutcome : std::uint8_t {
 
 /// One notice (see the file comment).
 struct Notice {
-  std::uint64_t id = 0;   ///< Larger for every newer command (0: none).
-  std::uint64_t seq = 0;  ///< Larger for every change to any notice.
-  NoticeBox box = NoticeBox::kCommand;
-  NoticeOutcome outcome = NoticeOutcome::kPending;
-  std::string message;  ///< What the operator reads.
-  double time = 0.0;    ///< Console time of the latest change (s).
+  std::uint64_t id = 0;                             ///< Larger for every newer command (0: none).
+  std::uint64_t seq = 0;                            ///< Larger for every change to any notice.
+  NoticeBox box = NoticeBox::kCommand;              ///< Where the page shows it.
+  NoticeOutcome outcome = NoticeOutcome::kPending;  ///< What became of the command so far.
+  std::string message;                              ///< What the operator reads.
+  double time = 0.0;                                ///< Console time of the latest change (s).
   /// {"id", "seq", "box", "outcome", "message", "time"} (time null when not finite).
   [[nodiscard]] nlohmann::json toJson() const;
 };
