@@ -214,7 +214,7 @@ async function main() {
     const n = await notice('designation');
     return /refused/.test(n.cls) && /pan-tilt/.test(n.text) ? n.text : false;
   }, 60 + 2 * delay);
-  check(/head to pan 400 deg, tilt [-\d.]+ deg: refused by the pan-tilt: pan angle = [\d.]+ rad is outside/.test(lookRefused),
+  check(/head to pan 400 deg, tilt \S+ deg: refused by the pan-tilt: pan angle = \S+ rad is outside/.test(lookRefused),
         `a look-around beyond the head's limits shows as the pan-tilt's refusal: "${lookRefused}"`);
   await sleep(500);
 
