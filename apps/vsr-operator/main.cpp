@@ -163,7 +163,7 @@ int main(int argc, char** argv) {
       "telemetry and sends designations, drive, stop, head and parameter commands over "
       "DDS, through a link with configurable delays."};
   con::ConsoleOptions options;
-  op::HttpOptions http;
+  op::HttpOptions httpOptions;
   RoverLaunch launch;
   launch.time = "lockstep";
   int port = 0;
@@ -182,7 +182,7 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"lockstep", "realtime"}));
   app.add_option("--port", port, "HTTP port on 127.0.0.1 (default 0: a free one)");
   app.add_option("--url-file", urlFile, "write the console's URL to this file too");
-  app.add_option("--max-body-bytes", http.maxBodyBytes,
+  app.add_option("--max-body-bytes", httpOptions.maxBodyBytes,
                  "largest HTTP request body the console reads (bytes, 1024 .. 16777216; "
                  "default 65536); a larger one is refused with 413");
   app.add_option("--delay", delay, "uplink and downlink delay, simulated seconds (e.g. 360)");
@@ -227,7 +227,7 @@ int main(int argc, char** argv) {
       spdlog::info("isolated: domain {}, namespace '{}'", launch.domain, options.ns);
     }
     options.validate();
-    http.validate();
+    httpOptions.validate();
     if (port < 0 || port > 65535)
       throw vsr::InvalidArgument("--port " + std::to_string(port) + " is outside 0 .. 65535");
     if (!scriptName.empty()) {
@@ -259,7 +259,7 @@ int main(int argc, char** argv) {
     con::Console console(participant, options);
 
     httplib::Server svr;
-    op::addApiRoutes(svr, console, http);
+    op::addApiRoutes(svr, console, httpOptions);
     pageRoutes(svr);
     const int bound = port == 0 ? svr.bind_to_any_port("127.0.0.1")
                                 : (svr.bind_to_port("127.0.0.1", port) ? port : -1);
