@@ -95,41 +95,43 @@ void guarded(const httplib::Request& req, httplib::Response& res, bool command, 
   }
 }
 
+// Beyond the limit a body is still read, and dropped, up to this many bytes more: a client that
+// is still sending then gets the 413 rather than a broken connection. A longer one is cut off.
+constexpr std::size_t kDrainBytes = std::size_t{64} << 20U;
+
 // Reads \p req's body into \p body, at most \p limit bytes. False when it could not; \p res then
 // holds the answer: 413 beyond the limit, 415 for a form or an unknown encoding, 400 for a body
 // that broke off.
 bool readBody(const httplib::Request& req, httplib::Response& res,
               const httplib::ContentReader& reader, std::size_t limit, std::string& body) {
+  std::size_t seen = 0;
   bool over = false;
+  const auto count = [&](std::size_t n) {
+    seen += n;
+    over = over || seen > limit;
+    return seen <= limit + kDrainBytes;
+  };
   bool ok = false;
   if (req.is_multipart_form_data()) {
-    std::size_t seen = 0;
     ok = reader([](const httplib::MultipartFormData&) { return true; },
-                [&](const char*, std::size_t n) {
-                  seen += n;
-                  over = over || seen > limit;
-                  return !over;
-                });
+                [&](const char*, std::size_t n) { return count(n); });
     if (ok && !over) {
       sendCommandError(res, 415, "the console takes a JSON body, not a form");
       return false;
     }
   } else {
     ok = reader([&](const char* data, std::size_t n) {
-      if (n > limit - body.size()) {
-        over = true;
-        return false;
-      }
-      body.append(data, n);
+      if (!count(n)) return false;
+      if (!over) body.append(data, n);
       return true;
     });
   }
   // httplib says 413 itself for a Content-Length above the limit (and skips the body).
   if (over || res.status == 413) {
+    body.clear();
     sendCommandError(res, 413, tooLarge(limit));
-    // The rest of a body read only in part is still on its way: the client should not reuse
-    // the connection.
-    if (over) res.set_header("Connection", "close");
+    // Cut off: the rest of the body is still on its way, the connection cannot be reused.
+    if (over && !ok) res.set_header("Connection", "close");
     return false;
   }
   if (!ok) {
@@ -262,7 +264,7 @@ void addApiRoutes(httplib::Server& server, con::Console& console, const HttpOpti
     if (res.body.empty()) sendError(res, res.status, statusText(res.status, limit));
   });
   server.set_exception_handler(
-      [](const httplib::Request& req, httplib::Response& res, std::exception_ptr ep) {
+      [](const httplib::Request& req, httplib::Response& res, const std::exception_ptr& ep) {
         std::string what = "an exception that is not a std::exception";
         try {
           if (ep) std::rethrow_exception(ep);

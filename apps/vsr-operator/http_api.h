@@ -6,9 +6,10 @@
 /// /api/parameters, /api/sequence (docs/operator.md).
 ///
 /// What it guarantees, whatever a page or a script sends:
-///  - a request body is read up to HttpOptions::maxBodyBytes and no further (with or without a
+///  - a request body is kept up to HttpOptions::maxBodyBytes and no further (with or without a
 ///    Content-Length, chunked or not, compressed or not): a larger one is 413 with a message
-///    naming the limit, and nothing of it is parsed;
+///    naming the limit, and nothing of it is parsed (the rest is read and dropped, up to 64 MiB
+///    more, so that a client still sending gets the answer; a longer one is cut off);
 ///  - malformed input is 400 with a short JSON error naming the field or query parameter
 ///    ({"error": "..."}; a command's also {"queued": false, "message": "..."}); unknown paths
 ///    are 404, other methods 405;

@@ -155,12 +155,13 @@ TEST_F(OperatorHttp, TheLimitHoldsForChunkedBodiesAndABodyAtTheLimitPasses) {
   HttpOptions http;
   http.maxBodyBytes = 1024;
   start(http);
-  // Without a Content-Length (chunked): read up to the limit, then refused.
-  const std::string chunk(1024, ' ');
+  // Without a Content-Length (chunked, 1 MiB): kept up to the limit, the rest read and dropped,
+  // then refused.
+  const std::string chunk(4096, ' ');
   const httplib::Result chunked = client()->Post(
       "/api/parameters",
       [&](std::size_t offset, httplib::DataSink& sink) {
-        if (offset >= 4 * chunk.size()) {
+        if (offset >= 256 * chunk.size()) {
           sink.done();
         } else {
           sink.write(chunk.data(), chunk.size());
@@ -334,7 +335,7 @@ TEST_F(OperatorHttp, TextFromTheRoverThatIsNotUtf8DoesNotBreakTheState) {
         tr::toMessage(s, m);
         writer.write(*m);
         console_.poll();
-        return console_.state(-1e300)["log"].size() > 0U;
+        return !console_.state(-1e300)["log"].empty();
       },
       10.0));
   const httplib::Result r = get("/api/state");
