@@ -43,3 +43,19 @@ function(vsr_reuse_pch target host)
     endif()
   endif()
 endfunction()
+
+# Unity builds: each target's sources compile as batches of up to eight files included into one
+# generated file. The third-party templates a target's files share (Eigen, OpenCV, ViSP, fmt,
+# nlohmann_json, GoogleTest) are then instantiated and optimised once per batch instead of once
+# per file: a clean build of the eight files of vsr-launch takes 40 s of CPU as one batch and
+# about 100 s as eight files. A file with its own compile options (the AVX2 and AVX-512 kernels)
+# is never batched (CMake's rule). The price is in edit-compile cycles: a change recompiles its
+# whole batch, so a developer working on one layer may configure with -DVSR_UNITY_BUILD=OFF.
+# Files in one batch share a translation unit, so two files of a target must not define the
+# same name in an anonymous namespace, and a class may not hold a type from an anonymous
+# namespace (GCC's -Wsubobject-linkage treats an included file as a header).
+option(VSR_UNITY_BUILD "Compile each target's sources in batches of eight (faster clean builds)" ON)
+if(VSR_UNITY_BUILD)
+  set(CMAKE_UNITY_BUILD ON)
+  set(CMAKE_UNITY_BUILD_BATCH_SIZE 8)
+endif()

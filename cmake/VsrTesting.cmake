@@ -9,10 +9,33 @@ vsr_add_pch_host(vsr_pch_tests
           <map> <memory> <sstream> <string> <vector>
   LIBS GTest::gmock)
 
-# vsr_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s])
+# vsr_test_cost(<out-var> <labels>): the COST a test of these labels gets. ctest -j starts the
+# costliest tests first; a fresh clone has no timings of earlier runs (Testing/Temporary), and
+# without a cost the whole traverses, defined last, would start last and run alone at the end.
+function(vsr_test_cost out labels)
+  set(cost 0)
+  if("slow" IN_LIST labels)
+    set(cost 100)
+  elseif("multiprocess" IN_LIST labels OR "scenario" IN_LIST labels)
+    set(cost 40)
+  elseif("closedloop" IN_LIST labels OR "sequence" IN_LIST labels)
+    set(cost 20)
+  endif()
+  set(${out} ${cost} PARENT_SCOPE)
+endfunction()
+
+set(VSR_LIBRARY_DIR "${PROJECT_SOURCE_DIR}/libvsrover")
+# What the sanitizer pass of scripts/test.sh builds (label "sanitize"); see vsr_add_test.
+add_custom_target(vsr_sanitize_tests)
+
+# vsr_add_test(<name> SOURCES ... [LIBS ...] [LABELS ...] [TIMEOUT s] [SANITIZE])
 # LABELS: unit (fast, every build), sequence, closedloop, multiprocess, slow.
+# SANITIZE: the sanitizer pass runs these tests too (label "sanitize", built by the target
+# vsr_sanitize_tests). Every unit test of libvsrover/ is in it without saying so: the library holds
+# every parser, reader, message check and server, so that pass need not compile the programs
+# beyond the device processes whose hostile-input tests name SANITIZE.
 function(vsr_add_test name)
-  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "SANITIZE" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main vsr_warnings)
   vsr_reuse_pch(${name} vsr_pch_tests)
@@ -25,11 +48,28 @@ function(vsr_add_test name)
   if(NOT ARG_TIMEOUT)
     set(ARG_TIMEOUT 300)
   endif()
+  cmake_path(IS_PREFIX VSR_LIBRARY_DIR "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE _in_library)
+  set(_sanitize OFF)
+  if(ARG_SANITIZE OR (_in_library AND "unit" IN_LIST ARG_LABELS))
+    set(_sanitize ON)
+    add_dependencies(vsr_sanitize_tests ${name})
+  endif()
+  vsr_test_cost(_cost "${ARG_LABELS}")
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} COST ${_cost}
     ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR}")
   # One variable only: gtest_discover_tests flattens PROPERTIES into one list, so a second
   # "A=1;B=2" entry would become a property named B=2. The ViSP images folder needs none: the
   # core layer compiles in the configured one (VSR_DEFAULT_VISP_IMAGES_DIR).
+  # gtest_discover_tests passes PROPERTIES on as one flat list, so a second label would become
+  # a property of its own name. The label sanitize is set by a script ctest reads after the
+  # discovered tests (the list <target>_TESTS that the discovery defines).
+  if(_sanitize)
+    list(APPEND ARG_LABELS sanitize)
+    set(_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+    vsr_write_if_changed("${_script}"
+      "foreach(_t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${_t}\" PROPERTIES LABELS \"${ARG_LABELS}\")\nendforeach()\n")
+    set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${_script}")
+  endif()
 endfunction()

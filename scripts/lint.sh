@@ -19,13 +19,20 @@ echo "[lint] clang-format: $differ lines differ (scripts/lint.sh --fix-format to
 cpp=()
 for f in "${files[@]}"; do [[ "$f" == *.cpp ]] && cpp+=("$f"); done
 # clang-tidy gets the build's commands without its precompiled headers (GCC's .gch files are
-# not clang's; each file is read with its own includes, so a missing #include shows).
+# not clang's; each file is read with its own includes, so a missing #include shows), and one
+# command per source file where the build compiles unity batches (a batch's command serves each
+# file it includes).
 mkdir -p build/lint
 python3 - build/compile_commands.json build/lint/compile_commands.json <<'PY'
 import json, re, sys
-commands = json.load(open(sys.argv[1]))
-for c in commands:
+out = []
+for c in json.load(open(sys.argv[1])):
     c["command"] = re.sub(r" -Winvalid-pch| -include \S*cmake_pch\.hxx", "", c["command"])
-json.dump(commands, open(sys.argv[2], "w"), indent=0)
+    if re.search(r"/Unity/unity_\d+_cxx\.cxx$", c["file"]):
+        for source in re.findall(r'^#include "([^"]+)"', open(c["file"]).read(), re.M):
+            out.append(dict(c, file=source, command=c["command"].replace(c["file"], source)))
+    else:
+        out.append(c)
+json.dump(out, open(sys.argv[2], "w"), indent=0)
 PY
 clang-tidy -p build/lint --quiet "${cpp[@]}"

@@ -3,10 +3,11 @@
 # Sets up what is missing on a Debian 12 machine and builds vsrover. Idempotent: a second run
 # installs nothing and rebuilds only what changed.
 #
-#   scripts/setup.sh [--build-dir DIR] [--sanitize] [--no-build]
+#   scripts/setup.sh [--build-dir DIR] [--sanitize] [--target T] [--no-build]
 #
 #   --build-dir DIR  build tree (default: build, or build-asan with --sanitize)
 #   --sanitize       configure with AddressSanitizer + UndefinedBehaviorSanitizer
+#   --target T       build only target T (default: everything)
 #   --no-build       install packages and test data only
 set -euo pipefail
 
@@ -14,12 +15,14 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build_dir=""
 sanitize=OFF
 do_build=1
+target=()
 while [ $# -gt 0 ]; do
   case "$1" in
     --build-dir) build_dir="$2"; shift 2 ;;
     --sanitize) sanitize=ON; shift ;;
+    --target) target=(--target "$2"); shift 2 ;;
     --no-build) do_build=0; shift ;;
-    -h|--help) sed -n '3,11p' "$0"; exit 0 ;;
+    -h|--help) sed -n '3,12p' "$0"; exit 0 ;;
     *) echo "setup.sh: unknown option '$1'" >&2; exit 2 ;;
   esac
 done
@@ -113,5 +116,5 @@ if [ "$do_build" -eq 1 ]; then
     printf '%s' "${args[*]}" >"$stamp"
   fi
   log "building (this takes a few minutes the first time)"
-  cmake --build "$build_dir"
+  cmake --build "$build_dir" "${target[@]}"
 fi

@@ -1,5 +1,5 @@
 # vsr_app_common: what the programs share (not installed; a static library).
-add_library(vsr_app_common STATIC src/cli.cpp)
+add_library(vsr_app_common STATIC src/cli.cpp src/correlator_flags.cpp)
 target_include_directories(vsr_app_common PUBLIC include)
 # CLI11 and spdlog are public so that every program compiles with the same definitions as the
 # programs' precompiled header (apps/CMakeLists.txt).

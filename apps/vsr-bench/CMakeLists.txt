@@ -10,6 +10,9 @@ if(VSR_X86_64)
   set_source_files_properties(popcount_bound.cpp PROPERTIES COMPILE_OPTIONS "-mpopcnt"
                                                             SKIP_PRECOMPILE_HEADERS ON)
 endif()
+# Each bench_*.cpp registers its subcommand from its own anonymous namespace (`registered`,
+# `registerAll`): one file, one translation unit, so no unity batches here.
+set_target_properties(vsr-bench PROPERTIES UNITY_BUILD OFF)
 # vsr-bench dds: latency across processes over loopback.
 target_sources(vsr-bench PRIVATE bench_dds.cpp)
 target_link_libraries(vsr-bench PRIVATE vsrover::transport opencv_imgcodecs)

@@ -79,21 +79,32 @@ void frontEnd(benchmark::State& state) {
   }
 }
 
-// The same work with OpenCV: area resize, two box filters, compare (unpacked result).
-void opencvFrontEnd(benchmark::State& state) {
-  const cv::Mat image = textureImage(cv::Size(640, 480));
+// The front end's work done with OpenCV: area resize to 128x120, the DoG 10/14 as two box
+// filters, the sign as a compare (one byte per pixel, not packed). The buffers are kept between
+// calls as the front end keeps its own.
+struct OpenCvFrontEnd {
   cv::Mat small;
   cv::Mat inner;
   cv::Mat outer;
   cv::Mat sign;
-  for (auto _ : state) {
+
+  void process(const cv::Mat& image) {
     cv::resize(image, small, cv::Size(128, 120), 0, 0, cv::INTER_AREA);
     cv::boxFilter(small, inner, CV_32F, cv::Size(10, 10), cv::Point(-1, -1), true,
                   cv::BORDER_REPLICATE);
     cv::boxFilter(small, outer, CV_32F, cv::Size(14, 14), cv::Point(-1, -1), true,
                   cv::BORDER_REPLICATE);
     cv::compare(inner, outer, sign, cv::CMP_GT);
-    benchmark::DoNotOptimize(sign.data);
+  }
+};
+
+// The same work with OpenCV (unpacked result).
+void opencvFrontEnd(benchmark::State& state) {
+  const cv::Mat image = textureImage(cv::Size(640, 480));
+  OpenCvFrontEnd cvFrontEnd;
+  for (auto _ : state) {
+    cvFrontEnd.process(image);
+    benchmark::DoNotOptimize(cvFrontEnd.sign.data);
   }
 }
 
@@ -136,20 +147,12 @@ void pairedFrontEnd(benchmark::State& state, bool weakMask) {
   options.weakMask = weakMask;
   SignFrontEnd fe(options);
   SignImage out;
-  cv::Mat small;
-  cv::Mat inner;
-  cv::Mat outer;
-  cv::Mat sign;
+  OpenCvFrontEnd cvFrontEnd;
   pairedRatio(
       state,
       [&] {
-        cv::resize(image, small, cv::Size(128, 120), 0, 0, cv::INTER_AREA);
-        cv::boxFilter(small, inner, CV_32F, cv::Size(10, 10), cv::Point(-1, -1), true,
-                      cv::BORDER_REPLICATE);
-        cv::boxFilter(small, outer, CV_32F, cv::Size(14, 14), cv::Point(-1, -1), true,
-                      cv::BORDER_REPLICATE);
-        cv::compare(inner, outer, sign, cv::CMP_GT);
-        benchmark::DoNotOptimize(sign.data);
+        cvFrontEnd.process(image);
+        benchmark::DoNotOptimize(cvFrontEnd.sign.data);
       },
       [&] {
         fe.process(view(image), out);

@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   vsr::app::addWorldOptions(app, world);
   app.add_option("--drop-every", options.dropEvery, "fault drill: drop every Nth frame (0: none)");
   app.add_option("--delay", options.delay, "fault drill: publish each frame this late (s)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-camera", [&]() -> int {
     const auto device = vsr::transport::DeviceProgram::start("vsr-camera", program);

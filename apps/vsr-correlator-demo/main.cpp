@@ -193,10 +193,6 @@ int main(int argc, char** argv) {
   cli.add_option("--image", args.image, "photograph to pan across (a data file name or path)")
       ->capture_default_str();
   cli.add_option("--frames", args.frames, "number of frames")->capture_default_str();
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
+  if (const auto code = vsr::app::parseCommandLine(cli, argc, argv)) return *code;
   return vsr::app::runMain("vsr-correlator-demo", [&] { return vsr::run(args); });
 }

@@ -84,14 +84,21 @@ int main(int argc, char** argv) {
 
   app.add_subcommand("config", "print the built-in loopback Cyclone DDS configuration");
 
+  // Durations and waits: finite, up to a day (NaN or a negative time is a typo, not forever).
+  const CLI::Validator kSeconds = vsr::app::finiteWithin(0.0, 86400.0);
+
   auto* drive = app.add_subcommand("drive", "publish geometry_msgs/Twist on cmd_vel");
   double v = 0.0, w = 0.0, rate = 10.0, duration = 0.0, linger = -1.0, idle = -1.0;
   drive->add_option("v", v, "forward speed (m/s)")->required();
   drive->add_option("w", w, "turn rate (rad/s)")->required();
-  drive->add_option("--rate", rate, "commands per second (default 10)");
-  drive->add_option("--for", duration, "seconds (default: until Ctrl-C)");
-  drive->add_option("--linger", linger, "after --for: delete the writer, stay S seconds");
-  drive->add_option("--idle", idle, "after --for: keep the writer S seconds without writing");
+  // A command stream beyond 1 kHz floods the drive; below 0.1 Hz the watchdog stops it anyway.
+  drive->add_option("--rate", rate, "commands per second (default 10)")
+      ->check(vsr::app::finiteWithin(0.1, 1000.0));
+  drive->add_option("--for", duration, "seconds (default: until Ctrl-C)")->check(kSeconds);
+  drive->add_option("--linger", linger, "after --for: delete the writer, stay S seconds")
+      ->check(kSeconds);
+  drive->add_option("--idle", idle, "after --for: keep the writer S seconds without writing")
+      ->check(kSeconds);
 
   auto* head = app.add_subcommand("head", "publish sensor_msgs/JointState on head/command");
   std::optional<double> pan, tilt, panRate, tiltRate;
@@ -99,9 +106,11 @@ int main(int argc, char** argv) {
   head->add_option("--tilt", tilt, "tilt angle (rad)");
   head->add_option("--pan-rate", panRate, "pan rate (rad/s)");
   head->add_option("--tilt-rate", tiltRate, "tilt rate (rad/s)");
-  head->add_option("--rate", rate, "commands per second (default 10)");
+  head->add_option("--rate", rate, "commands per second (default 10)")
+      ->check(vsr::app::finiteWithin(0.1, 1000.0));
   head->add_option("--for", duration,
-                   "seconds (default: one command for angles, until Ctrl-C for rates)");
+                   "seconds (default: one command for angles, until Ctrl-C for rates)")
+      ->check(kSeconds);
 
   auto* echo = app.add_subcommand(
       "echo", "print samples of drive/state, head/joint_states, sim truth or camera frames");
@@ -112,7 +121,7 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::IsMember({"drive", "head", "truth", "camera"}));
   echo->add_option("--count", count, "stop after N samples (default: until Ctrl-C)");
-  echo->add_option("--timeout", timeout, "stop after S seconds (default: none)");
+  echo->add_option("--timeout", timeout, "stop after S seconds (default: none)")->check(kSeconds);
 
   auto* param =
       app.add_subcommand("param", "send a parameter set to a process and print its answer");
@@ -121,10 +130,13 @@ int main(int argc, char** argv) {
   double paramLinger = 0.0;
   param->add_option("node", node, "process: drive or pantilt")->required();
   param->add_option("yaml", yaml, "YAML, e.g. 'max_speed: 0.05'")->required();
-  param->add_option("--timeout", paramTimeout, "seconds to wait for the answer (default 5)");
-  param->add_option("--linger", paramLinger,
-                    "keep the set latched this many seconds after the answer");
-  CLI11_PARSE(app, argc, argv);
+  param->add_option("--timeout", paramTimeout, "seconds to wait for the answer (default 5)")
+      ->check(kSeconds);
+  param
+      ->add_option("--linger", paramLinger,
+                   "keep the set latched this many seconds after the answer")
+      ->check(kSeconds);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-dds", [&]() -> int {
     if (app.got_subcommand("config")) {

@@ -69,11 +69,6 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"default", "paper"}))
       ->capture_default_str();
   cli.add_flag("-q,--quiet", args.quiet, "no progress bar");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = cli.exit(e);
-    return code == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
+  if (const auto code = vsr::app::parseCommandLine(cli, argc, argv)) return *code;
   return vsr::app::runMain("vsr-demo", [&] { return run(args); });
 }

@@ -48,7 +48,7 @@ int main(int argc, char** argv) {
                "do not require commanders to offer a deadline (e.g. a ROS 2 teleop with default "
                "QoS); the watchdog still applies");
   vsr::app::addWorldOptions(app, world);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-drive", [&]() -> int {
     namespace tr = vsr::transport;

@@ -70,7 +70,7 @@ int main(int argc, char** argv) {
   app.add_option("--bin-dir", binDir, "folder of the programs (default: next to vsr-launch)");
   app.add_flag("--check", check, "exit with status 1 when the target was not reached");
   app.add_flag("-q,--quiet", quiet, "no progress bar");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-launch", [&]() -> int {
     auto logger = spdlog::stderr_color_mt("vsr-launch");

@@ -23,6 +23,7 @@
 #include "vsrover/signal/adapt_opencv.h"
 #include "vsrover/signal/sign_front_end.h"
 #include "vsrover_app/cli.h"
+#include "vsrover_app/correlator_flags.h"
 
 namespace vsr {
 namespace {
@@ -32,9 +33,7 @@ struct Args {
   double x = 0.0;
   double y = 0.0;
   std::string image;
-  std::string templ = "32x32";
-  std::string subsample = "128x120";
-  std::string dog = "10,14";
+  app::FrontEndFlags frontEnd;
   std::string roi;
   std::string surface;
   std::string kernel = "auto";
@@ -65,9 +64,9 @@ int run(const Args& args) {
   roles.outputFiles = {args.surface};
   report::refuseInputOverwrite(roles);
   FrontEndOptions fe;
-  fe.subsample = config::parseSubsample(args.subsample);
-  fe.dog = config::parseDog(args.dog);
-  const Size templSize = config::parseSize(args.templ);
+  fe.subsample = config::parseSubsample(args.frontEnd.subsample);
+  fe.dog = config::parseDog(args.frontEnd.dog);
+  const Size templSize = config::parseSize(args.frontEnd.templ);
   SearchOptions search;
   search.subpixel = parseSubpixelMethod(args.subpixel);
 
@@ -134,9 +133,9 @@ int run(const Args& args) {
     if (!verdict.textured) j["texture_warning"] = verdict.reason;
     j["sign_image"] = {{"width", imgSigns.width()}, {"height", imgSigns.height()}};
     j["anchor"] = {{"x", m.position.x}, {"y", m.position.y}};
-    j["settings"] = {{"template", args.templ},
-                     {"subsample", args.subsample},
-                     {"dog", args.dog},
+    j["settings"] = {{"template", args.frontEnd.templ},
+                     {"subsample", args.frontEnd.subsample},
+                     {"dog", args.frontEnd.dog},
                      {"kernel", std::string(kernelName(correlator.kernel()))},
                      {"subpixel", args.subpixel}};
     std::cout << j.dump(2) << "\n";
@@ -164,14 +163,14 @@ int main(int argc, char** argv) {
   vsr::Args args;
   CLI::App cli{"Find a sign-of-DoG template from REF_IMAGE in IMAGE (vsrover correlator)"};
   cli.add_option("REF_IMAGE", args.reference, "image the template is cut from")->required();
-  cli.add_option("X", args.x, "template centre, column (full-resolution pixels)")->required();
-  cli.add_option("Y", args.y, "template centre, row (full-resolution pixels)")->required();
+  cli.add_option("X", args.x, "template centre, column (full-resolution pixels)")
+      ->required()
+      ->check(vsr::app::finiteWithin(-1e6, 1e6));
+  cli.add_option("Y", args.y, "template centre, row (full-resolution pixels)")
+      ->required()
+      ->check(vsr::app::finiteWithin(-1e6, 1e6));
   cli.add_option("IMAGE", args.image, "image to search")->required();
-  cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
-      ->capture_default_str();
-  cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
-      ->capture_default_str();
-  cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
+  vsr::app::addFrontEndFlags(cli, args.frontEnd);
   cli.add_option("--roi", args.roi, "search only where the centre is inside x,y,w,h of IMAGE");
   cli.add_option("--surface", args.surface, "write the correlation surface as a PNG heat map");
   cli.add_option("--kernel", args.kernel, "auto, scalar, popcnt, avx2 or avx512")
@@ -179,10 +178,6 @@ int main(int argc, char** argv) {
   cli.add_option("--subpixel", args.subpixel, "equiangular, parabola or none")
       ->capture_default_str();
   cli.add_flag("--json", args.json, "print one JSON object");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
+  if (const auto code = vsr::app::parseCommandLine(cli, argc, argv)) return *code;
   return vsr::app::runMain("vsr-match", [&] { return vsr::run(args); });
 }

@@ -4,7 +4,6 @@
 #include "http_api.h"
 
 #include <charconv>
-#include <cmath>
 #include <exception>
 #include <functional>
 #include <stdexcept>
@@ -223,14 +222,6 @@ void HttpOptions::validate() const {
     throw InvalidArgument("--max-body-bytes " + std::to_string(maxBodyBytes) + " is outside " +
                           std::to_string(kMinBody) + " .. " + std::to_string(kMaxBody));
   }
-}
-
-std::optional<double> parseFiniteNumber(std::string_view text) {
-  double v = 0.0;
-  const char* end = text.data() + text.size();
-  const std::from_chars_result r = std::from_chars(text.data(), end, v);
-  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v)) return std::nullopt;
-  return v;
 }
 
 std::optional<std::size_t> parseIndex(std::string_view text) {

@@ -46,10 +46,6 @@ struct HttpOptions {
 /// outlive \p server's handling. \throws vsr::InvalidArgument (options).
 void addApiRoutes(httplib::Server& server, console::Console& console, const HttpOptions& options);
 
-/// \p text as a finite number when all of it is one (std::from_chars: no sign "+", no spaces,
-/// no "nan" or "inf"); none otherwise.
-[[nodiscard]] std::optional<double> parseFiniteNumber(std::string_view text);
-
 /// \p text as an index when all of it is decimal digits and the value fits; none otherwise.
 [[nodiscard]] std::optional<std::size_t> parseIndex(std::string_view text);
 

@@ -211,7 +211,7 @@ int main(int argc, char** argv) {
   app.add_option("--domain", launch.domain, "DDS domain id (default: ROS_DOMAIN_ID or 0)");
   app.add_option("--namespace", options.ns, "the rover's ROS 2 namespace (default: none)");
   app.add_option("--log-level", logLevel, "log level (default info)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-operator", [&]() -> int {
     auto logger = spdlog::stderr_color_mt("vsr-operator");

@@ -41,7 +41,7 @@ int main(int argc, char** argv) {
   app.add_option("--rate-timeout", rateTimeout,
                  "rate commands older than this stop the head (s; default 0.3)");
   vsr::app::addWorldOptions(app, world);
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-pantilt", [&]() -> int {
     namespace tr = vsr::transport;

@@ -26,6 +26,7 @@
 #include "vsrover/stereo/calibration.h"
 #include "vsrover/stereo/range_correlator.h"
 #include "vsrover_app/cli.h"
+#include "vsrover_app/correlator_flags.h"
 
 namespace vsr {
 namespace {
@@ -38,12 +39,8 @@ struct Args {
   double x = 0.0;
   double y = 0.0;
   std::string calib;
-  std::string subsample = "128x120";
-  std::string templ = "32x32";
-  std::string dog = "10,14";
-  double maxDisparity = 256.0;
-  double minDisparity = -8.0;
-  double verticalTolerance = 8.0;
+  app::FrontEndFlags frontEnd;
+  app::DisparitySearchFlags search;
   std::string model;
   bool json = false;
   // Which settings were given on the command line.
@@ -68,17 +65,17 @@ int run(const Args& args) {
   if (!args.calib.empty()) cal = StereoCalibration::load(args.calib);
 
   RangeCorrelatorOptions o;
-  o.frontEnd.subsample = config::parseSubsample(args.subsample);
-  o.templateSize = config::parseSize(args.templ);
-  o.frontEnd.dog = config::parseDog(args.dog);
+  o.frontEnd.subsample = config::parseSubsample(args.frontEnd.subsample);
+  o.templateSize = config::parseSize(args.frontEnd.templ);
+  o.frontEnd.dog = config::parseDog(args.frontEnd.dog);
   if (cal) {  // settings not on the command line: the calibration's
     if (!args.hasSubsample) o.frontEnd.subsample = cal->settings.subsample;
     if (!args.hasTemplate) o.templateSize = cal->settings.templateSize;
     if (!args.hasDog) o.frontEnd.dog = cal->settings.dog;
   }
-  o.maxDisparity = args.maxDisparity;
-  o.minDisparity = args.minDisparity;
-  o.verticalTolerance = args.verticalTolerance;
+  o.maxDisparity = args.search.maxDisparity;
+  o.minDisparity = args.search.minDisparity;
+  o.verticalTolerance = args.search.verticalTolerance;
   const Size imageSize{left.cols, left.rows};
   if (cal) cal->apply(o, imageSize);  // refuses other settings, sets the roll
   std::optional<RangeModelKind> model;
@@ -155,34 +152,23 @@ int mainImpl(int argc, char** argv) {
   CLI::App cli{"Stereo disparity (and range, with a calibration) of a left-image point (vsrover)"};
   cli.add_option("LEFT", args.left, "left image")->required();
   cli.add_option("RIGHT", args.right, "right image")->required();
-  cli.add_option("X", args.x, "point column in LEFT (full-resolution pixels)")->required();
-  cli.add_option("Y", args.y, "point row in LEFT (full-resolution pixels)")->required();
+  cli.add_option("X", args.x, "point column in LEFT (full-resolution pixels)")
+      ->required()
+      ->check(vsr::app::finiteWithin(-1e6, 1e6));
+  cli.add_option("Y", args.y, "point row in LEFT (full-resolution pixels)")
+      ->required()
+      ->check(vsr::app::finiteWithin(-1e6, 1e6));
   cli.add_option("--calib", args.calib, "stereo calibration file (from vsr-calibrate)");
-  auto* sub = cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
-                  ->capture_default_str();
-  auto* tpl = cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
-                  ->capture_default_str();
-  auto* dog =
-      cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
-  cli.add_option("--max-disparity", args.maxDisparity, "largest disparity searched, full-res px")
-      ->capture_default_str();
-  cli.add_option("--min-disparity", args.minDisparity, "smallest disparity searched, full-res px")
-      ->capture_default_str();
-  cli.add_option("--vertical-tolerance", args.verticalTolerance,
-                 "largest vertical misalignment searched, full-res rows")
-      ->capture_default_str();
+  vsr::app::addFrontEndFlags(cli, args.frontEnd);
+  vsr::app::addDisparitySearchFlags(cli, args.search);
   cli.add_option("--model", args.model,
                  "range model of the calibration to use (default: its preferred)")
       ->check(CLI::IsMember({"inverse", "poly4"}));
   cli.add_flag("--json", args.json, "print one JSON object");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
-  args.hasSubsample = sub->count() > 0;
-  args.hasTemplate = tpl->count() > 0;
-  args.hasDog = dog->count() > 0;
+  if (const auto code = vsr::app::parseCommandLine(cli, argc, argv)) return *code;
+  args.hasSubsample = cli.count("--subsample") > 0;
+  args.hasTemplate = cli.count("--template") > 0;
+  args.hasDog = cli.count("--dog") > 0;
   return vsr::app::runMain("vsr-range", [&] { return vsr::run(args); });
 }
 

@@ -86,7 +86,7 @@ int main(int argc, char** argv) {
   app.add_option("--wait-for-devices", waitDevices,
                  "give up when the drive, head and camera are not all there after this many "
                  "seconds (default 60)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-servo", [&]() -> int {
     tr::DomainOptions domain;

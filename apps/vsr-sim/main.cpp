@@ -18,11 +18,6 @@ int main(int argc, char** argv) {
   vsr::simapp::addCaptureCalibrationCommand(app, action);
   vsr::simapp::addRunCommand(app, action);
   vsr::simapp::addBatchCommand(app, action);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    const int code = app.exit(e);
-    return code == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
   return vsr::app::runMain("vsr-sim", [&] { return action(); });
 }

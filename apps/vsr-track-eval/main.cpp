@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
                  "folder holding the skimage textures (or the root they "
                  "were extracted into)");
   app.add_flag("--quick", quick, "4 sequences per set, 40 frames (a smoke test)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-track-eval", [&]() -> int {
     if (quick) {

@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "CSV of per-frame results (default: stdout)");
   app.add_option("--overlay", overlay, "folder for PNG frames with the template box and cross");
   app.add_flag("--json", json, "print a JSON summary on stdout (the CSV then needs --out)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-track", [&]() -> int {
     vsr::TrackerOptions options =

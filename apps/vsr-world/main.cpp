@@ -52,7 +52,7 @@ int main(int argc, char** argv) {
   app.add_option("--state-period", world.statePeriod,
                  "period of the world's drive and head states (s; default 0.05, with --lockstep "
                  "0.005)");
-  CLI11_PARSE(app, argc, argv);
+  if (const auto code = vsr::app::parseCommandLine(app, argc, argv)) return *code;
 
   return vsr::app::runMain("vsr-world", [&]() -> int {
     vsr::transport::DomainOptions domain;

@@ -30,10 +30,6 @@ fs::path shipped() {
 
 using test::ProcessResult;
 
-std::string slurp(const fs::path& p) {
-  return test::readFile(p);
-}
-
 ProcessResult run(const std::string& program, const std::vector<std::string>& args) {
   return test::runProgram(program, args);
 }
@@ -62,8 +58,8 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
   EXPECT_NE(r.out.find("leave-one-out"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("t12"), std::string::npos);
   EXPECT_NE(r.out.find("far1"), std::string::npos);  // the simulator's distant target
-  EXPECT_EQ(slurp(txt).substr(0, 9), "Settings:");
-  const std::string csv = slurp(dir_ / "t.csv");
+  EXPECT_EQ(test::readFile(txt).substr(0, 9), "Settings:");
+  const std::string csv = test::readFile(dir_ / "t.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
             "name,distance_m,disparity_px,vertical_px,score,margin,inverse_range_m,inverse_error_m,"
             "inverse_loo_error_m,poly4_range_m,poly4_error_m,poly4_loo_error_m");
@@ -71,7 +67,7 @@ TEST_F(Cli, CalibrateWritesCalibrationReportAndPlot) {
   const StereoCalibration c = StereoCalibration::load(cal);
   EXPECT_TRUE(c.inverse && c.poly4);
   EXPECT_NE(c.createdBy.find("vsr-calibrate"), std::string::npos);
-  const std::string head = slurp(png).substr(0, 8);
+  const std::string head = test::readFile(png).substr(0, 8);
   EXPECT_EQ(head, std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_GT(fs::file_size(png), 20000U);
 }

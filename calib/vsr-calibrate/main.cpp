@@ -11,6 +11,7 @@
 // capture procedure, the formats and how to read the report.
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -20,11 +21,13 @@
 
 #include "vsrover/config/correlator_yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/report/files.h"
 #include "vsrover/report/progress.h"
 #include "vsrover/stereo/calibrate.h"
 #include "vsrover/stereo/stereo_yaml.h"
 #include "vsrover_app/cli.h"
+#include "vsrover_app/correlator_flags.h"
 
 namespace vsr {
 namespace {
@@ -37,12 +40,8 @@ struct Args {
   std::string plot;
   std::string reportFile;
   std::string csv;
-  std::string subsample = "128x120";
-  std::string templ = "32x32";
-  std::string dog = "10,14";
-  double maxDisparity = 256.0;
-  double minDisparity = -8.0;
-  double verticalTolerance = 8.0;
+  app::FrontEndFlags frontEnd;
+  app::DisparitySearchFlags search;
   std::string loss = "none";
   double lossScale = 0.0;
   std::string roll = "auto";
@@ -53,17 +52,9 @@ struct Args {
 };
 
 double parseNumber(const std::string& flag, const std::string& text) {
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v)) {
-    throw InvalidArgument(flag + " '" + text + "' is not a number");
-  }
-  return v;
+  const std::optional<double> v = parseFiniteNumber(text);
+  if (!v) throw InvalidArgument(flag + " '" + formatExcerpt(text) + "' is not a number");
+  return *v;
 }
 
 int run(const Args& args) {
@@ -71,12 +62,12 @@ int run(const Args& args) {
   if (!args.config.empty()) config::read(config::loadFile(args.config), o);
   const auto given = [&](const char* flag) { return args.given.count(flag) > 0; };
   if (given("--subsample"))
-    o.correlator.frontEnd.subsample = config::parseSubsample(args.subsample);
-  if (given("--template")) o.correlator.templateSize = config::parseSize(args.templ);
-  if (given("--dog")) o.correlator.frontEnd.dog = config::parseDog(args.dog);
-  if (given("--max-disparity")) o.correlator.maxDisparity = args.maxDisparity;
-  if (given("--min-disparity")) o.correlator.minDisparity = args.minDisparity;
-  if (given("--vertical-tolerance")) o.correlator.verticalTolerance = args.verticalTolerance;
+    o.correlator.frontEnd.subsample = config::parseSubsample(args.frontEnd.subsample);
+  if (given("--template")) o.correlator.templateSize = config::parseSize(args.frontEnd.templ);
+  if (given("--dog")) o.correlator.frontEnd.dog = config::parseDog(args.frontEnd.dog);
+  if (given("--max-disparity")) o.correlator.maxDisparity = args.search.maxDisparity;
+  if (given("--min-disparity")) o.correlator.minDisparity = args.search.minDisparity;
+  if (given("--vertical-tolerance")) o.correlator.verticalTolerance = args.search.verticalTolerance;
   if (given("--model")) {
     if (args.model == "both") {
       o.models = {RangeModelKind::kInverse, RangeModelKind::kPoly4};
@@ -150,18 +141,8 @@ int mainImpl(int argc, char** argv) {
   cli.add_option("--plot", args.plot, "write the Figure-4-like calibration plot (PNG)");
   cli.add_option("--report", args.reportFile, "also write the text report to this file");
   cli.add_option("--csv", args.csv, "write the per-target numbers as CSV");
-  cli.add_option("--subsample", args.subsample, "area-average to WxH first, or none")
-      ->capture_default_str();
-  cli.add_option("--template", args.templ, "template size WxH in sign-image pixels")
-      ->capture_default_str();
-  cli.add_option("--dog", args.dog, "DoG windows A,B (inner, outer)")->capture_default_str();
-  cli.add_option("--max-disparity", args.maxDisparity, "largest disparity searched, full-res px")
-      ->capture_default_str();
-  cli.add_option("--min-disparity", args.minDisparity, "smallest disparity searched, full-res px")
-      ->capture_default_str();
-  cli.add_option("--vertical-tolerance", args.verticalTolerance,
-                 "largest vertical misalignment searched, full-res rows")
-      ->capture_default_str();
+  vsr::app::addFrontEndFlags(cli, args.frontEnd);
+  vsr::app::addDisparitySearchFlags(cli, args.search);
   cli.add_option("--loss", args.loss, "robust loss: none, huber or cauchy")
       ->check(CLI::IsMember({"none", "huber", "cauchy"}))
       ->capture_default_str();
@@ -175,11 +156,7 @@ int mainImpl(int argc, char** argv) {
   cli.add_option("--config", args.config,
                  "calibration options as YAML (docs/calibration.md); flags override it");
   cli.add_flag("-q,--quiet", args.quiet, "no progress output");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
+  if (const auto code = vsr::app::parseCommandLine(cli, argc, argv)) return *code;
   for (const CLI::Option* opt : cli.get_options()) {
     if (opt->count() > 0 && !opt->get_lnames().empty())
       args.given.insert("--" + opt->get_lnames().front());

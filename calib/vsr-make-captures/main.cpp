@@ -84,11 +84,7 @@ int mainImpl(int argc, char** argv) {
   cli.add_option("--description", description, "manifest description");
   cli.add_flag("--png", jpg, "write PNG images (larger, no JPEG artefacts) instead of JPEG");
   cli.add_flag("--regions", regions, "write a region per target instead of a pixel");
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e) == 0 ? vsr::app::kExitOk : vsr::app::kExitUsage;
-  }
+  if (const auto code = vsr::app::parseCommandLine(cli, argc, argv)) return *code;
   return vsr::app::runMain("vsr-make-captures", [&] {
     if (!distances.empty()) o.distances = parseDistances(distances);
     if (jpg) o.imageExtension = ".png";

@@ -16,7 +16,7 @@ vsr_add_layer(simrover
 if(VSR_BUILD_TESTS)
   vsr_add_test(simrover_test
     SOURCES test/sim_devices_test.cpp test/sim_calibration_test.cpp test/monte_carlo_test.cpp
-            test/lockstep_test.cpp test/world_test.cpp
+            test/lockstep_test.cpp test/world_test.cpp test/run_options_test.cpp
     LIBS vsrover::simrover vsrover::devices LABELS unit TIMEOUT 120)
   # The DDS test domain and namespace of the transport layer's tests.
   target_include_directories(simrover_test PRIVATE ${PROJECT_SOURCE_DIR}/libvsrover/transport/test)

@@ -173,3 +173,22 @@ vsr_cli_test(vsr-calibrate.plot-is-a-capture-image RC 1
 vsr_cli_test(vsr-track-eval.two-outputs-one-file RC 1 STDERR "are the same file"
   COMMAND $<TARGET_FILE:vsr-track-eval> --per-set 1 --frames 2 --sets pan_tilt
           --table ${_guard}/eval.md --json-out ${_guard}/../guard/eval.md)
+
+# Numbers on the command line are finite and within their range; a bad command line exits 2 in
+# every program (CLI11's own codes never reach the shell).
+vsr_cli_test(vsr-range.nan-coordinate RC 2 STDERR "X: 'nan' is not a number within -1e\\+06 \\.\\. 1e\\+06"
+  COMMAND $<TARGET_FILE:vsr-range> ${_left} ${_right} nan 300)
+vsr_cli_test(vsr-dds.drive-rate-zero RC 2 STDERR "--rate: '0' is not a number within 0\\.1 \\.\\. 1000"
+  COMMAND $<TARGET_FILE:vsr-dds> drive 0.1 0 --rate 0)
+vsr_cli_test(vsr-dds.drive-for-nan RC 2 STDERR "--for: 'nan' is not a number within 0 \\.\\. 86400"
+  COMMAND $<TARGET_FILE:vsr-dds> drive 0.1 0 --for nan)
+vsr_cli_test(vsr-drive.unknown-flag RC 2 STDERR "--no-such-flag"
+  COMMAND $<TARGET_FILE:vsr-drive> --no-such-flag)
+vsr_cli_test(vsr-sim.run-max-time-nan RC 1
+  STDERR "run option max_time = nan s is outside 0 \\.\\. 1e\\+06 s" NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-sim> run ${PROJECT_SOURCE_DIR}/data/scenarios/ledge_8m.yaml -q
+          --no-plots --max-time nan)
+vsr_cli_test(vsr-sim.run-max-time-negative RC 1
+  STDERR "run option max_time = -5 s is outside 0 \\.\\. 1e\\+06 s"
+  COMMAND $<TARGET_FILE:vsr-sim> run ${PROJECT_SOURCE_DIR}/data/scenarios/ledge_8m.yaml -q
+          --no-plots --max-time -5)

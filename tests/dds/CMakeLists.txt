@@ -11,7 +11,8 @@ set(_dds_programs
 vsr_add_test(dds_failsafe_test
   SOURCES drive_failsafe_test.cpp pantilt_test.cpp camera_test.cpp missing_world_test.cpp
           parameters_process_test.cpp
-  LIBS vsrover::transport opencv_imgcodecs opencv_imgproc LABELS multiprocess TIMEOUT 120)
+  LIBS vsrover::transport opencv_imgcodecs opencv_imgproc LABELS multiprocess TIMEOUT 120
+  SANITIZE)  # the device processes under hostile and faulty input, sanitized too
 target_compile_definitions(dds_failsafe_test PRIVATE ${_dds_programs})
 add_dependencies(dds_failsafe_test vsr-drive vsr-pantilt vsr-camera vsr-dds)
 

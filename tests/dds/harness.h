@@ -21,19 +21,14 @@
 #include "vsrover/transport/drive.h"
 #include "vsrover/transport/process.h"
 #include "vsrover/transport/topics.h"
+#include "vsrover_test/wall_clock.h"
 
 namespace vsr::ddstest {
 
 namespace fs = std::filesystem;
-using Clock = std::chrono::steady_clock;
-
-inline double since(Clock::time_point t) {
-  return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-inline void sleepFor(double s) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(s));
-}
+using Clock = test::WallClock;
+using test::since;
+using test::sleepFor;
 
 /// A domain id in 1 .. 230 for this test process.
 inline int domain() {

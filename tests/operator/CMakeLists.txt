@@ -14,14 +14,15 @@ add_test(NAME operator.browser
   COMMAND ${VSR_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/console_test.mjs
           --operator $<TARGET_FILE:vsr-operator>
           --scenario ${PROJECT_SOURCE_DIR}/data/scenarios/operator_short.yaml)
-set_tests_properties(operator.browser PROPERTIES LABELS multiprocess TIMEOUT 600)
+set_tests_properties(operator.browser PROPERTIES LABELS multiprocess TIMEOUT 600 COST 100)
 add_test(NAME operator.browser_delayed
   COMMAND ${VSR_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/console_test.mjs
           --operator $<TARGET_FILE:vsr-operator>
           --scenario ${PROJECT_SOURCE_DIR}/data/scenarios/operator_short.yaml --delay 20)
-# The delayed runs spend most of their time waiting out the delay in simulated time; they are
-# also labelled slow, so the sanitizer pass (4x slower here) leaves them to the release pass.
-set_tests_properties(operator.browser_delayed PROPERTIES LABELS "multiprocess;slow" TIMEOUT 900)
+# The delayed runs spend most of their time waiting out the delay in simulated time (label slow:
+# they start first).
+set_tests_properties(operator.browser_delayed PROPERTIES LABELS "multiprocess;slow" TIMEOUT 900
+  COST 150)
 
 # The scripted operator of a delayed run (the Table 1 mode, short): one sequence uploaded through
 # a 15 s delay each way; --check: the rover arrived and all three panorama frames came down.
@@ -30,4 +31,5 @@ add_test(NAME operator.sequence_delayed
           --launch-out ${CMAKE_CURRENT_BINARY_DIR}/sequence_delayed/rover --delay 15
           --script sequence --check --pan-deg -40 0 40 --row-every 10 --isolate
           --out ${CMAKE_CURRENT_BINARY_DIR}/sequence_delayed)
-set_tests_properties(operator.sequence_delayed PROPERTIES LABELS "multiprocess;slow" TIMEOUT 600)
+set_tests_properties(operator.sequence_delayed PROPERTIES LABELS "multiprocess;slow" TIMEOUT 600
+  COST 100)

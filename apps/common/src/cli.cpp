@@ -4,10 +4,12 @@
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <optional>
 #include <system_error>
 #include <vector>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::app {
 namespace {
@@ -32,6 +34,26 @@ bool parseNumber(const std::string& s, T& out) {
 }
 
 }  // namespace
+
+std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv) {
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? kExitOk : kExitUsage;
+  }
+  return std::nullopt;
+}
+
+CLI::Validator finiteWithin(double lo, double hi) {
+  const std::string range = formatNumber(lo) + " .. " + formatNumber(hi);
+  return CLI::Validator(
+      [lo, hi, range](std::string& text) -> std::string {
+        const std::optional<double> v = parseFiniteNumber(text);
+        if (v && *v >= lo && *v <= hi) return {};
+        return "'" + formatExcerpt(text) + "' is not a number within " + range;
+      },
+      "NUMBER in " + range);
+}
 
 Rect parseRect(const std::string& text) {
   const auto p = split(text, ',');

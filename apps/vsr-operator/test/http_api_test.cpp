@@ -117,13 +117,7 @@ TEST(OperatorHttpOptions, TheBodyLimitIsValidated) {
   EXPECT_THROW(addApiRoutes(server, console, HttpOptions{0}), InvalidArgument);
 }
 
-TEST(OperatorHttpNumbers, OnlyWholeFiniteTextIsANumber) {
-  EXPECT_EQ(parseFiniteNumber("-1e+300"), -1e300);
-  EXPECT_EQ(parseFiniteNumber("12.5"), 12.5);
-  for (const char* bad :
-       {"", "abc", "12abc", " 1", "1 ", "+1", "nan", "NaN", "inf", "-inf", "1e999"}) {
-    EXPECT_FALSE(parseFiniteNumber(bad)) << bad;
-  }
+TEST(OperatorHttpNumbers, OnlyWholeDigitsAreAnIndex) {
   EXPECT_EQ(parseIndex("0"), 0U);
   EXPECT_EQ(parseIndex("42"), 42U);
   for (const char* bad : {"", "-1", "+1", "1.5", "NaN", "99999999999999999999999", "0x1", " 1"}) {

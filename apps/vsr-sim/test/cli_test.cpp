@@ -21,17 +21,13 @@ namespace fs = std::filesystem;
 
 using vsr::test::ProcessResult;
 
-std::string slurp(const fs::path& p) {
-  return vsr::test::readFile(p);
-}
-
 ProcessResult run(const std::vector<std::string>& args) {
   return vsr::test::runProgram(VSR_SIM, args);
 }
 
 // Width and height from a PNG's IHDR chunk.
 std::pair<int, int> pngSize(const fs::path& p) {
-  const std::string s = slurp(p);
+  const std::string s = vsr::test::readFile(p);
   if (s.size() < 24 || s.substr(1, 3) != "PNG") return {0, 0};
   const auto be = [&](std::size_t i) {
     return (static_cast<unsigned char>(s[i]) << 24) | (static_cast<unsigned char>(s[i + 1]) << 16) |
@@ -80,7 +76,7 @@ TEST_F(SimCli, RenderWritesFramesMapPlotSheetAndTruth) {
   EXPECT_GT(pngSize(out / "map.png").first, 100);
   EXPECT_GT(pngSize(out / "attitude.png").first, 100);
   EXPECT_EQ(pngSize(out / "sheet.png").second, 100);
-  const nlohmann::json j = nlohmann::json::parse(slurp(out / "truth.json"));
+  const nlohmann::json j = nlohmann::json::parse(vsr::test::readFile(out / "truth.json"));
   EXPECT_TRUE(j["arrived"].get<bool>());
   ASSERT_EQ(j["frames"].size(), 2U);
   EXPECT_EQ(j["frames"][1]["left_image"], "frame001_left.png");
@@ -88,7 +84,7 @@ TEST_F(SimCli, RenderWritesFramesMapPlotSheetAndTruth) {
   EXPECT_LE(j["final_ground_distance_m"].get<double>(), 3.5);
   EXPECT_GT(j["distance_driven_m"].get<double>(), 1.0);
   // One CSV row per control cycle (10 Hz) plus the header.
-  const std::string csv = slurp(out / "truth.csv");
+  const std::string csv = vsr::test::readFile(out / "truth.csv");
   const auto lines = std::count(csv.begin(), csv.end(), '\n');
   EXPECT_NEAR(static_cast<double>(lines - 1), j["simulated_s"].get<double>() * 10.0 + 1.0, 1.5);
   EXPECT_EQ(csv.rfind("t_s,x_m,y_m,z_m,yaw_deg", 0), 0U);

@@ -9,14 +9,11 @@
 #include "option_checks.h"
 
 #include "vsrover/core/format.h"
+#include "vsrover/core/numbers.h"
 #include "vsrover/core/units.h"
 
 namespace vsr::control {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-}  // namespace
+namespace {}  // namespace
 
 DriveLawOptions DriveLawOptions::paper() {
   DriveLawOptions o;

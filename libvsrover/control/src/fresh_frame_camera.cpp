@@ -5,12 +5,13 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::control {
 
 void FreshFrameOptions::validate() const {
   if (!(maxAge >= 0.01 && maxAge <= 60.0)) {
-    throw InvalidArgument("servo option max_frame_age = " + std::to_string(maxAge) +
+    throw InvalidArgument("servo option max_frame_age = " + formatNumber(maxAge) +
                           " s is outside 0.01 .. 60 s");
   }
 }

@@ -11,12 +11,11 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
+#include "vsrover/core/numbers.h"
 #include "vsrover/track/sign_correlation_tracker.h"
 
 namespace vsr::control {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 bool isTracked(TrackState s) {
   return s == TrackState::kTracking || s == TrackState::kWeak;

@@ -8,12 +8,11 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/numbers.h"
 #include "vsrover/core/units.h"
 
 namespace vsr::control {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 DriveInput at(double range, double bearing = 0.0) {
   DriveInput in;

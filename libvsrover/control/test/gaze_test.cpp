@@ -21,7 +21,7 @@ using test::paperCamera;
 
 // A rover on flat ground at (x, y, yaw) with its head, looking at a world point: the kinematic
 // truth the servo is tested against (independent of the servo's own Jacobians).
-struct Rig {
+struct GazeRig {
   HeadGeometry g;
   robot::CameraModel cam = paperCamera();
   double x = 0.0, y = 0.0, yaw = 0.0;
@@ -40,16 +40,11 @@ struct Rig {
 };
 
 vpColVector worldPoint(double x, double y, double z) {
-  vpColVector p(4);
-  p[0] = x;
-  p[1] = y;
-  p[2] = z;
-  p[3] = 1.0;
-  return p;
+  return vpColVector{x, y, z, 1.0};
 }
 
 // Runs the servo for n steps of dt with the base moving at (v, w); returns the last error.
-double run(GazeController& servo, Rig& r, int n, double dt, double v, double w,
+double run(GazeController& servo, GazeRig& r, int n, double dt, double v, double w,
            double* maxError = nullptr) {
   double err = 0.0;
   for (int k = 0; k < n; ++k) {
@@ -77,7 +72,7 @@ double run(GazeController& servo, Rig& r, int n, double dt, double v, double w,
 }
 
 TEST(Gaze, CentresTheFeatureAndStopsInTheDeadband) {
-  Rig r;
+  GazeRig r;
   r.P = worldPoint(8.0, -1.0, 0.4);
   r.pan = -0.1;  // off by several degrees in both axes
   r.tilt = 0.0;
@@ -102,7 +97,7 @@ TEST(Gaze, CentresTheFeatureAndStopsInTheDeadband) {
 }
 
 TEST(Gaze, ErrorSignsMoveTheHeadTheRightWay) {
-  const Rig r;
+  const GazeRig r;
   GazeController servo(GazeOptions{}, r.g, r.cam);
   GazeInput in;
   in.depth = 10.0;
@@ -121,7 +116,7 @@ TEST(Gaze, ErrorSignsMoveTheHeadTheRightWay) {
 }
 
 TEST(Gaze, DeadbandZeroesSinglePixelJitter) {
-  const Rig r;
+  const GazeRig r;
   GazeOptions o;
   o.deadbandPx = 1.5;
   GazeController servo(o, r.g, r.cam);
@@ -139,7 +134,7 @@ TEST(Gaze, DeadbandZeroesSinglePixelJitter) {
 }
 
 TEST(Gaze, SaturationKeepsTheDirection) {
-  const Rig r;
+  const GazeRig r;
   GazeOptions o;
   o.maxRate = 0.2;
   GazeController servo(o, r.g, r.cam);
@@ -159,7 +154,7 @@ TEST(Gaze, SaturationKeepsTheDirection) {
 }
 
 TEST(Gaze, FeedForwardCancelsTheBaseYawRate) {
-  const Rig r;
+  const GazeRig r;
   GazeController servo(GazeOptions{}, r.g, r.cam);
   GazeInput in;
   in.depth = 10.0;
@@ -175,7 +170,7 @@ TEST(Gaze, FeedForwardCancelsTheBaseYawRate) {
 // gaze within the deadband, feedback alone lags by about w / lambda.
 TEST(Gaze, FeedForwardHoldsTheGazeWhileTheBaseTurns) {
   for (bool ff : {true, false}) {
-    Rig r;
+    GazeRig r;
     r.P = worldPoint(12.0, 2.0, 0.5);
     GazeOptions o;
     o.feedForward = ff;
@@ -192,7 +187,7 @@ TEST(Gaze, FeedForwardHoldsTheGazeWhileTheBaseTurns) {
 }
 
 TEST(Gaze, FeedbackOffLeavesOnlyTheFeedForward) {
-  const Rig r;
+  const GazeRig r;
   GazeController servo(GazeOptions{}, r.g, r.cam);
   GazeInput in;
   in.depth = 10.0;
@@ -204,14 +199,14 @@ TEST(Gaze, FeedbackOffLeavesOnlyTheFeedForward) {
 }
 
 TEST(Gaze, PredictImageMotionMatchesProjection) {
-  Rig r;
+  GazeRig r;
   r.P = worldPoint(10.0, 1.0, 0.5);
   r.pan = 0.1;
   r.tilt = -0.05;
   const Point2d a = r.pixel();
   const double Z = r.depth();
   // Head turn only.
-  Rig r2 = r;
+  GazeRig r2 = r;
   r2.pan += 0.01;
   r2.tilt -= 0.005;
   Point2d b = r2.pixel();
@@ -220,7 +215,7 @@ TEST(Gaze, PredictImageMotionMatchesProjection) {
   EXPECT_NEAR(d.y, b.y - a.y, 0.3);
   EXPECT_GT(std::abs(d.x), 10.0);
   // Base moves forward 0.2 m and turns 0.01 rad.
-  Rig r3 = r;
+  GazeRig r3 = r;
   r3.x += 0.2;
   r3.yaw += 0.01;
   b = r3.pixel();

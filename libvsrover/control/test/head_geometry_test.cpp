@@ -19,12 +19,7 @@ namespace {
 using test::paperCamera;
 
 vpColVector point(double x, double y, double z) {
-  vpColVector p(4);
-  p[0] = x;
-  p[1] = y;
-  p[2] = z;
-  p[3] = 1.0;
-  return p;
+  return vpColVector{x, y, z, 1.0};
 }
 
 // Pixel of body-frame point P in the left camera for the head angles (and a chassis attitude

@@ -7,7 +7,7 @@
 #include "vsrover/core/units.h"
 #include "vsrover/robot/state.h"
 
-namespace vsr::control::test {
+namespace vsr::test {
 
 inline robot::CameraModel paperCamera() {
   robot::CameraModel c;
@@ -16,4 +16,4 @@ inline robot::CameraModel paperCamera() {
   return c;
 }
 
-}  // namespace vsr::control::test
+}  // namespace vsr::test

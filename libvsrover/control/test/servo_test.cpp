@@ -98,7 +98,7 @@ StereoCalibration calibration(const RangeCorrelatorOptions& o) {
   return c;
 }
 
-struct Rig {
+struct ServoRig {
   FakeClock clock;
   FakeCamera camera;
   FakeHead head;
@@ -110,7 +110,7 @@ struct Rig {
 };
 
 TEST(Servo, RequiresDevicesAndAMatchingCalibration) {
-  Rig r;
+  ServoRig r;
   robot::Devices d = r.devices();
   const ServoOptions o;
   d.base = nullptr;
@@ -127,7 +127,7 @@ TEST(Servo, RequiresDevicesAndAMatchingCalibration) {
 }
 
 TEST(Servo, RefusesAnUntexturedDesignation) {
-  Rig r;
+  ServoRig r;
   r.camera.left = GrayImage(640, 480, 128);
   r.camera.right = r.camera.left;
   const ServoOptions o;
@@ -144,7 +144,7 @@ TEST(Servo, RefusesAnUntexturedDesignation) {
 TEST(Servo, RangesApproachesAndStopsTheBaseOnLoss) {
   for (const char* preset : {"default", "paper"}) {
     SCOPED_TRACE(preset);
-    Rig r;
+    ServoRig r;
     r.camera.scene("gravel.png", 40.0);  // 320 / 40 = 8 m
     const ServoOptions o = ServoOptions::preset(preset);
     VisualServo s(r.devices(), calibration(o.range), o);
@@ -191,7 +191,7 @@ TEST(Servo, RangesApproachesAndStopsTheBaseOnLoss) {
 }
 
 TEST(Servo, DroppedFramesStopTheBase) {
-  Rig r;
+  ServoRig r;
   r.camera.scene("gravel.png", 40.0);
   const ServoOptions o;
   VisualServo s(r.devices(), calibration(o.range), o);

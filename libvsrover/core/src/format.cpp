@@ -89,4 +89,12 @@ std::string formatExcerpt(std::string_view text, std::size_t maxBytes) {
   return out;
 }
 
+std::optional<double> parseFiniteNumber(std::string_view text) {
+  double v = 0.0;
+  const char* end = text.data() + text.size();
+  const std::from_chars_result r = std::from_chars(text.data(), end, v);
+  if (r.ec != std::errc() || r.ptr != end || !std::isfinite(v)) return std::nullopt;
+  return v;
+}
+
 }  // namespace vsr

@@ -106,5 +106,15 @@ TEST(FormatExcerpt, ControlCharactersAndBytesThatAreNotUtf8AreEscaped) {
   EXPECT_EQ(formatExcerpt("\xc0\xaf"), "\\xc0\\xaf");           // over-long form
 }
 
+TEST(ParseFiniteNumber, OnlyWholeFiniteTextIsANumber) {
+  EXPECT_EQ(parseFiniteNumber("-1e+300"), -1e300);
+  EXPECT_EQ(parseFiniteNumber("12.5"), 12.5);
+  EXPECT_EQ(parseFiniteNumber("0"), 0.0);
+  for (const char* bad :
+       {"", "abc", "12abc", " 1", "1 ", "+1", "nan", "NaN", "inf", "-inf", "1e999", "1,5"}) {
+    EXPECT_FALSE(parseFiniteNumber(bad)) << bad;
+  }
+}
+
 }  // namespace
 }  // namespace vsr

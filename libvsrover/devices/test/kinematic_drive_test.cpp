@@ -10,13 +10,12 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover_test/wall_clock.h"
 
 namespace vsr::devices {
 namespace {
 
-void sleepFor(double s) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(s));
-}
+using test::sleepFor;
 
 TEST(KinematicDriveBase, StartsStoppedAndFollowsTheCommandWithLimitedAcceleration) {
   KinematicDriveOptions o;

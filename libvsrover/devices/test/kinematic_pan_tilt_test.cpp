@@ -9,13 +9,12 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover_test/wall_clock.h"
 
 namespace vsr::devices {
 namespace {
 
-void sleepFor(double s) {
-  std::this_thread::sleep_for(std::chrono::duration<double>(s));
-}
+using test::sleepFor;
 
 const robot::HeadLimits kLimits{-1.0, 1.0, -0.5, 0.5, 2.0};
 

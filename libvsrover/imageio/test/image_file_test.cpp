@@ -51,7 +51,7 @@ std::string messageOf(F&& f) {
   return {};
 }
 
-bool contains(const std::string& text, const std::string& part) {
+bool has(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -115,18 +115,18 @@ TEST_F(ImageFile, TheFirstHalfOfAJpegIsTruncatedThoughItHoldsTheThumbnailsEoi) {
   const Bytes half = firstHalf(bytesOf(aloe_));
   const fs::path p = write("aloe_half.jpg", half);
   const std::string e = messageOf<IoError>([&] { (void)readGrayImage(p); });
-  EXPECT_TRUE(contains(e, "image '" + p.string() + "' is truncated")) << e;
-  EXPECT_TRUE(contains(e, "no EOI marker (FF D9) after its last scan")) << e;
+  EXPECT_TRUE(has(e, "image '" + p.string() + "' is truncated")) << e;
+  EXPECT_TRUE(has(e, "no EOI marker (FF D9) after its last scan")) << e;
   const std::string d =
       messageOf<IoError>([&] { (void)decodeGrayImage(half, "the downlinked JPEG"); });
-  EXPECT_TRUE(contains(d, "the downlinked JPEG is truncated")) << d;
+  EXPECT_TRUE(has(d, "the downlinked JPEG is truncated")) << d;
 }
 
 TEST_F(ImageFile, TheFirstHalfOfAPngIsTruncated) {
   const fs::path p = write("gravel_half.png", firstHalf(bytesOf(gravel_)));
   const std::string e = messageOf<IoError>([&] { (void)readGrayMat(p); });
-  EXPECT_TRUE(contains(e, "image '" + p.string() + "' is truncated")) << e;
-  EXPECT_TRUE(contains(e, "no IEND chunk")) << e;
+  EXPECT_TRUE(has(e, "image '" + p.string() + "' is truncated")) << e;
+  EXPECT_TRUE(has(e, "no IEND chunk")) << e;
 }
 
 TEST_F(ImageFile, JunkAfterTheJpegsEoiIsIgnored) {
@@ -148,9 +148,9 @@ TEST_F(ImageFile, APngHeaderClaiming60000x60000IsRefusedBeforeDecoding) {
   // (an IoError). A SizeError shows the budget refused it first.
   const fs::path p = write("huge.png", b);
   const std::string e = messageOf<SizeError>([&] { (void)readGrayImage(p); });
-  EXPECT_TRUE(contains(e, "image '" + p.string() + "' is 60000x60000 (3600000000 pixels)")) << e;
-  EXPECT_TRUE(contains(e, "over the budget of 100000000 pixels (ImageReadOptions::maxPixels")) << e;
-  EXPECT_TRUE(contains(e, "refused before decoding")) << e;
+  EXPECT_TRUE(has(e, "image '" + p.string() + "' is 60000x60000 (3600000000 pixels)")) << e;
+  EXPECT_TRUE(has(e, "over the budget of 100000000 pixels (ImageReadOptions::maxPixels")) << e;
+  EXPECT_TRUE(has(e, "refused before decoding")) << e;
 }
 
 TEST_F(ImageFile, AJpegFrameHeaderClaiming60000x60000IsRefusedBeforeDecoding) {
@@ -165,8 +165,8 @@ TEST_F(ImageFile, AJpegFrameHeaderClaiming60000x60000IsRefusedBeforeDecoding) {
   b[at + 7] = 0xEA;
   b[at + 8] = 0x60;
   const std::string e = messageOf<SizeError>([&] { (void)decodeGrayImage(b, "the big JPEG"); });
-  EXPECT_TRUE(contains(e, "the big JPEG is 60000x60000")) << e;
-  EXPECT_TRUE(contains(e, "refused before decoding")) << e;
+  EXPECT_TRUE(has(e, "the big JPEG is 60000x60000")) << e;
+  EXPECT_TRUE(has(e, "refused before decoding")) << e;
 }
 
 TEST_F(ImageFile, APixelBudgetBelowTheImageRefusesIt) {
@@ -175,14 +175,14 @@ TEST_F(ImageFile, APixelBudgetBelowTheImageRefusesIt) {
   EXPECT_EQ(readGrayImage(aloe_, o).width(), 1282);  // exactly at the budget: accepted
   o.maxPixels -= 1;
   const std::string e = messageOf<SizeError>([&] { (void)readGrayImage(aloe_, o); });
-  EXPECT_TRUE(contains(e, "is 1282x1110 (1423020 pixels), over the budget of 1423019 pixels")) << e;
-  EXPECT_TRUE(contains(e, "refused before decoding")) << e;  // from the JPEG frame header
+  EXPECT_TRUE(has(e, "is 1282x1110 (1423020 pixels), over the budget of 1423019 pixels")) << e;
+  EXPECT_TRUE(has(e, "refused before decoding")) << e;  // from the JPEG frame header
   // A PGM is measured after decoding.
   const fs::path klimt = test::dataFile("Klimt/Klimt.pgm");
   const cv::Mat k = cv::imread(klimt.string(), cv::IMREAD_GRAYSCALE);
   o.maxPixels = static_cast<std::int64_t>(k.total()) - 1;
   const std::string ke = messageOf<SizeError>([&] { (void)readGrayImage(klimt, o); });
-  EXPECT_TRUE(contains(ke, "checked after decoding")) << ke;
+  EXPECT_TRUE(has(ke, "checked after decoding")) << ke;
 }
 
 TEST_F(ImageFile, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
@@ -190,7 +190,7 @@ TEST_F(ImageFile, AFileOverTheByteLimitIsRefusedBeforeItIsRead) {
   o.maxFileBytes = 1000;
   const std::string e = messageOf<SizeError>([&] { (void)readGrayImage(gravel_, o); });
   EXPECT_TRUE(
-      contains(e, "is " + std::to_string(fs::file_size(gravel_)) +
+      has(e, "is " + std::to_string(fs::file_size(gravel_)) +
                       " bytes, over the limit of 1000 bytes (ImageReadOptions::maxFileBytes)"))
       << e;
   EXPECT_THROW((void)decodeGrayImage(bytesOf(gravel_), "bytes", o), SizeError);
@@ -200,24 +200,24 @@ TEST_F(ImageFile, CorruptDataInAWholePngIsRefused) {
   Bytes b = bytesOf(gravel_);
   b[b.size() / 2] ^= 0x5A;  // inside the image data: the chunk's CRC no longer matches
   const std::string e = messageOf<IoError>([&] { (void)readGrayImage(write("flipped.png", b)); });
-  EXPECT_TRUE(contains(e, "is corrupt")) << e;
+  EXPECT_TRUE(has(e, "is corrupt")) << e;
 }
 
 TEST_F(ImageFile, MissingDirectoryTextAndEmptyFilesAreNamed) {
   const std::string missing =
       messageOf<IoError>([&] { (void)readGrayImage(dir_ / "no_such.png"); });
-  EXPECT_TRUE(contains(missing, "image '" + (dir_ / "no_such.png").string() + "' does not exist"))
+  EXPECT_TRUE(has(missing, "image '" + (dir_ / "no_such.png").string() + "' does not exist"))
       << missing;
   const std::string folder = messageOf<IoError>([&] { (void)readGrayImage(dir_); });
-  EXPECT_TRUE(contains(folder, "is not a regular file")) << folder;
+  EXPECT_TRUE(has(folder, "is not a regular file")) << folder;
   const std::string text = "not an image\n";
   const fs::path t = write("text.png", Bytes(text.begin(), text.end()));
   const std::string notImage = messageOf<IoError>([&] { (void)readGrayImage(t); });
-  EXPECT_TRUE(contains(notImage, "could not be decoded (not an image format OpenCV reads)"))
+  EXPECT_TRUE(has(notImage, "could not be decoded (not an image format OpenCV reads)"))
       << notImage;
   const std::string empty =
       messageOf<IoError>([&] { (void)readGrayImage(write("empty.jpg", {})); });
-  EXPECT_TRUE(contains(empty, "is empty (0 bytes)")) << empty;
+  EXPECT_TRUE(has(empty, "is empty (0 bytes)")) << empty;
 }
 
 TEST_F(ImageFile, WrittenImagesReadBackTheSame) {
@@ -239,14 +239,14 @@ TEST(ImageReadOptions, ValidateNamesTheFieldAndItsRange) {
   EXPECT_THROW(o.validate(), InvalidArgument);
   o.maxPixels = (std::int64_t{1} << 30) + 1;
   const std::string e = messageOf<InvalidArgument>([&] { o.validate(); });
-  EXPECT_TRUE(contains(e, "maxPixels 1073741825 must be in [1, 1073741824]")) << e;
+  EXPECT_TRUE(has(e, "maxPixels 1073741825 must be in [1, 1073741824]")) << e;
   o.maxPixels = std::int64_t{1} << 30;
   EXPECT_NO_THROW(o.validate());
   o.maxFileBytes = 0;
   EXPECT_THROW(o.validate(), InvalidArgument);
   o.maxFileBytes = std::uintmax_t{1} << 31;
   const std::string f = messageOf<InvalidArgument>([&] { o.validate(); });
-  EXPECT_TRUE(contains(f, "maxFileBytes 2147483648 must be in [1, 2147483647]")) << f;
+  EXPECT_TRUE(has(f, "maxFileBytes 2147483648 must be in [1, 2147483647]")) << f;
   // The readers validate before touching anything.
   EXPECT_THROW((void)readGrayImage(test::dataFile("gravel.png"), o), InvalidArgument);
   EXPECT_THROW((void)decodeGrayImage(Bytes{1, 2}, "x", o), InvalidArgument);

@@ -92,7 +92,7 @@ Bytes jpegWithThumbnail(bool withEnd = true) {
   return b;
 }
 
-bool contains(const std::string& text, const std::string& part) {
+bool mentions(const std::string& text, const std::string& part) {
   return text.find(part) != std::string::npos;
 }
 
@@ -113,15 +113,15 @@ TEST(PngWalk, BytesAfterIendAreIgnored) {
 
 TEST(PngWalk, NoIendIsTruncated) {
   const Inspection r = inspect(png(3, 2, false));
-  EXPECT_TRUE(contains(r.problem, "truncated")) << r.problem;
-  EXPECT_TRUE(contains(r.problem, "no IEND chunk")) << r.problem;
+  EXPECT_TRUE(mentions(r.problem, "truncated")) << r.problem;
+  EXPECT_TRUE(mentions(r.problem, "no IEND chunk")) << r.problem;
 }
 
 TEST(PngWalk, EndingInsideAChunkNamesIt) {
   Bytes b = png(3, 2);
   b.resize(8 + 25 + 52 + 20);  // inside the second IDAT (at byte 85)
   const Inspection r = inspect(b);
-  EXPECT_TRUE(contains(r.problem, "truncated: the PNG ends inside its 'IDAT' chunk at byte 85"))
+  EXPECT_TRUE(mentions(r.problem, "truncated: the PNG ends inside its 'IDAT' chunk at byte 85"))
       << r.problem;
   ASSERT_TRUE(r.dimensions);  // the header was there: its size is still known
   EXPECT_EQ(r.dimensions->width, 3U);
@@ -132,7 +132,7 @@ TEST(PngWalk, EndingInsideTheSignatureOrIhdrIsTruncated) {
   for (const std::size_t n : {std::size_t{5}, std::size_t{20}}) {
     const Inspection r = inspect(Bytes(whole.begin(), whole.begin() + static_cast<long>(n)));
     EXPECT_EQ(r.format, Format::png);
-    EXPECT_TRUE(contains(r.problem, "truncated")) << n << ": " << r.problem;
+    EXPECT_TRUE(mentions(r.problem, "truncated")) << n << ": " << r.problem;
     EXPECT_FALSE(r.dimensions);
   }
 }
@@ -141,12 +141,12 @@ TEST(PngWalk, AFirstChunkOtherThanIhdrOrAZeroSideIsCorrupt) {
   Bytes b{0x89, 'P', 'N', 'G', 0x0D, 0x0A, 0x1A, 0x0A};
   chunk(b, "IDAT", Bytes(13, 0));
   chunk(b, "IEND", {});
-  EXPECT_TRUE(contains(inspect(b).problem, "corrupt: the PNG's first chunk is 'IDAT'"))
+  EXPECT_TRUE(mentions(inspect(b).problem, "corrupt: the PNG's first chunk is 'IDAT'"))
       << inspect(b).problem;
-  EXPECT_TRUE(contains(inspect(png(0, 5)).problem, "corrupt")) << inspect(png(0, 5)).problem;
+  EXPECT_TRUE(mentions(inspect(png(0, 5)).problem, "corrupt")) << inspect(png(0, 5)).problem;
   Bytes badSignature = png(3, 2);
   badSignature[5] = 0x00;
-  EXPECT_TRUE(contains(inspect(badSignature).problem, "signature"))
+  EXPECT_TRUE(mentions(inspect(badSignature).problem, "signature"))
       << inspect(badSignature).problem;
 }
 
@@ -154,7 +154,7 @@ TEST(PngWalk, AChunkLengthOverTheLimitIsCorrupt) {
   Bytes b = png(3, 2, false);
   be32(b, 0x80000000U);
   append(b, {'I', 'D', 'A', 'T'});
-  EXPECT_TRUE(contains(inspect(b).problem, "over the PNG limit")) << inspect(b).problem;
+  EXPECT_TRUE(mentions(inspect(b).problem, "over the PNG limit")) << inspect(b).problem;
 }
 
 TEST(PngWalk, AHugeClaimedSizeIsReportedNotRefused) {
@@ -178,8 +178,8 @@ TEST(JpegWalk, TheThumbnailsEoiDoesNotEndTheImage) {
   // The bytes hold FF D9 (the thumbnail's) but none after the main scan.
   const Bytes b = jpegWithThumbnail(false);
   const Inspection r = inspect(b);
-  EXPECT_TRUE(contains(r.problem, "truncated")) << r.problem;
-  EXPECT_TRUE(contains(r.problem, "no EOI marker (FF D9) after its last scan (SOS marker (FF DA)"))
+  EXPECT_TRUE(mentions(r.problem, "truncated")) << r.problem;
+  EXPECT_TRUE(mentions(r.problem, "no EOI marker (FF D9) after its last scan (SOS marker (FF DA)"))
       << r.problem;
 }
 
@@ -187,7 +187,7 @@ TEST(JpegWalk, EveryCutBeforeTheEndIsTruncated) {
   const Bytes whole = jpegWithThumbnail();
   for (std::size_t n = 2; n < whole.size(); ++n) {
     const Inspection r = inspect(Bytes(whole.begin(), whole.begin() + static_cast<long>(n)));
-    EXPECT_TRUE(contains(r.problem, "truncated")) << "cut at " << n << ": " << r.problem;
+    EXPECT_TRUE(mentions(r.problem, "truncated")) << "cut at " << n << ": " << r.problem;
   }
 }
 
@@ -212,7 +212,7 @@ TEST(JpegWalk, AProgressiveImageEndsAfterItsLastScan) {
   EXPECT_EQ(inspect(whole).dimensions->width, 32U);
   // Cut inside the third scan: the first two scans' ends are no image end.
   const Inspection cut = inspect(Bytes(b.begin(), b.end() - 3));
-  EXPECT_TRUE(contains(cut.problem, "truncated: the JPEG ends inside the scan data"))
+  EXPECT_TRUE(mentions(cut.problem, "truncated: the JPEG ends inside the scan data"))
       << cut.problem;
 }
 
@@ -220,7 +220,7 @@ TEST(JpegWalk, EndingInsideASegmentNamesIt) {
   const Bytes whole = jpegWithThumbnail();
   // The DQT segment starts after SOI (2) and APP1 (4 + 6 + thumbnail).
   const Inspection r = inspect(Bytes(whole.begin(), whole.begin() + 10));
-  EXPECT_TRUE(contains(r.problem,
+  EXPECT_TRUE(mentions(r.problem,
                        "truncated: the JPEG ends inside its APP1 (FF E1) segment at "
                        "byte 2"))
       << r.problem;
@@ -231,16 +231,16 @@ TEST(JpegWalk, AScanBeforeAFrameHeaderOrAnEarlyEoiIsCorrupt) {
   segment(noSof, 0xDA, kSos);
   append(noSof, kScan);
   append(noSof, {0xFF, 0xD9});
-  EXPECT_TRUE(contains(inspect(noSof).problem, "before any frame header (SOF)"))
+  EXPECT_TRUE(mentions(inspect(noSof).problem, "before any frame header (SOF)"))
       << inspect(noSof).problem;
   Bytes noScan{0xFF, 0xD8};
   segment(noScan, 0xC0, sof(4, 4));
   append(noScan, {0xFF, 0xD9});
-  EXPECT_TRUE(contains(inspect(noScan).problem, "corrupt: the JPEG's EOI marker (FF D9) at byte"))
+  EXPECT_TRUE(mentions(inspect(noScan).problem, "corrupt: the JPEG's EOI marker (FF D9) at byte"))
       << inspect(noScan).problem;
   Bytes zeroHeight{0xFF, 0xD8};
   segment(zeroHeight, 0xC0, sof(4, 0));
-  EXPECT_TRUE(contains(inspect(zeroHeight).problem, "gives the size 4x0"))
+  EXPECT_TRUE(mentions(inspect(zeroHeight).problem, "gives the size 4x0"))
       << inspect(zeroHeight).problem;
 }
 

@@ -27,6 +27,9 @@ inline constexpr Font kLabelFont{0.55, 1};
 inline constexpr Font kTitleFont{0.7, 2};
 inline constexpr Font kNoteFont{0.42, 1};
 
+/// The colour of titles, labels and tick text in every figure.
+inline constexpr Rgb kTextColour{35, 35, 35};
+
 enum class HAlign { kLeft, kCenter, kRight };
 enum class VAlign { kTop, kCenter, kBottom };
 

@@ -18,7 +18,6 @@
 namespace vsr::report {
 namespace {
 
-constexpr Rgb kText{35, 35, 35};
 constexpr Rgb kMissing{150, 150, 150};
 constexpr int kMargin = 12;
 constexpr int kBarWidth = 18;
@@ -166,7 +165,7 @@ RenderedHeatmap renderHeatmap(const Image<double>& values, const HeatmapOptions&
   cv::resize(cells, target, target.size(), 0, 0, cv::INTER_NEAREST);
 
   if (!options.title.empty()) {
-    canvas.text(options.title, {width / 2.0, double(kMargin)}, detail::kLabelFont, kText,
+    canvas.text(options.title, {width / 2.0, double(kMargin)}, detail::kLabelFont, detail::kTextColour,
                 detail::HAlign::kCenter, detail::VAlign::kTop);
   }
   if (options.colorBar) {
@@ -179,13 +178,13 @@ RenderedHeatmap renderHeatmap(const Image<double>& values, const HeatmapOptions&
       const double y = top + (1.0 - (ticks.values[i] - lo) / (hi - lo)) * (barH - 1);
       canvas.fillRect(Rect{barX + kBarWidth, static_cast<int>(std::lround(y)), 4, 1},
                       Rgb{90, 90, 90});
-      canvas.text(ticks.labels[i], {barX + kBarWidth + 6.0, y}, detail::kTickFont, kText,
+      canvas.text(ticks.labels[i], {barX + kBarWidth + 6.0, y}, detail::kTickFont, detail::kTextColour,
                   detail::HAlign::kLeft, detail::VAlign::kCenter);
     }
     if (!options.valueLabel.empty()) {
       canvas.verticalText(options.valueLabel,
                           {barX + kBarWidth + 6.0 + labelW + 8 + captionH / 2.0, top + barH / 2.0},
-                          detail::kLabelFont, kText);
+                          detail::kLabelFont, detail::kTextColour);
     }
   }
   for (const HeatmapMarker& m : options.markers) {

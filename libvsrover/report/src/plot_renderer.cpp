@@ -12,7 +12,6 @@
 namespace vsr::report::detail {
 namespace {
 
-constexpr Rgb kText{35, 35, 35};
 constexpr Rgb kAxis{70, 70, 70};
 constexpr Rgb kGrid{228, 228, 228};
 constexpr Rgb kNote{110, 110, 110};
@@ -214,18 +213,18 @@ class Renderer {
       const int c = static_cast<int>(std::lround(t_.column(layout_.xTicks.values[i])));
       canvas_.fillRect(Rect{c, area_.bottom() + 1, 1, kTickLength}, kAxis);
       canvas_.text(layout_.xTicks.labels[i], {double(c), area_.bottom() + kTickLength + 4.0},
-                   kTickFont, kText, HAlign::kCenter, VAlign::kTop);
+                   kTickFont, detail::kTextColour, HAlign::kCenter, VAlign::kTop);
     }
     for (std::size_t i = 0; i < layout_.yTicks.values.size(); ++i) {
       const int r = static_cast<int>(std::lround(t_.row(layout_.yTicks.values[i])));
       canvas_.fillRect(Rect{area_.x - 1 - kTickLength, r, kTickLength, 1}, kAxis);
       canvas_.text(layout_.yTicks.labels[i], {area_.x - kTickLength - 5.0, double(r)}, kTickFont,
-                   kText, HAlign::kRight, VAlign::kCenter);
+                   detail::kTextColour, HAlign::kRight, VAlign::kCenter);
     }
     if (!settings_.xlabel.empty()) {
       canvas_.text(settings_.xlabel,
                    {area_.x + area_.width / 2.0, area_.bottom() + kTickLength + tickH + 12.0},
-                   kLabelFont, kText, HAlign::kCenter, VAlign::kTop);
+                   kLabelFont, detail::kTextColour, HAlign::kCenter, VAlign::kTop);
     }
     if (!settings_.ylabel.empty()) {
       const int labelW = maxLabelWidth(layout_.yTicks, kTickFont);
@@ -233,10 +232,10 @@ class Renderer {
       canvas_.verticalText(
           settings_.ylabel,
           {area_.x - kTickLength - labelW - 12.0 - h / 2.0, area_.y + area_.height / 2.0},
-          kLabelFont, kText);
+          kLabelFont, detail::kTextColour);
     }
     if (!settings_.title.empty()) {
-      canvas_.text(settings_.title, {layout_.size.width / 2.0, 10.0}, kTitleFont, kText,
+      canvas_.text(settings_.title, {layout_.size.width / 2.0, 10.0}, kTitleFont, detail::kTextColour,
                    HAlign::kCenter, VAlign::kTop);
     }
   }
@@ -363,7 +362,7 @@ class Renderer {
       if (s.style == SeriesStyle::kPoints || s.style == SeriesStyle::kLinePoints) {
         inner_.marker({(x0 + x1) / 2, cy}, s.marker, s.markerSize, s.color);
       }
-      inner_.text(s.name, {x1 + 8, cy}, kNoteFont, kText, HAlign::kLeft, VAlign::kCenter);
+      inner_.text(s.name, {x1 + 8, cy}, kNoteFont, detail::kTextColour, HAlign::kLeft, VAlign::kCenter);
     }
   }
 

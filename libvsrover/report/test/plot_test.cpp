@@ -9,6 +9,7 @@
 #include "test_util.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/numbers.h"
 
 namespace vsr::report {
 namespace {
@@ -17,8 +18,6 @@ using testing::dark;
 using testing::light;
 using testing::near;
 using testing::pixelAt;
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<double> range(double from, double to, int n) {
   std::vector<double> v;

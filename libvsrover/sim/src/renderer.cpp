@@ -28,14 +28,15 @@ std::size_t at(int row, int width, int col) {
          static_cast<std::size_t>(col);
 }
 
+}  // namespace
+
 // A vertex in the camera frame with its screen position (when in front of the near plane).
+// Outside the anonymous namespace: Renderer::Impl holds a vector of them.
 struct ProjVertex {
   float x, y, z;  // camera frame
   float X, Y, w;  // screen column, row, 1 / z (valid when z > near)
   float s, t, h;  // texture coordinates, shade
 };
-
-}  // namespace
 
 const char* rasterKernelName(RasterKernel kernel) {
   switch (kernel) {

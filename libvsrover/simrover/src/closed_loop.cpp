@@ -21,14 +21,34 @@
 
 namespace vsr::simrover {
 
+namespace {
+
+// Throws unless lo <= v <= hi (so never for NaN).
+void requireWithin(const char* field, double v, double lo, double hi, const char* unit) {
+  if (!(v >= lo && v <= hi)) {
+    throw InvalidArgument(std::string("run option ") + field + " = " + formatNumber(v) + unit +
+                          " is outside " + formatNumber(lo) + " .. " + formatNumber(hi) + unit);
+  }
+}
+
+}  // namespace
+
+void RunOptions::validate() const {
+  // A simulated million seconds is eleven days of driving: beyond it a value is a typo.
+  constexpr double kMaxTime = 1e6;
+  requireWithin("max_time", maxTime, 0.0, kMaxTime, " s");
+  requireWithin("settle_time", settleTime, 0.0, 1e4, " s");
+  requireWithin("goal_range", goalRange, 1e-3, 1e3, " m");
+  requireWithin("goal_fixation_px", goalFixationPx, 1e-3, 1e3, " px");
+  requireWithin("hide_target_at", hideTargetAt, 0.0, kMaxTime, " s");
+  requireWithin("hide_target_for", hideTargetFor, 0.0, kMaxTime, " s");
+  servo.validate();
+}
+
 RunSummary runClosedLoop(const sim::Scenario& scenario, const RunOptions& options,
                          std::vector<TelemetryRow>* telemetry) {
   const auto wall0 = std::chrono::steady_clock::now();
-  options.servo.validate();
-  if (!(options.settleTime >= 0.0)) {
-    throw InvalidArgument("settle time " + formatFixedOr(options.settleTime, 2, "n/a") +
-                          " s must be >= 0");
-  }
+  options.validate();
   const double maxTime = options.maxTime > 0.0 ? options.maxTime : scenario.route.maxTime;
 
   sim::Simulator sim(scenario);

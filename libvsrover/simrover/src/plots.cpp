@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "vsrover/core/numbers.h"
 #include "vsrover/report/figure.h"
 #include "vsrover/report/overlay.h"
 #include "vsrover/report/plot.h"
@@ -11,8 +12,6 @@
 
 namespace vsr::simrover {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 report::SeriesOptions small(report::Rgb color, int marker = 2) {
   report::SeriesOptions o;

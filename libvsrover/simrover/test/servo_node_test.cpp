@@ -14,14 +14,13 @@
 
 #include "vsrover/config/yaml.h"
 #include "vsrover/core/error.h"
+#include "vsrover/core/numbers.h"
 
 namespace vsr::simtest {
 namespace {
 
 using robot::Designation;
 using robot::DesignationAction;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
 class ServoNodeTest : public ::testing::Test {
  protected:
   ServoNodeTest()

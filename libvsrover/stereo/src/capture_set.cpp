@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -129,17 +130,12 @@ double csvNumber(const std::string& text, const std::string& where, const std::s
   if (distance && (text == "inf" || text == ".inf" || text == "infinity")) {
     return std::numeric_limits<double>::infinity();
   }
-  std::size_t used = 0;
-  double v = 0.0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || text.empty() || !std::isfinite(v)) {
+  const std::optional<double> parsed = parseFiniteNumber(text);
+  if (!parsed) {
     throw ConfigError(where + ": field '" + field + "' must be a finite number" +
-                      (distance ? " (or inf)" : "") + ", got '" + text + "'");
+                      (distance ? " (or inf)" : "") + ", got '" + formatExcerpt(text) + "'");
   }
+  const double v = *parsed;
   if (distance && v <= 0.0) {
     throw ConfigError(where + ": field 'distance_m' must be a positive distance, got '" + text +
                       "'");

@@ -14,11 +14,10 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
+#include "vsrover/core/numbers.h"
 
 namespace vsr {
 namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string dist(double z) {
   return std::isinf(z) ? std::string("infinity") : formatNumber(z) + " m";

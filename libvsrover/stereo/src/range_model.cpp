@@ -9,13 +9,10 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/core/format.h"
+#include "vsrover/core/numbers.h"
 
 namespace vsr {
-namespace {
-
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-}  // namespace
+namespace {}  // namespace
 
 std::string rangeModelName(RangeModelKind kind) {
   return kind == RangeModelKind::kInverse ? "inverse" : "poly4";

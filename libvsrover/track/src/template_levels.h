@@ -10,15 +10,13 @@
 
 #include "vsrover/core/geometry.h"
 #include "vsrover/core/image.h"
+#include "vsrover/core/numbers.h"
 #include "vsrover/correlate/sign_template.h"
 #include "vsrover/signal/sign_front_end.h"
 #include "vsrover/signal/sign_image.h"
 #include "vsrover/track/tracker_options.h"
 
 namespace vsr::detail {
-
-// "Not measured yet" / "no template built yet".
-inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // One correlation level (coarse = subsampled image, foveal = window at a finer resolution).
 struct Level {

@@ -52,9 +52,9 @@ double vsrSignCorrelationTracker::Impl::predictScale(const vsr::TrackResult& pre
     const double k = std::clamp(s, so.minScale, so.maxScale) / was;
     if (!scaleHinted && !lostBefore && std::abs(std::log(k)) > 1e-3) {
       levels.coarse.sourceScale *= k;
-      levels.coarse.builtScale = vsr::detail::kNaN;
+      levels.coarse.builtScale = vsr::kNaN;
       levels.foveal.sourceScale *= k;
-      levels.foveal.builtScale = vsr::detail::kNaN;
+      levels.foveal.builtScale = vsr::kNaN;
     }
   } else if (so.enabled && options.search.predict && !lostBefore) {
     s *= scales.rate();

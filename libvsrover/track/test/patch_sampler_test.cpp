@@ -26,6 +26,17 @@ double meanIndex(double a, double b) {
   return sum / (b - a);
 }
 
+// The level of \p fe's sign image over a 640x480 camera frame (5x4 camera pixels per sign
+// pixel) with its DoG and a 32x32 template, no weak mask.
+LevelGeometry fullFrameLevel(const SignFrontEnd& fe) {
+  LevelGeometry g;
+  g.pixelX = 5.0;
+  g.pixelY = 4.0;
+  g.dog = fe.options().dog;
+  g.templateSize = Size{32, 32};
+  return g;
+}
+
 TEST(PatchSource, BoxMeansAreExactForAlignedAndFractionalBoxes) {
   // A ramp: pixel (x, y) = x + 2 y. The mean over any box inside is the ramp at its centre.
   GrayImage g(40, 30);
@@ -95,12 +106,8 @@ TEST(PatchSource, TemplateAtAPixelCentreEqualsTheFrontEndsCut) {
   ASSERT_EQ(signs.size(), (Size{128, 120}));
   PatchSource src;
   src.capture(view(frame), Rect{0, 0, frame.cols, frame.rows});
-  LevelGeometry g;
-  g.pixelX = 5.0;
-  g.pixelY = 4.0;
-  g.dog = fe.options().dog;
+  LevelGeometry g = fullFrameLevel(fe);
   g.weakThreshold = fe.options().weakThreshold;
-  g.templateSize = Size{32, 32};
   BuildScratch scratch;
   for (const auto& [u, v] : {std::pair{64, 60}, std::pair{40, 33}, std::pair{90, 85}}) {
     const Point2d centre = signs.toSource({static_cast<double>(u), static_cast<double>(v)});
@@ -144,11 +151,7 @@ TEST_P(RolledScaledTemplate, MatchesTheWarpedImageAtTheTruePoint) {
   const SignImage signs = fe.process(view(moved));
   PatchSource src;
   src.capture(view(frame), Rect{0, 0, frame.cols, frame.rows});
-  LevelGeometry g;
-  g.pixelX = 5.0;
-  g.pixelY = 4.0;
-  g.dog = fe.options().dog;
-  g.templateSize = Size{32, 32};
+  const LevelGeometry g = fullFrameLevel(fe);
   BuildScratch scratch;
   Correlator correlator;
   const SignTemplate warped = buildTemplate(src, c, wc.scale, wc.rollDeg, g, signs, scratch);

@@ -11,19 +11,13 @@
 
 #include <gtest/gtest.h>
 
+#include "vsrover_test/process.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 
 const fs::path kSource = VSR_TRANSPORT_SOURCE_DIR;
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p);
-  EXPECT_TRUE(in) << "cannot read " << p;
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 // "type name" or "type name[N]" as the IDL says it.
 using Fields = std::vector<std::string>;
@@ -140,7 +134,7 @@ std::map<std::string, Msg> parseIdl(const std::string& text) {
 
 TEST(MsgFiles, AgreeWithTheIdl) {
   const std::map<std::string, Msg> idl =
-      parseIdl(slurp(kSource / "idl/vsrover/dds/vsrover_msgs.idl"));
+      parseIdl(vsr::test::readFile(kSource / "idl/vsrover/dds/vsrover_msgs.idl"));
   int files = 0;
   for (const auto& entry : fs::directory_iterator(kSource / "msg/vsrover_msgs/msg")) {
     if (entry.path().extension() != ".msg") continue;
@@ -148,7 +142,7 @@ TEST(MsgFiles, AgreeWithTheIdl) {
     const std::string name = entry.path().stem().string();
     const auto it = idl.find(name);
     ASSERT_NE(it, idl.end()) << name << ".msg has no struct " << name << "_ in vsrover_msgs.idl";
-    const Msg msg = parseMsg(slurp(entry.path()));
+    const Msg msg = parseMsg(vsr::test::readFile(entry.path()));
     EXPECT_EQ(msg.fields, it->second.fields) << name;
     EXPECT_EQ(msg.constants, it->second.constants) << name;
   }
@@ -158,12 +152,12 @@ TEST(MsgFiles, AgreeWithTheIdl) {
 }
 
 TEST(MsgFiles, RosPackageListsEveryMessage) {
-  const std::string cmake = slurp(kSource / "msg/vsrover_msgs/CMakeLists.txt");
+  const std::string cmake = vsr::test::readFile(kSource / "msg/vsrover_msgs/CMakeLists.txt");
   for (const auto& entry : fs::directory_iterator(kSource / "msg/vsrover_msgs/msg")) {
     const std::string rel = "msg/" + entry.path().filename().string();
     EXPECT_NE(cmake.find("\"" + rel + "\""), std::string::npos) << rel;
   }
-  EXPECT_NE(slurp(kSource / "msg/vsrover_msgs/package.xml").find("<name>vsrover_msgs</name>"),
+  EXPECT_NE(vsr::test::readFile(kSource / "msg/vsrover_msgs/package.xml").find("<name>vsrover_msgs</name>"),
             std::string::npos);
 }
 

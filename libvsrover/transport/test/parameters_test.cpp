@@ -18,26 +18,48 @@ namespace {
 using test::testDomainOptions;
 using test::testNamespace;
 
+// A parameter server for one node, served by its own thread the way a device process serves it,
+// and the participant a tool uses to set parameters.
+class ServedParameters {
+ public:
+  ServedParameters(std::string_view node, ParameterServer::Apply apply,
+                   const std::string& initialYaml, EventHandler events = {})
+      : server_(node_, testNamespace(), node, std::move(apply), initialYaml, std::move(events)),
+        runner_(
+            node_, [this](WaitSet& ws) { ws.attach(server_.dataCondition()); },
+            [this] {
+              server_.process();
+              return 0.05;
+            }),
+        client_(tool_, testNamespace(), node) {}
+
+  ParameterClient& client() { return client_; }
+  const ParameterServer& server() const { return server_; }
+  /// Stops serving; the options the apply function wrote may be read after this.
+  void halt() { runner_.halt(); }
+
+ private:
+  Participant node_{testDomainOptions()};
+  Participant tool_{testDomainOptions()};
+  ParameterServer server_;
+  test::Runner runner_;
+  ParameterClient client_;
+};
+
+// The drive's runtime parameters: a set is applied to a copy so a refused set changes nothing.
+ParameterServer::Apply applyDriveParameters(DriveServerOptions& options) {
+  return [&options](const config::Node& root) {
+    DriveServerOptions next = options;
+    readDriveRuntimeParameters(root, next);
+    options = next;
+    return toYaml(options);
+  };
+}
+
 TEST(Parameters, AcceptRefuseAndReport) {
-  Participant node(testDomainOptions());
-  Participant tool(testDomainOptions());
   DriveServerOptions options;
-  ParameterServer server(
-      node, testNamespace(), "drive",
-      [&](const config::Node& root) {
-        DriveServerOptions next = options;
-        readDriveRuntimeParameters(root, next);
-        options = next;
-        return toYaml(options);
-      },
-      toYaml(options));
-  test::Runner runner(
-      node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
-      [&] {
-        server.process();
-        return 0.05;
-      });
-  ParameterClient client(tool, testNamespace(), "drive");
+  ServedParameters served("drive", applyDriveParameters(options), toYaml(options));
+  ParameterClient& client = served.client();
   const auto initial = client.latest(5.0);
   ASSERT_TRUE(initial);
   EXPECT_EQ(initial->revision, 0U);
@@ -68,7 +90,7 @@ TEST(Parameters, AcceptRefuseAndReport) {
   auto e = client.set("max_speed: [1, 2\n", 5.0);  // not YAML
   ASSERT_TRUE(e);
   EXPECT_FALSE(e->accepted);
-  runner.halt();
+  served.halt();
   EXPECT_DOUBLE_EQ(options.maxSpeed, 0.05);
 
   // A node that starts later gets the latest set (transient-local) from the tool's writer.
@@ -93,25 +115,9 @@ TEST(Parameters, AcceptRefuseAndReport) {
 // No message ends a process: every hostile text is refused with a reason and counted, the
 // parameters in force stay, and the server goes on to accept a valid set afterwards.
 TEST(Parameters, HostileSetsAreRefusedAndTheServerKeepsServing) {
-  Participant node(testDomainOptions());
-  Participant tool(testDomainOptions());
   DriveServerOptions options;
-  ParameterServer server(
-      node, testNamespace(), "drive",
-      [&](const config::Node& root) {
-        DriveServerOptions next = options;
-        readDriveRuntimeParameters(root, next);
-        options = next;
-        return toYaml(options);
-      },
-      toYaml(options));
-  test::Runner runner(
-      node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
-      [&] {
-        server.process();
-        return 0.05;
-      });
-  ParameterClient client(tool, testNamespace(), "drive");
+  ServedParameters served("drive", applyDriveParameters(options), toYaml(options));
+  ParameterClient& client = served.client();
   std::uint64_t hostile = 0;
   for (const vsr::test::HostileText& h : vsr::test::hostileParameterTexts()) {
     SCOPED_TRACE(h.name);
@@ -134,20 +140,18 @@ TEST(Parameters, HostileSetsAreRefusedAndTheServerKeepsServing) {
   ASSERT_TRUE(good);
   EXPECT_TRUE(good->accepted) << good->message;
   EXPECT_NE(good->effectiveYaml.find("max_speed: 0.05"), std::string::npos);
-  runner.halt();
+  served.halt();
   EXPECT_DOUBLE_EQ(options.maxSpeed, 0.05);
-  EXPECT_EQ(server.refused(), hostile);
-  EXPECT_EQ(server.accepted(), 1U);
+  EXPECT_EQ(served.server().refused(), hostile);
+  EXPECT_EQ(served.server().accepted(), 1U);
 }
 
 // The last resort: whatever Apply throws (not only vsr::Exception) refuses the set.
 TEST(Parameters, AnyExceptionOfApplyRefusesTheSet) {
-  Participant node(testDomainOptions());
-  Participant tool(testDomainOptions());
   int calls = 0;
   test::Events events;
-  ParameterServer server(
-      node, testNamespace(), "camera",
+  ServedParameters served(
+      "camera",
       [&](const config::Node& root) -> std::string {
         ++calls;
         if (root.has("yaml")) (void)root.child("yaml").yaml().as<std::vector<int>>();  // yaml-cpp
@@ -156,13 +160,7 @@ TEST(Parameters, AnyExceptionOfApplyRefusesTheSet) {
         return "ok: true\n";
       },
       "ok: true\n", events.handler());
-  test::Runner runner(
-      node, [&](WaitSet& ws) { ws.attach(server.dataCondition()); },
-      [&] {
-        server.process();
-        return 0.05;
-      });
-  ParameterClient client(tool, testNamespace(), "camera");
+  ParameterClient& client = served.client();
   const auto yaml = client.set("yaml: 3\n", 5.0);
   ASSERT_TRUE(yaml);
   EXPECT_FALSE(yaml->accepted);
@@ -182,10 +180,10 @@ TEST(Parameters, AnyExceptionOfApplyRefusesTheSet) {
   const auto ok = client.set("fine: 1\n", 5.0);
   ASSERT_TRUE(ok);
   EXPECT_TRUE(ok->accepted);
-  runner.halt();
+  served.halt();
   EXPECT_EQ(calls, 4);
-  EXPECT_EQ(server.refused(), 3U);
-  EXPECT_EQ(server.accepted(), 1U);
+  EXPECT_EQ(served.server().refused(), 3U);
+  EXPECT_EQ(served.server().accepted(), 1U);
   EXPECT_TRUE(events.contains("(3 refused so far)")) << events.all();
 }
 

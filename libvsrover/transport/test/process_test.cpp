@@ -9,16 +9,10 @@
 #include <gtest/gtest.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover_test/process.h"
 
 namespace vsr::transport {
 namespace {
-
-std::string slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 TEST(Subprocess, ExitCodeRedirectAndEnvironment) {
   const auto dir =
@@ -32,8 +26,8 @@ TEST(Subprocess, ExitCodeRedirectAndEnvironment) {
   Subprocess p = Subprocess::spawn("/bin/sh", o);
   EXPECT_GT(p.pid(), 0);
   EXPECT_EQ(p.wait(10.0), 3);
-  EXPECT_EQ(slurp(dir / "out.txt"), "hello\n");
-  EXPECT_EQ(slurp(dir / "err.txt"), "err\n");
+  EXPECT_EQ(vsr::test::readFile(dir / "out.txt"), "hello\n");
+  EXPECT_EQ(vsr::test::readFile(dir / "err.txt"), "err\n");
   std::filesystem::remove_all(dir);
 }
 

@@ -14,6 +14,7 @@
 #pragma once
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -36,5 +37,11 @@ namespace vsr {
 /// by "... (N bytes)" when it is longer, control characters and bytes that are not UTF-8 written
 /// as \xNN. A megabyte string or binary bytes then cost a message one short line.
 [[nodiscard]] std::string formatExcerpt(std::string_view text, std::size_t maxBytes = 60);
+
+/// \p text as a finite number when all of it is one, none otherwise: the one reading of a number
+/// in text from outside (a flag, a CSV cell, a query parameter). std::from_chars, so no leading
+/// "+", no spaces, no "nan" or "inf", no value beyond a double's range; the caller names the
+/// field in its refusal.
+[[nodiscard]] std::optional<double> parseFiniteNumber(std::string_view text);
 
 }  // namespace vsr

@@ -65,6 +65,11 @@ struct RunOptions {
   /// search logic; 0: never).
   double hideTargetAt = 0.0;
   double hideTargetFor = 0.0;
+
+  /// Checks every field: times finite and within [0, 1e6] s (settleTime within [0, 1e4] s),
+  /// goals finite and > 0, and servo.validate(). runClosedLoop() calls it.
+  /// \throws vsr::InvalidArgument naming the field, its value and the range.
+  void validate() const;
 };
 
 /// The files runClosedLoop() writes into options.out (none when out is empty): the list above,
