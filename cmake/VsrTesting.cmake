@@ -3,11 +3,26 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Every test file includes GoogleTest (most GoogleMock too): precompiled once per build tree.
+# Test code compiles with less optimisation than the library it tests: it runs once per test
+# and spends its time in library calls, which keep the build's level (-O2; -O1 in the sanitizer
+# build). -O1 in a release tree (a test file compiles in about 60 % of its -O2 time; the checks of
+# the warnings that need the optimiser's data flow stay on), -O0 in the sanitizer tree (about
+# 45 % of its -O1 time; the sanitizers instrument it all the same).
+if(VSR_SANITIZE)
+  set(VSR_TEST_OPTIMIZATION -O0)
+else()
+  set(VSR_TEST_OPTIMIZATION -O1)
+endif()
+
+# Every test file includes GoogleTest (most GoogleMock too): precompiled once per build tree, at
+# the tests' level (a precompiled header serves only files compiled at its level).
 vsr_add_pch_host(vsr_pch_tests
   HEADERS <gmock/gmock.h> <gtest/gtest.h> <algorithm> <cmath> <filesystem> <functional>
           <map> <memory> <sstream> <string> <vector>
   LIBS GTest::gmock)
+if(TARGET vsr_pch_tests)
+  target_compile_options(vsr_pch_tests PRIVATE ${VSR_TEST_OPTIMIZATION})
+endif()
 
 # vsr_test_cost(<out-var> <labels>): the COST a test of these labels gets. ctest -j starts the
 # costliest tests first; a fresh clone has no timings of earlier runs (Testing/Temporary), and
@@ -38,6 +53,7 @@ function(vsr_add_test name)
   cmake_parse_arguments(ARG "SANITIZE" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main vsr_warnings)
+  target_compile_options(${name} PRIVATE ${VSR_TEST_OPTIMIZATION})
   vsr_reuse_pch(${name} vsr_pch_tests)
   if(NOT VSR_CORE_ONLY)
     target_link_libraries(${name} PRIVATE vsr_test_support)  # defined in tests/support
@@ -50,23 +66,30 @@ function(vsr_add_test name)
   endif()
   cmake_path(IS_PREFIX VSR_LIBRARY_DIR "${CMAKE_CURRENT_SOURCE_DIR}" NORMALIZE _in_library)
   set(_sanitize OFF)
-  if(ARG_SANITIZE OR (_in_library AND "unit" IN_LIST ARG_LABELS))
+  if(ARG_SANITIZE OR (_in_library AND "unit" IN_LIST ARG_LABELS AND NOT "slow" IN_LIST ARG_LABELS))
     set(_sanitize ON)
     add_dependencies(vsr_sanitize_tests ${name})
   endif()
   vsr_test_cost(_cost "${ARG_LABELS}")
+  set(_first_label "")
+  if(ARG_LABELS)
+    list(GET ARG_LABELS 0 _first_label)
+  endif()
   gtest_discover_tests(${name}
     DISCOVERY_MODE PRE_TEST
-    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT} COST ${_cost}
+    PROPERTIES LABELS "${_first_label}" TIMEOUT ${ARG_TIMEOUT} COST ${_cost}
     ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR}")
   # One variable only: gtest_discover_tests flattens PROPERTIES into one list, so a second
   # "A=1;B=2" entry would become a property named B=2. The ViSP images folder needs none: the
   # core layer compiles in the configured one (VSR_DEFAULT_VISP_IMAGES_DIR).
   # gtest_discover_tests passes PROPERTIES on as one flat list, so a second label would become
-  # a property of its own name. The label sanitize is set by a script ctest reads after the
-  # discovered tests (the list <target>_TESTS that the discovery defines).
+  # a property of its own name: the discovery sets the first label, and a script ctest reads
+  # after the discovered tests (the list <target>_TESTS the discovery defines) sets them all.
   if(_sanitize)
     list(APPEND ARG_LABELS sanitize)
+  endif()
+  list(LENGTH ARG_LABELS _label_count)
+  if(_label_count GREATER 1)
     set(_script "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
     vsr_write_if_changed("${_script}"
       "foreach(_t IN LISTS ${name}_TESTS)\n  set_tests_properties(\"\${_t}\" PROPERTIES LABELS \"${ARG_LABELS}\")\nendforeach()\n")

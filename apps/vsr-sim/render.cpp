@@ -20,6 +20,7 @@
 #include "commands.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/core/units.h"
 #include "vsrover/report/csv_writer.h"
 #include "vsrover/report/files.h"
@@ -325,8 +326,18 @@ void addRenderCommand(CLI::App& app, Action& action) {
   sub->add_option("--frames", args->frames, "stereo frames spread over the traverse (0: none)")
       ->capture_default_str();
   sub->add_flag("--map", args->map, "also write map.png (top-down view with the path)");
+  // The frames go into --out and nowhere else: the prefix is part of a file name, not a path,
+  // and short enough that no frame name is ever cut (two frames would then share a file).
   sub->add_option("--prefix", args->prefix, "file name prefix of the frames")
-      ->capture_default_str();
+      ->capture_default_str()
+      ->check(CLI::Validator(
+          [](std::string& p) -> std::string {
+            if (p.size() > 64) return "a prefix of at most 64 characters";
+            if (p.find_first_of("/\\") != std::string::npos || p == "." || p == "..")
+              return "'" + vsr::formatExcerpt(p) + "' is a path; give a file name prefix";
+            return {};
+          },
+          "PREFIX"));
   sub->add_option("--sheet", args->sheet,
                   "also write sheet.png: first and last left frame and the map, this many pixels "
                   "high (0: none)")

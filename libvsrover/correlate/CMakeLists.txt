@@ -27,6 +27,8 @@ if(VSR_BUILD_TESTS)
     LIBS vsrover::correlate LABELS unit)
   if(NOT VSR_CORE_ONLY)
     vsr_add_test(correlate_accuracy_test SOURCES test/accuracy_test.cpp test/texture_real_test.cpp
-      LIBS vsrover::correlate opencv_core opencv_imgproc LABELS unit TIMEOUT 600)
+      LIBS vsrover::correlate opencv_core opencv_imgproc LABELS unit slow TIMEOUT 600)
+    # slow: thousands of correlations for the statistics (100 s under the sanitizers, half of that
+    # pass); the sanitizers see the same code in correlate_test.
   endif()
 endif()

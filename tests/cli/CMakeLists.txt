@@ -124,6 +124,14 @@ vsr_cli_test(vsr-drive.config-section-key-not-a-name RC 1
   NOT_STDERR "internal error"
   COMMAND $<TARGET_FILE:vsr-drive> --domain 231 --namespace clitest
           --config ${_out}/section_key_not_a_name.yaml)
+# A misspelt section is refused, not ignored; a folder is not a configuration file.
+vsr_write_if_changed(${_out}/misspelt_section.yaml "driv:\n  max_speed: 0.05\n")
+vsr_cli_test(vsr-drive.config-misspelt-section RC 1
+  STDERR "misspelt_section\\.yaml:1: unknown field 'driv' \\(allowed: drive, pantilt, kinematic\\)"
+  COMMAND $<TARGET_FILE:vsr-drive> --domain 231 --namespace clitest
+          --config ${_out}/misspelt_section.yaml)
+vsr_cli_test(vsr-track.config-is-a-folder RC 1 STDERR "is a folder, not a YAML file"
+  COMMAND $<TARGET_FILE:vsr-track> --init 192,144 ${_cube}/image.000[0-2].pgm --config ${_out})
 vsr_cli_test(vsr-pantilt.config-key-not-a-name RC 1 STDERR "${_key_error}"
   NOT_STDERR "internal error"
   COMMAND $<TARGET_FILE:vsr-pantilt> --domain 231 --namespace clitest
@@ -192,3 +200,21 @@ vsr_cli_test(vsr-sim.run-max-time-negative RC 1
   STDERR "run option max_time = -5 s is outside 0 \\.\\. 1e\\+06 s"
   COMMAND $<TARGET_FILE:vsr-sim> run ${PROJECT_SOURCE_DIR}/data/scenarios/ledge_8m.yaml -q
           --no-plots --max-time -5)
+# An output folder that cannot be made (its parent is a file) is the user's problem, not an
+# internal error.
+vsr_write_if_changed(${_out}/a_file "not a folder\n")
+vsr_cli_test(vsr-sim.run-out-under-a-file RC 1 STDERR "filesystem error" NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-sim> run ${PROJECT_SOURCE_DIR}/data/scenarios/ledge_8m.yaml -q
+          --no-plots --max-time 0.5 --out ${_out}/a_file/sub)
+# A size-like option with no upper bound would allocate without one (a 100000 px radius grew
+# vsr-track past 12 GB): refused, naming the option and its range.
+vsr_write_if_changed(${_out}/huge_radius.yaml "track: {foveal: {radius: 100000}}\n")
+vsr_cli_test(vsr-track.config-huge-radius RC 1
+  STDERR "foveal\\.radius = 100000 is outside \\[1, 64\\]" NOT_STDERR "internal error"
+  COMMAND $<TARGET_FILE:vsr-track> --init 192,144 ${_cube}/image.000[0-2].pgm
+          --config ${_out}/huge_radius.yaml)
+# vsr-sim render writes into --out only: a prefix that is a path is refused before anything is
+# rendered.
+vsr_cli_test(vsr-sim.render-prefix-is-a-path RC 2 STDERR "is a path; give a file name prefix"
+  COMMAND $<TARGET_FILE:vsr-sim> render ${PROJECT_SOURCE_DIR}/data/scenarios/ledge_8m.yaml
+          -o ${_out}/render_prefix --frames 1 --prefix ../../x_)

@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <optional>
 #include <system_error>
@@ -80,6 +81,11 @@ int runMain(const std::string& program, const std::function<int()>& body) {
   try {
     return body();
   } catch (const Exception& e) {
+    std::cerr << program << ": " << e.what() << "\n";
+    return kExitError;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A folder that cannot be made or a file that cannot be moved: the user's disk or
+    // permissions, not a bug. Its text names the operation and the paths.
     std::cerr << program << ": " << e.what() << "\n";
     return kExitError;
   } catch (const std::exception& e) {

@@ -2,8 +2,11 @@
 #include "vsrover/config/yaml.h"
 
 #include <cmath>
+#include <cstdint>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <system_error>
 
 #include "vsrover/core/format.h"
 
@@ -192,6 +195,17 @@ Node parse(const std::string& text, const std::string& source) {
 }
 
 Node loadFile(const std::filesystem::path& file) {
+  // A folder opens as an empty stream on Linux, which would read as an empty configuration.
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec)) {
+    throw IoError("configuration file '" + file.string() + "' is a folder, not a YAML file");
+  }
+  const std::uintmax_t bytes = std::filesystem::file_size(file, ec);
+  if (!ec && bytes > kMaxFileBytes) {
+    throw IoError("configuration file '" + file.string() + "' has " + std::to_string(bytes) +
+                  " bytes, more than the " + std::to_string(kMaxFileBytes) +
+                  " a configuration may have");
+  }
   std::ifstream in(file);
   if (!in) throw IoError("cannot read configuration file '" + file.string() + "'");
   std::stringstream ss;

@@ -1,6 +1,11 @@
 // SPDX-License-Identifier: GPL-2.0-or-later
 #include "vsrover/config/yaml.h"
 
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <unistd.h>
+
 #include <gtest/gtest.h>
 
 #include "vsrover/config/correlator_yaml.h"
@@ -48,6 +53,28 @@ TEST(Yaml, ErrorsNameFileLineAndField) {
 
   const std::string missing = errorOf([] { (void)loadFile("/nonexistent/cfg.yaml"); });
   EXPECT_NE(missing.find("/nonexistent/cfg.yaml"), std::string::npos) << missing;
+}
+
+// A folder would open as an empty stream and read as an empty configuration; a huge file would
+// be read whole before parsing.
+TEST(Yaml, AFolderOrAFileBeyondTheLimitIsNotAConfiguration) {
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("vsr_yaml_dir_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const std::string folder = errorOf([&] { (void)loadFile(dir); });
+  EXPECT_NE(folder.find("'" + dir.string() + "' is a folder, not a YAML file"), std::string::npos)
+      << folder;
+  const std::filesystem::path big = dir / "big.yaml";
+  {
+    std::ofstream out(big, std::ios::binary);
+    out << "a: 1\n";
+    out.seekp(static_cast<std::streamoff>(kMaxFileBytes));  // sparse: no megabytes written
+    out << "#\n";
+  }
+  const std::string tooBig = errorOf([&] { (void)loadFile(big); });
+  EXPECT_NE(tooBig.find("more than the " + std::to_string(kMaxFileBytes)), std::string::npos)
+      << tooBig;
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Yaml, CommandLineForms) {

@@ -33,6 +33,14 @@ TEST(GrayView, StrideAndCrop) {
   EXPECT_THROW((void)v.crop(Rect{3, 0, 3, 1}), SizeError);
 }
 
+TEST(Rect, ContainsDoesNotWrapAroundForRectanglesFromFiles) {
+  const Rect image{0, 0, 640, 480};
+  EXPECT_TRUE(image.contains(Rect{600, 400, 40, 80}));
+  EXPECT_FALSE(image.contains(Rect{600, 400, 41, 80}));
+  EXPECT_FALSE(image.contains(Rect{2147483600, 0, 100, 100}));  // x + width beyond int
+  EXPECT_FALSE(image.contains(Rect{0, 2147483647, 10, 2147483647}));
+}
+
 TEST(Rect, Intersect) {
   const Rect a{0, 0, 10, 10};
   EXPECT_EQ(a.intersect(Rect{5, 5, 10, 10}), (Rect{5, 5, 5, 5}));

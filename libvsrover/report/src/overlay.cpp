@@ -7,6 +7,7 @@
 #include "png_mat.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/report/png.h"
 
 namespace vsr::report {
@@ -84,7 +85,7 @@ Overlay& Overlay::rectangle(const Rect& r, Rgb color, int thickness) {
 Overlay& Overlay::circle(Point2d centre, double radius, Rgb color, int thickness) {
   checkThickness("circle", thickness);
   if (!(radius > 0.0)) {
-    throw InvalidArgument("Overlay::circle: radius " + std::to_string(radius) + " must be > 0");
+    throw InvalidArgument("Overlay::circle: radius " + formatNumber(radius) + " must be > 0");
   }
   detail::Canvas c(detail::asMat(image_));
   c.circle(toPixel(centre), radius * scale_, color, thickness);
@@ -105,7 +106,7 @@ Overlay& Overlay::polyline(const std::vector<Point2d>& points, Rgb color, bool c
 
 Overlay& Overlay::text(Point2d topLeft, const std::string& s, Rgb color, double fontScale) {
   if (!(fontScale > 0.0 && fontScale <= 10.0)) {
-    throw InvalidArgument("Overlay::text: fontScale " + std::to_string(fontScale) +
+    throw InvalidArgument("Overlay::text: fontScale " + formatNumber(fontScale) +
                           " is outside (0, 10]");
   }
   detail::Canvas c(detail::asMat(image_));

@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 
 namespace vsr::report {
 namespace {
@@ -52,7 +53,7 @@ std::string rate(double r) {
 
 void ProgressOptions::validate() const {
   if (!(redrawSeconds >= 0.001 && redrawSeconds <= 60.0)) {
-    throw InvalidArgument("ProgressOptions::redrawSeconds " + std::to_string(redrawSeconds) +
+    throw InvalidArgument("ProgressOptions::redrawSeconds " + formatNumber(redrawSeconds) +
                           " is outside 0.001 .. 60");
   }
   if (plainPercentStep < 1 || plainPercentStep > 50) {
@@ -60,7 +61,7 @@ void ProgressOptions::validate() const {
                           " is outside 1 .. 50");
   }
   if (!(plainSeconds > 0.0) || !std::isfinite(plainSeconds)) {
-    throw InvalidArgument("ProgressOptions::plainSeconds " + std::to_string(plainSeconds) +
+    throw InvalidArgument("ProgressOptions::plainSeconds " + formatNumber(plainSeconds) +
                           " must be finite and > 0");
   }
   if (barWidth < 0 || barWidth > 200) {

@@ -13,6 +13,7 @@
 #include "box_dog.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/core/multiversion.h"
 #include "vsrover/signal/subsample.h"
 
@@ -67,7 +68,7 @@ void FrontEndOptions::validate() const {
   }
   dog.validate();
   if (!std::isfinite(weakThreshold) || weakThreshold < 0.0) {
-    throw InvalidArgument("front end: weak threshold " + std::to_string(weakThreshold) +
+    throw InvalidArgument("front end: weak threshold " + formatNumber(weakThreshold) +
                           " must be a finite number >= 0 (grey levels)");
   }
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/core/units.h"
 
 namespace vsr::sim {
@@ -16,8 +17,8 @@ CameraIntrinsics CameraIntrinsics::fromFov(int width, int height, double hfovDeg
                           " must be between 8x8 and 8192x8192");
   }
   if (!(hfovDeg > 1.0 && hfovDeg < 170.0) || !(vfovDeg > 1.0 && vfovDeg < 170.0)) {
-    throw InvalidArgument("camera field of view " + std::to_string(hfovDeg) + " x " +
-                          std::to_string(vfovDeg) + " deg must be within (1, 170) degrees");
+    throw InvalidArgument("camera field of view " + formatNumber(hfovDeg) + " x " +
+                          formatNumber(vfovDeg) + " deg must be within (1, 170) degrees");
   }
   CameraIntrinsics c;
   c.width = width;

@@ -90,8 +90,8 @@ void FeatureSpec::validate() const {
     throw InvalidArgument(who + "relief " + formatNumber(relief) + " must be >= 0");
   if (!(reliefScale > 0.0))
     throw InvalidArgument(who + "relief_scale " + formatNumber(reliefScale) + " must be > 0");
-  if (!(texelSize > 0.0))
-    throw InvalidArgument(who + "texel_m " + formatNumber(texelSize) + " must be > 0");
+  if (!(texelSize >= 1e-4 && texelSize <= 100.0))
+    throw InvalidArgument(who + "texel_m " + formatNumber(texelSize) + " must be in [0.0001, 100]");
   if (!(albedo >= 0.0 && albedo <= 3.0))
     throw InvalidArgument(who + "albedo " + formatNumber(albedo) + " must be in [0, 3]");
   if (!(std::abs(tiltDeg) <= 90.0))

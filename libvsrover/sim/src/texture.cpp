@@ -9,6 +9,7 @@
 #include "random.h"
 
 #include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
 #include "vsrover/imageio/image_file.h"
 
 namespace vsr::sim {
@@ -187,7 +188,7 @@ void TextureSpec::validate() const {
                             "' is not one of fbm, cells, flat, stripes");
     }
     if (!(scale >= 2.0) || scale > size) {
-      throw InvalidArgument("texture scale " + std::to_string(scale) +
+      throw InvalidArgument("texture scale " + formatNumber(scale) +
                             " must be in [2, size=" + std::to_string(size) + "]");
     }
     if (octaves < 1 || octaves > 10) {

@@ -80,8 +80,9 @@ Eigen::Vector3d SceneLight::sunDirection() const {
 }
 
 void Material::validate() const {
-  if (!(texelSize > 0.0))
-    throw InvalidArgument("texel_m " + formatNumber(texelSize) + " must be > 0");
+  // A texel under 0.1 mm or over 100 m is a typo (1e-300 rendered a black ground).
+  if (!(texelSize >= 1e-4 && texelSize <= 100.0))
+    throw InvalidArgument("texel_m " + formatNumber(texelSize) + " must be in [0.0001, 100]");
   if (!(albedo >= 0.0 && albedo <= 3.0))
     throw InvalidArgument("albedo " + formatNumber(albedo) + " must be in [0, 3]");
   texture.validate();

@@ -3,6 +3,7 @@
 #include "vsrover/sim/simulator.h"
 
 #include <cmath>
+#include <limits>
 
 #include <gtest/gtest.h>
 
@@ -10,6 +11,7 @@
 
 #include "vsrover/core/error.h"
 #include "vsrover/sim/texture.h"
+#include "vsrover/sim/world.h"
 
 namespace vsr::sim {
 namespace {
@@ -166,6 +168,19 @@ TEST(Simulator, RightCameraMisalignmentShowsInTheTruth) {
   bad.cameras.rightRollDeg = 20.0;
   EXPECT_THROW(Simulator(scene(), bad, TargetSpec{"target", 0.0, 0.4}, DataPath(), 1),
                InvalidArgument);
+}
+
+// 1e-300 m texels rendered a black ground; infinite or absurd ones are typos too.
+TEST(Material, TexelSizesOutsideATenthOfAMillimetreTo100MetresAreRefused) {
+  for (const double texel : {1e-300, 5e-5, 101.0, std::numeric_limits<double>::infinity(),
+                             std::numeric_limits<double>::quiet_NaN()}) {
+    Material m;
+    m.texelSize = texel;
+    EXPECT_THROW(m.validate(), InvalidArgument) << texel;
+  }
+  Material m;
+  m.texelSize = 0.0025;
+  EXPECT_NO_THROW(m.validate());
 }
 
 TEST(Simulator, UnknownTargetFeatureIsRefusedByName) {

@@ -26,6 +26,15 @@ void atLeast(const char* field, int v, int lo) {
   }
 }
 
+// Integer sizes have an upper bound too: a window grows with the square of its radius, so a typo
+// (radius 100000) would otherwise allocate gigabytes before anything else went wrong.
+void within(const char* field, int v, int lo, int hi) {
+  if (v < lo || v > hi) {
+    throw InvalidArgument(std::string("tracker option ") + field + " = " + std::to_string(v) +
+                          " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+}
+
 void checkTemplate(const char* field, Size s) {
   if (s.width < SignTemplate::kMinSide || s.height < SignTemplate::kMinSide ||
       s.width > SignTemplate::kMaxSide || s.height > SignTemplate::kMaxSide) {
@@ -94,8 +103,8 @@ void TrackerOptions::Accept::validate() const {
 
 void TrackerOptions::Search::validate() const {
   inRange("search.velocitySmoothing", velocitySmoothing, 0.0, 1.0);
-  atLeast("search.radius", radius, 0);
-  atLeast("search.growPerMiss", growPerMiss, 0);
+  within("search.radius", radius, 0, kMaxSearchRadius);
+  within("search.growPerMiss", growPerMiss, 0, kMaxSearchRadius);
   inRange("search.bankDecay", bankDecay, 0.0, 1.0);
 }
 
@@ -130,7 +139,7 @@ void TrackerOptions::Foveal::validate() const {
   }
   inRange("foveal.weakThreshold", weakThreshold, 0.0, 255.0);
   inRange("foveal.minStrongFraction", minStrongFraction, 0.0, 1.0);
-  atLeast("foveal.radius", radius, 1);
+  within("foveal.radius", radius, 1, kMaxRadius);
   inRange("foveal.maxDisagreement", maxDisagreement, 0.0, 100.0);
   inRange("foveal.anchorMaxScale", anchorMaxScale, 1.0, 100.0);
 }

@@ -83,6 +83,28 @@ TEST(TrackerOptions, ValidationNamesTheField) {
   EXPECT_NE(e.find("accept.weakScore"), std::string::npos) << e;
 }
 
+// Window sizes have upper bounds: a radius of 100000 would allocate gigabytes, and 2000000000
+// would overflow to a negative image size, before anything else went wrong.
+TEST(TrackerOptions, WindowRadiiHaveUpperBounds) {
+  for (const int r : {65, 100000, 2000000000}) {
+    TrackerOptions o;
+    o.foveal.radius = r;
+    EXPECT_EQ(errorOf([&] { o.validate(); }),
+              "tracker option foveal.radius = " + std::to_string(r) + " is outside [1, 64]");
+  }
+  TrackerOptions o;
+  o.search.radius = 5000;
+  EXPECT_EQ(errorOf([&] { o.validate(); }),
+            "tracker option search.radius = 5000 is outside [0, 4096]");
+  o = TrackerOptions{};
+  o.search.growPerMiss = -1;
+  EXPECT_NE(errorOf([&] { o.validate(); }).find("search.growPerMiss = -1"), std::string::npos);
+  o = TrackerOptions{};
+  o.foveal.radius = TrackerOptions::Foveal::kMaxRadius;
+  o.search.radius = TrackerOptions::Search::kMaxSearchRadius;
+  EXPECT_NO_THROW(o.validate());
+}
+
 TEST(TrackerOptions, PolicyNamesRoundTrip) {
   for (auto p : {RefreshPolicy::kEveryN, RefreshPolicy::kAdaptive, RefreshPolicy::kNever}) {
     EXPECT_EQ(parseRefreshPolicy(refreshPolicyName(p)), p);

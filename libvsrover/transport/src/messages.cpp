@@ -6,6 +6,9 @@
 #include <cstdio>
 #include <cstring>
 
+#include "vsrover/core/error.h"
+#include "vsrover/core/format.h"
+
 namespace vsr::transport {
 
 void setString(char*& field, std::string_view text) {
@@ -54,8 +57,15 @@ std::vector<double> toVector(const dds_sequence_double& field) {
 }
 
 TimeMsg toTimeMsg(double seconds) {
+  // int32 seconds: what builtin_interfaces/Time can carry. Outside it the conversion below would
+  // be undefined (a double beyond long long) or wrap; no clock of the project gets there.
+  constexpr double kFirst = -2147483648.0;
+  constexpr double kEnd = 2147483648.0;
+  if (!(seconds >= kFirst && seconds < kEnd - 1.0)) {
+    throw InvalidArgument("time " + formatNumber(seconds) +
+                          " s cannot be a builtin_interfaces/Time (int32 seconds)");
+  }
   TimeMsg t{};
-  if (!std::isfinite(seconds)) return t;
   const double whole = std::floor(seconds);
   auto nanos = static_cast<long long>(std::llround((seconds - whole) * 1e9));
   auto sec = static_cast<long long>(whole);

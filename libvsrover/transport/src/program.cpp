@@ -50,11 +50,12 @@ EventHandler logEvents() {
 std::optional<config::Node> configSection(const std::string& file, const char* name) {
   if (file.empty()) return std::nullopt;
   const config::Node root = config::loadFile(file);
-  // Sections for other programs may share the file, but every key must name a section: a key
-  // that is not a name ({[a, b]: 1}) is refused here, naming the file and its line.
+  // The device processes may share one file, so every key must name one of their sections: a
+  // key that is not a name ({[a, b]: 1}) or a misspelt section ("driv") is refused here, naming
+  // the file and its line, instead of leaving the defaults in force without a word.
   if (root.isNull()) return std::nullopt;
   if (!root.isMap()) root.fail("must be a map of sections such as '" + std::string(name) + "'");
-  (void)root.keys();
+  root.allowOnly(kDeviceConfigSections);
   if (!root.has(name)) return std::nullopt;
   return root.child(name);
 }

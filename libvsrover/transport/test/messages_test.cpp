@@ -3,10 +3,12 @@
 #include "vsrover/transport/messages.h"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "vsrover/core/error.h"
 #include "vsrover/transport/devices.h"
 #include "vsrover/transport/head.h"
 #include "vsrover/transport/servo_messages.h"
@@ -24,6 +26,11 @@ TEST(Time, RoundTripsAndKeepsNanosecInRange) {
   EXPECT_EQ(toTimeMsg(-0.25).nanosec, 750000000U);
   EXPECT_EQ(toTimeMsg(2.9999999999).sec, 3);  // rounding carries into the seconds
   EXPECT_EQ(toTimeMsg(2.9999999999).nanosec, 0U);
+  // Beyond the message's int32 seconds, or NaN: refused (the cast would be undefined).
+  for (double bad :
+       {std::numeric_limits<double>::quiet_NaN(), 1e308, -1e308, 2147483648.0, -2147483649.0}) {
+    EXPECT_THROW((void)toTimeMsg(bad), InvalidArgument) << bad;
+  }
   EXPECT_GT(realtimeNow(), 1.6e9);
 }
 

@@ -38,8 +38,9 @@ std::optional<int> parseCommandLine(CLI::App& app, int argc, char** argv);
 /// "nan" through: every comparison with NaN is false). Its message names the range.
 CLI::Validator finiteWithin(double lo, double hi);
 
-/// Runs \p body, printing "<program>: <message>" on stderr for a vsr::Exception (exit 1) or any
-/// other std::exception (exit 1, marked internal). Returns body's exit code otherwise.
+/// Runs \p body, printing "<program>: <message>" on stderr for a vsr::Exception or a
+/// std::filesystem::filesystem_error (exit 1), or any other std::exception (exit 1, marked
+/// internal). Returns body's exit code otherwise.
 int runMain(const std::string& program, const std::function<int()>& body);
 
 }  // namespace vsr::app

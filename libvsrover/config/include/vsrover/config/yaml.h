@@ -16,6 +16,7 @@
 /// \endcode
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <initializer_list>
@@ -107,8 +108,12 @@ void validated(const Node& n, const std::function<void()>& check);
 /// column). Fields::read() runs every table through it.
 void guarded(const Node& n, const std::function<void()>& body);
 
-/// Parses a YAML file. \throws vsr::IoError when it cannot be read, vsr::ConfigError (with the
-/// line) when it is not valid YAML.
+/// The largest configuration file loadFile() reads (bytes): every options file, scenario, capture
+/// manifest and calibration of the project is under 100 kB.
+inline constexpr std::uintmax_t kMaxFileBytes = 16U << 20U;
+
+/// Parses a YAML file. \throws vsr::IoError when it cannot be read, is a folder or is larger than
+/// kMaxFileBytes; vsr::ConfigError (with the line) when it is not valid YAML.
 Node loadFile(const std::filesystem::path& file);
 
 /// Parses YAML text; \p source names it in messages.

@@ -34,9 +34,12 @@ struct Rect {
   [[nodiscard]] bool contains(int px, int py) const {
     return px >= x && px < right() && py >= y && py < bottom();
   }
-  /// True when \p r lies entirely inside this rectangle.
+  /// True when \p r lies entirely inside this rectangle. Ends are summed in 64 bits: a
+  /// rectangle read from a file ([2147483600, 0, 100, 100]) must not wrap around into the image.
   [[nodiscard]] bool contains(const Rect& r) const {
-    return r.x >= x && r.y >= y && r.right() <= right() && r.bottom() <= bottom();
+    const auto end = [](int start, int size) { return static_cast<long long>(start) + size; };
+    return r.x >= x && r.y >= y && end(r.x, r.width) <= end(x, width) &&
+           end(r.y, r.height) <= end(y, height);
   }
   /// The common part of two rectangles (empty when they do not overlap).
   [[nodiscard]] Rect intersect(const Rect& r) const {

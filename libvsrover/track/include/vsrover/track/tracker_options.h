@@ -108,10 +108,13 @@ struct TrackerOptions {
     bool predict = true;
     /// Weight of the newest displacement in the velocity estimate (0..1). Default 0.7.
     double velocitySmoothing = 0.7;
+    /// Largest radius and growPerMiss (sign-image pixels): wider than any sign image the
+    /// front end makes; the window is cut to the image anyway.
+    static constexpr int kMaxSearchRadius = 4096;
     /// Half-size of the search window around the prediction, coarse sign-image pixels; 0 searches
     /// the whole image every cycle (the paper). Default 6 (30x24 full-resolution pixels at 5x4).
     int radius = 6;
-    /// Added to the radius per consecutive miss. Default 4.
+    /// Added to the radius per consecutive miss (0 .. kMaxSearchRadius). Default 4.
     int growPerMiss = 4;
     /// After a miss in the window, search the whole image in the same cycle. Default true.
     bool wholeImageFallback = true;
@@ -205,8 +208,11 @@ struct TrackerOptions {
     /// tries a coarser resolution, then stays off. Lower than the coarse level's requirement:
     /// the coarse level vets every foveal result. Default 0.35.
     double minStrongFraction = 0.35;
-    /// Half-size of the foveal search window around the coarse result, full-resolution pixels.
-    /// Default 5.
+    /// Largest radius: the coarse result is within maxDisagreement coarse pixels, a few
+    /// full-resolution pixels, of the foveal one; the window is (template + 2 radius)^2 pixels.
+    static constexpr int kMaxRadius = 64;
+    /// Half-size of the foveal search window around the coarse result, full-resolution pixels
+    /// (1 .. kMaxRadius). Default 5.
     int radius = 5;
     /// Largest distance between the foveal and the coarse result, in coarse sign-image pixels
     /// (a larger one is a foveal false positive). Default 1.5.

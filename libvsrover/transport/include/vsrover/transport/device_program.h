@@ -23,6 +23,7 @@
 /// WorldMissing when it is not there, before any command reader exists (docs/topics.md).
 #pragma once
 
+#include <array>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -60,9 +61,14 @@ bool startProgram(const std::string& program, const ProgramOptions& options, Dom
 /// Logs server events through spdlog (warnings as warnings, the rest as info).
 [[nodiscard]] EventHandler logEvents();
 
+/// The sections of the device processes' configuration file (one file may serve them all).
+inline constexpr std::array<std::string_view, 3> kDeviceConfigSections = {"drive", "pantilt",
+                                                                          "kinematic"};
+
 /// Section \p name of the YAML file \p file; std::nullopt when \p file is empty (no --config)
 /// (or an empty file) or has no such section. \throws vsr::IoError, vsr::ConfigError naming the
-/// file when it is not YAML, not a map of sections, or has a key that is not a name.
+/// file when it is not YAML, not a map of sections, or has a key that is not one of
+/// kDeviceConfigSections (a misspelt "driv" is refused, not ignored).
 [[nodiscard]] std::optional<config::Node> configSection(const std::string& file, const char* name);
 
 /// Runs until SIGINT or SIGTERM: each pass calls every processor (each returns the seconds until

@@ -107,7 +107,9 @@ void setSequence(dds_sequence_string& field, const std::vector<std::string>& val
 [[nodiscard]] std::vector<double> toVector(const dds_sequence_double& field);
 
 /// Seconds since the epoch (or since the simulation started) to builtin_interfaces/Time
-/// (nanosec in 0 .. 999999999, also for negative times).
+/// (nanosec in 0 .. 999999999, also for negative times). \throws vsr::InvalidArgument for NaN
+/// and for times outside the int32 seconds of the message (before 1901 or after 2038 as epoch
+/// time).
 [[nodiscard]] TimeMsg toTimeMsg(double seconds);
 [[nodiscard]] double toSeconds(const TimeMsg& time);
 /// The realtime clock in seconds since the epoch: the stamp of real devices (ROS 2 time).
