@@ -3,15 +3,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Test code compiles with less optimisation than the library it tests: it runs once per test
-# and spends its time in library calls, which keep the build's level (-O2; -O1 in the sanitizer
-# build). -O1 in a release tree (a test file compiles in about 60 % of its -O2 time; the checks of
-# the warnings that need the optimiser's data flow stay on), -O0 in the sanitizer tree (about
-# 45 % of its -O1 time; the sanitizers instrument it all the same).
+# In the sanitizer tree test code compiles at -O0 while the library keeps -O1: a test runs once
+# and spends its time in library calls, which the sanitizers instrument all the same, and a test
+# file compiles in about 45 % of its -O1 time there. (A release tree keeps -O2 for tests: -O1
+# saved no measurable build time there and made the unit tests 20 % slower.)
+set(VSR_TEST_OPTIMIZATION "")
 if(VSR_SANITIZE)
   set(VSR_TEST_OPTIMIZATION -O0)
-else()
-  set(VSR_TEST_OPTIMIZATION -O1)
 endif()
 
 # Every test file includes GoogleTest (most GoogleMock too): precompiled once per build tree, at
@@ -20,7 +18,7 @@ vsr_add_pch_host(vsr_pch_tests
   HEADERS <gmock/gmock.h> <gtest/gtest.h> <algorithm> <cmath> <filesystem> <functional>
           <map> <memory> <sstream> <string> <vector>
   LIBS GTest::gmock)
-if(TARGET vsr_pch_tests)
+if(TARGET vsr_pch_tests AND VSR_TEST_OPTIMIZATION)
   target_compile_options(vsr_pch_tests PRIVATE ${VSR_TEST_OPTIMIZATION})
 endif()
 
@@ -53,7 +51,9 @@ function(vsr_add_test name)
   cmake_parse_arguments(ARG "SANITIZE" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gmock GTest::gtest_main vsr_warnings)
-  target_compile_options(${name} PRIVATE ${VSR_TEST_OPTIMIZATION})
+  if(VSR_TEST_OPTIMIZATION)
+    target_compile_options(${name} PRIVATE ${VSR_TEST_OPTIMIZATION})
+  endif()
   vsr_reuse_pch(${name} vsr_pch_tests)
   if(NOT VSR_CORE_ONLY)
     target_link_libraries(${name} PRIVATE vsr_test_support)  # defined in tests/support
