@@ -190,7 +190,12 @@ PanTiltServer::PanTiltServer(const Participant& participant, robot::PanTilt& bac
                                                   detail::FutureWording::kAge)) {
   const auto now = Clock::now();
   lastRate_ = lastBackend_ = lastState_ = lastStatus_ = now;
-  holdTime_ = dds_time();
+  // No hold yet: the command reader is volatile, so every sample it delivers was written after it
+  // matched the writer. Stamping the start here instead dropped a client's re-sent position
+  // command as "written before the head last stopped" whenever the writer matched while this
+  // constructor was still creating its writers (a restarted head under load). The age check
+  // still refuses old commands.
+  holdTime_ = 0;
   const robot::HeadState s = backend_.state();
   targetPan_ = s.pan;
   targetTilt_ = s.tilt;
