@@ -79,12 +79,11 @@ function(vsr_add_test name)
     DISCOVERY_MODE PRE_TEST
     PROPERTIES LABELS "${_first_label}" TIMEOUT ${ARG_TIMEOUT} COST ${_cost}
     ENVIRONMENT "VSR_DEBIAN_DATA_DIR=${VSR_DEBIAN_DATA_DIR}")
-  # One variable only: gtest_discover_tests flattens PROPERTIES into one list, so a second
-  # "A=1;B=2" entry would become a property named B=2. The ViSP images folder needs none: the
-  # core layer compiles in the configured one (VSR_DEFAULT_VISP_IMAGES_DIR).
-  # gtest_discover_tests passes PROPERTIES on as one flat list, so a second label would become
-  # a property of its own name: the discovery sets the first label, and a script ctest reads
-  # after the discovered tests (the list <target>_TESTS the discovery defines) sets them all.
+  # gtest_discover_tests passes PROPERTIES on as one flat list: a second ENVIRONMENT entry
+  # ("A=1;B=2") or a second label would become a property of its own name. So one variable only
+  # (the ViSP images folder needs none: the core layer compiles in VSR_DEFAULT_VISP_IMAGES_DIR),
+  # and the discovery sets the first label while a script ctest reads after the discovered tests
+  # (the list <target>_TESTS the discovery defines) sets them all.
   if(_sanitize)
     list(APPEND ARG_LABELS sanitize)
   endif()
